@@ -1,0 +1,41 @@
+#pragma once
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace msh::app {
+
+/// Exit codes of `msh` (documented in the README).
+enum ExitCode : int {
+  kExitOk = 0,          // the job ran and succeeded
+  kExitRunFailed = 1,   // the job ran and failed (a trial error, a digest mismatch, findings)
+  kExitBadInput = 2,    // bad input or usage, or a subcommand not built yet
+};
+
+/// Thrown by a subcommand for bad user input; main prints the message and exits 2.
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A subcommand: `setup` declares its options on the CLI11 subcommand and returns the action
+/// that runs once parsing succeeded.
+struct CommandSpec {
+  std::string name;
+  std::string description;
+  std::function<std::function<int()>(CLI::App& sub)> setup;
+};
+
+/// The registered subcommands, in registration order.
+std::vector<CommandSpec>& command_registry();
+
+/// Registers a subcommand at static-initialisation time (used by the cmd_*.cpp files).
+struct CommandRegistrar {
+  explicit CommandRegistrar(CommandSpec spec) { command_registry().push_back(std::move(spec)); }
+};
+
+}  // namespace msh::app

@@ -1,0 +1,11 @@
+# msh_autonomy: the FSM-BT mission autonomy. Links nothing of the simulator (DESIGN.md); the
+# same objects go into msh-voxl2.
+set(MSH_AUTONOMY_SOURCES connector.cpp)
+foreach(sub bt fsm healthguard mission lsd)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/sources.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${sub}/sources.cmake)
+  endif()
+endforeach()
+msh_library(msh_autonomy autonomy
+  SOURCES ${MSH_AUTONOMY_SOURCES}
+  DEPS Eigen3::Eigen ${MSH_AUTONOMY_DEPS})

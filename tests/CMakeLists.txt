@@ -1,0 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# msh_test(<name> SOURCES ... LIBS ... [LABELS ...]): one gtest executable, its tests
+# registered with ctest. Label `unit` (the default) is what CI runs again under the sanitizers;
+# `integration` tests drive whole trials / campaigns / processes.
+function(msh_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main msh_warnings)
+  target_compile_definitions(${name} PRIVATE MSH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             MSH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${ARG_LABELS}"
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(area engine autonomy terrain vehicle lsd scenarios montecarlo reports hardware integration apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
+# DESIGN.md's rule "autonomy never includes the simulator", checked by the build itself: this
+# target links msh_autonomy only and includes an engine header; building it must fail because
+# the header cannot be found.
+if(TARGET msh_autonomy)
+  add_library(autonomy_include_violation STATIC EXCLUDE_FROM_ALL
+              ${CMAKE_CURRENT_SOURCE_DIR}/build_rules/autonomy_includes_engine.cpp)
+  target_link_libraries(autonomy_include_violation PRIVATE msh_autonomy)
+  add_test(NAME build_rules.autonomy_cannot_include_engine
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target autonomy_include_violation)
+  set_tests_properties(build_rules.autonomy_cannot_include_engine PROPERTIES
+    PASS_REGULAR_EXPRESSION "engine/sim_time.hpp: No such file or directory" LABELS unit)
+endif()
