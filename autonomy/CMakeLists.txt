@@ -1,7 +1,9 @@
 # msh_autonomy: the FSM-BT mission autonomy. Links nothing of the simulator (DESIGN.md); the
 # same objects go into msh-voxl2.
-set(MSH_AUTONOMY_SOURCES connector.cpp)
-foreach(sub bt fsm healthguard mission lsd)
+# Root-level units (connector, params, blackboard, coordinator) and each sub-folder's
+# sources.cmake, which appends to MSH_AUTONOMY_SOURCES / MSH_AUTONOMY_DEPS.
+file(GLOB MSH_AUTONOMY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(sub bt fsm healthguard mission lsd nodes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/sources.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${sub}/sources.cmake)
   endif()

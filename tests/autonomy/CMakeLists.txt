@@ -1,0 +1,6 @@
+# Each sub-area of the autonomy has its own test folder.
+foreach(sub bt fsm healthguard mission params coordinator nodes)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
