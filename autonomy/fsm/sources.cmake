@@ -1,0 +1,12 @@
+# autonomy/fsm: transition table (YAML), states, FSM, verifier.
+find_package(yaml-cpp REQUIRED)
+list(APPEND MSH_AUTONOMY_SOURCES
+     ${CMAKE_CURRENT_LIST_DIR}/transition_table.cpp
+     ${CMAKE_CURRENT_LIST_DIR}/state.cpp
+     ${CMAKE_CURRENT_LIST_DIR}/fsm.cpp
+     ${CMAKE_CURRENT_LIST_DIR}/event_queue.cpp)
+if(TARGET yaml-cpp::yaml-cpp)
+  list(APPEND MSH_AUTONOMY_DEPS yaml-cpp::yaml-cpp)
+else()
+  list(APPEND MSH_AUTONOMY_DEPS yaml-cpp)
+endif()
