@@ -1,0 +1,190 @@
+#pragma once
+// Healthguard: turns telemetry into discrete health events for the Coordinator (paper,
+// "Mission Autonomy": the Healthguard monitors battery, actuators and estimator confidence and
+// notifies the Autonomy).
+//
+// Every monitor is the same small state machine over one scalar signal:
+//
+//   Nominal --(signal past `trip` at a sample)--> Pending
+//   Pending --(still past `trip` for >= debounce_s)--> Tripped   [event emitted once, here]
+//   Pending --(back inside `trip`)--> Nominal                    [a rejected transient]
+//   Tripped --(past `clear` (hysteresis) for >= recover_s)--> Nominal  [re-armed]
+//
+// so a spike shorter than the debounce never fires, noise around `trip` cannot chatter (the
+// monitor only re-arms after recovering past `clear`), and each real crossing gives exactly
+// one event carrying the measurement at emission. Debounce and recovery are measured on the
+// caller's clock (`now`), sample to sample; the condition start is the first sample at which
+// the signal was past `trip` (the detection latency is emission time minus that).
+//
+// Monitors (parameter prefix `healthguard.<key>`, event):
+//   battery.soc_low          SoC below trip                  BatteryLow
+//   battery.soc_critical     SoC below trip                  BatteryCritical
+//   battery.soc_emergency    SoC below trip                  EmergencyBattery
+//   battery.voltage          pack voltage under load below   BatteryCritical (sag backstop
+//                                                             for a wrong SoC estimate)
+//   battery.current          discharge current above         BatteryCritical (drain beyond
+//                                                             the pack's rating)
+//   estimator.sigma          position_sigma above            StateEstimatorFailure
+//   estimator.confidence     confidence below (invalid = 0)  StateEstimatorFailure
+//   estimator.innovation     normalised innovation above     StateEstimatorFailure
+//   actuator.speed_error     worst rotor |meas-cmd|/max(|cmd|, min_command) above
+//                                                            ActuatorFailure
+//   link.heartbeat_age       heartbeat age above (disconnected = +inf age)  LinkLost
+//   altimeter.residual       see below                       AltimeterInconsistent
+//
+// Altimeter consistency. With z the estimate's height (ENU, above the takeoff point) and agl
+// the laser range finder's height above the ground below, d = z - agl is the terrain
+// elevation under the vehicle relative to the takeoff point. Terrain varies, so d itself is
+// not checked: over a sliding window of `altimeter.window_s`, d may change by at most
+// `altimeter.max_slope` x the horizontal distance flown in the window (terrain can rise no
+// faster than its steepest slope). The residual
+//     r = |d(now) - d(now - W)| - max_slope * |p_xy(now) - p_xy(now - W)|
+// is the monitored signal. A range-finder fault (dropout, stuck value) or a vertical estimate
+// drift faster than trip/window_s while hovering shows up as r > trip; flying over a cliff
+// steeper than max_slope would too (set max_slope for the terrain). The takeoff offset
+// cancels in the difference. History is a fixed ring of kAltimeterSlots samples spaced
+// window_s / kAltimeterSlots apart (no allocation); invalid LRF / estimate samples, or AGL
+// below `altimeter.min_agl` (range finder minimum range, also on the ground), restart it.
+//
+// Samples whose input is invalid (battery.valid false, no rotors, invalid range) leave a
+// monitor's state as it is (they neither advance nor cancel a debounce).
+//
+// No heap allocation per step unless an event is emitted (the Event strings).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "autonomy/connector.hpp"
+#include "autonomy/event.hpp"
+#include "autonomy/params.hpp"
+
+namespace msh::autonomy {
+
+/// The Healthguard's monitors, in the order they are evaluated (and events emitted) each step.
+enum class MonitorId : std::uint8_t {
+  kBatterySocLow,
+  kBatterySocCritical,
+  kBatterySocEmergency,
+  kBatteryVoltage,
+  kBatteryCurrent,
+  kEstimatorSigma,
+  kEstimatorConfidence,
+  kEstimatorInnovation,
+  kActuatorSpeedError,
+  kLinkHeartbeatAge,
+  kAltimeterResidual,
+};
+inline constexpr std::size_t kMonitorCount = 11;
+
+/// Where a monitor is in its Nominal -> Pending -> Tripped -> (recovering) -> Nominal cycle.
+enum class MonitorPhase : std::uint8_t { kDisabled, kNominal, kPending, kTripped, kRecovering };
+
+/// Name of a phase ("disabled", "nominal", "pending", "tripped", "recovering").
+[[nodiscard]] const char* monitor_phase_name(MonitorPhase phase);
+
+/// Thresholds of one monitor (parameters `healthguard.<key>.{enabled,trip,clear,debounce_s,
+/// recover_s}`).
+struct MonitorConfig {
+  bool enabled = true;
+  double trip = 0.0;        // the condition is "signal past trip" (below or above, per monitor)
+  double clear = 0.0;       // re-arm only once the signal is back past clear (hysteresis)
+  double debounce_s = 0.0;  // condition must hold this long before the event [s]
+  double recover_s = 0.0;   // recovery must hold this long before re-arming [s]
+};
+
+/// All Healthguard settings; normally built from a ParameterServer.
+struct HealthguardConfig {
+  std::array<MonitorConfig, kMonitorCount> monitors{};
+  double actuator_min_command = 50.0;  // floor of |cmd| in the relative speed error [rad/s]
+  double altimeter_window_s = 2.0;     // residual window W [s]
+  double altimeter_max_slope = 1.0;    // steepest terrain slope expected, tan(angle) [-]
+  double altimeter_min_agl = 0.5;      // LRF readings below this are not used [m]
+
+  /// The defaults (the same values declare_parameters declares).
+  [[nodiscard]] static HealthguardConfig defaults();
+  /// Declares every `healthguard.*` parameter with its default, range and description.
+  static void declare_parameters(ParameterServer* params);
+  /// Reads the configuration (declare_parameters must have run). Throws std::invalid_argument
+  /// naming the parameters and where they were set when a `clear` is on the wrong side of its
+  /// `trip`.
+  [[nodiscard]] static HealthguardConfig from_params(const ParameterServer& params);
+};
+
+/// Per-monitor state, for the trace and the reports.
+struct MonitorStatus {
+  MonitorId id = MonitorId::kBatterySocLow;
+  const char* key = "";    // parameter key, e.g. "battery.soc_low"
+  const char* event = "";  // event name it emits, e.g. events::kBatteryLow
+  MonitorPhase phase = MonitorPhase::kNominal;
+  double value = 0.0;            // latest signal value
+  bool input_valid = false;      // whether the latest sample was usable
+  TimeNs condition_since = -1;   // first sample of the current Pending/Tripped episode [ns]
+  TimeNs recovering_since = -1;  // first sample of the current recovery [ns]
+  TimeNs last_emitted = -1;      // time of the latest event [ns]
+  std::uint32_t events = 0;      // events emitted so far
+  std::uint32_t transients_rejected = 0;  // conditions that cleared before the debounce
+};
+
+/// One emitted event, kept for detection-latency analysis.
+struct Detection {
+  MonitorId monitor = MonitorId::kBatterySocLow;
+  const char* event = "";
+  TimeNs condition_since = 0;  // first sample at which the condition held [ns]
+  TimeNs emitted = 0;          // when the event was emitted [ns]
+  double first_value = 0.0;    // signal at condition_since
+  double measurement = 0.0;    // signal at emission (Event::measurement)
+};
+
+/// The Healthguard: feed it telemetry at each step, collect the events.
+class Healthguard {
+ public:
+  /// Number of altimeter history slots (window_s / kAltimeterSlots apart).
+  static constexpr std::size_t kAltimeterSlots = 16;
+
+  /// A Healthguard with the given thresholds (all monitors Nominal).
+  explicit Healthguard(const HealthguardConfig& config = HealthguardConfig::defaults());
+
+  /// Evaluates all monitors on `tm` at time `now` and appends any events to `out` (not
+  /// cleared). Event::source is kHealthguard, stamp is `now`, measurement is the signal at
+  /// emission, detail is "monitor=<key> value=<v> trip=<t> since_ns=<t0> latency_ns=<dt>".
+  /// `now` must not decrease.
+  void step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out);
+
+  /// Current state of every monitor, indexed by MonitorId.
+  [[nodiscard]] std::span<const MonitorStatus> status() const { return status_; }
+  /// State of one monitor.
+  [[nodiscard]] const MonitorStatus& status(MonitorId id) const {
+    return status_[static_cast<std::size_t>(id)];
+  }
+  /// Every event emitted so far, in order.
+  [[nodiscard]] const std::vector<Detection>& detections() const { return detections_; }
+  /// The configuration in use.
+  [[nodiscard]] const HealthguardConfig& config() const { return config_; }
+
+  /// Back to the initial state (all monitors Nominal, counters and history cleared).
+  void reset();
+
+ private:
+  struct AltSample {
+    TimeNs t = 0;
+    double d = 0.0;  // z - agl [m]
+    double x = 0.0;  // [m]
+    double y = 0.0;  // [m]
+  };
+
+  void update(MonitorId id, TimeNs now, bool valid, double value, std::vector<Event>* out);
+  [[nodiscard]] double altimeter_residual(TimeNs now, const VehicleTelemetry& tm, bool* valid);
+
+  HealthguardConfig config_;
+  std::array<MonitorStatus, kMonitorCount> status_{};
+  std::array<double, kMonitorCount> first_value_{};
+  std::vector<Detection> detections_;
+  std::array<AltSample, kAltimeterSlots> alt_ring_{};
+  std::size_t alt_count_ = 0;  // samples stored (<= kAltimeterSlots)
+  std::size_t alt_head_ = 0;   // index of the newest sample
+};
+
+}  // namespace msh::autonomy

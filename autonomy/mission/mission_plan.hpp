@@ -1,0 +1,167 @@
+#pragma once
+// The mission plan the autonomy flies: an ordered list of waypoints in local ENU around the
+// home (takeoff) position, each with a speed, an acceptance radius, an optional yaw, and the
+// tasks to run there (ScienceTask, LandingSiteSearchTask), each optionally gated by a
+// blackboard Condition (human-guided task assignment). Loaded by MissionParser from our
+// YAML/JSON format (docs/mission-plan.md) or imported from a QGroundControl `.plan`.
+//
+// Frames and units: ENU world frame (x east, y north, z up) with the origin at home, metres,
+// seconds, radians; yaw is ENU (0 = east, counter-clockwise). Files use compass headings in
+// degrees (0 = north, clockwise), converted with yaw = pi/2 - heading.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace msh::autonomy {
+
+/// A value a Condition compares against (and what a blackboard lookup returns).
+using ConditionValue = std::variant<bool, std::int64_t, double, std::string>;
+
+/// A blackboard condition: `key op value`. Evaluated later (by BT nodes) through a lookup.
+///
+/// Semantics: a missing key is false. Numbers (int/double) compare numerically with all six
+/// operators; bools and strings support == and != only (other operators are false); a bool or
+/// string compared with a value of another type is false (never an error at run time; the
+/// parser rejects ordering operators on bools/strings).
+struct Condition {
+  enum class Op : std::uint8_t { kEq, kNe, kLt, kLe, kGt, kGe };
+  std::string key;
+  Op op = Op::kEq;
+  ConditionValue value = false;
+
+  /// The comparison given the looked-up value (nullptr: key absent -> false).
+  [[nodiscard]] bool holds(const ConditionValue* actual) const;
+
+  /// Evaluates with `lookup(std::string_view key) -> const ConditionValue*` (nullptr when the
+  /// key is absent). No allocation.
+  template <typename Lookup>
+  [[nodiscard]] bool evaluate(Lookup&& lookup) const {
+    return holds(lookup(std::string_view(key)));
+  }
+
+  /// Operator spelling ("==", "!=", "<", "<=", ">", ">=").
+  [[nodiscard]] static const char* op_name(Op op);
+  /// Parses an operator spelling; false if unknown.
+  static bool parse_op(std::string_view text, Op* op);
+};
+
+/// Hover / observe at the waypoint.
+struct ScienceTask {
+  std::string name;               // free label, e.g. "rock_outcrop" or "image_capture"
+  double duration_s = 0.0;        // hover time [s]
+  std::optional<double> yaw_rad;  // heading to hold while observing, ENU [rad]
+};
+
+/// Search pattern flown to look for landing sites.
+enum class SearchPattern : std::uint8_t { kLawnmower, kSpiral };
+
+/// Fly a search pattern centred on the waypoint to find landing sites.
+struct LandingSiteSearchTask {
+  SearchPattern pattern = SearchPattern::kLawnmower;
+  double radius_m = 20.0;    // pattern covers the disc of this radius [m]
+  double altitude_m = 10.0;  // pattern altitude, ENU z above home [m]
+  double spacing_m = 5.0;    // distance between lawnmower rows / spiral turns [m]
+};
+
+/// A task at a waypoint, optionally gated by a condition.
+struct Task {
+  std::string id;  // unique in the plan (auto if absent)
+  std::variant<ScienceTask, LandingSiteSearchTask> payload;
+  std::optional<Condition> condition;  // run only if it holds on arrival
+};
+
+/// What a waypoint means for the flight.
+enum class WaypointKind : std::uint8_t {
+  kTakeoff,         // climb at the current horizontal position to p_W.z
+  kWaypoint,        // fly to p_W
+  kLand,            // fly to p_W.xy at the current altitude, then land (z is ignored)
+  kReturnToLaunch,  // fly to home xy at the current altitude, then land
+};
+
+/// Name of a kind ("takeoff", "waypoint", "land", "rtl").
+[[nodiscard]] const char* waypoint_kind_name(WaypointKind kind);
+
+/// One waypoint in local ENU.
+struct Waypoint {
+  std::string id;
+  WaypointKind kind = WaypointKind::kWaypoint;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // [m], relative to home
+  double speed_mps = 0.0;                         // horizontal speed towards it [m/s]
+  double acceptance_radius_m = 0.0;               // reached when within this distance [m]
+  std::optional<double> yaw_rad;                  // ENU yaw at the waypoint [rad]
+  std::vector<Task> tasks;                        // run in order on arrival
+  int source_index = -1;                          // item index in the source file
+};
+
+/// Geodetic home position.
+struct GeoHome {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double alt_m = 0.0;  // AMSL (or above the datum) [m]
+};
+
+/// One leg of the mission statistics.
+struct LegStats {
+  std::size_t waypoint = 0;  // index of the waypoint the leg flies to
+  double length_m = 0.0;     // path length incl. the tasks' search patterns [m]
+  double duration_s = 0.0;   // flight + task time [s]
+};
+
+/// Mission statistics (used for battery checks).
+struct MissionStats {
+  double path_length_m = 0.0;  // total 3D path, incl. search patterns [m]
+  double horizontal_m = 0.0;   // horizontal part [m]
+  double vertical_m = 0.0;     // vertical part [m]
+  double flight_time_s = 0.0;  // moving time [s]
+  double task_time_s = 0.0;    // hover time of ScienceTasks [s]
+  double duration_s = 0.0;     // flight_time_s + task_time_s [s]
+  std::vector<LegStats> legs;
+};
+
+/// Assumptions of MissionPlan::statistics.
+struct StatsOptions {
+  double climb_rate_mps = 1.0;            // vertical speed for takeoff [m/s]
+  double descent_rate_mps = 0.7;          // vertical speed for landing [m/s]
+  bool include_conditional_tasks = true;  // count tasks whose condition is unknown in advance
+};
+
+/// The plan.
+struct MissionPlan {
+  std::string name;
+  std::optional<GeoHome> home;  // present when the plan came with geodetic coordinates
+  std::string datum = "wgs84";  // "wgs84" or "mars2000" (for lat/lon conversion)
+  double default_speed_mps = 5.0;
+  double default_acceptance_radius_m = 1.0;
+  std::vector<Waypoint> waypoints;
+  std::vector<std::string> warnings;  // non-fatal import notes (e.g. ignored camera items)
+
+  /// Path length and duration from `start` (default: home on the ground) through every
+  /// waypoint and task, with the straight-line legs, vertical takeoff/landing at the given
+  /// rates (landing descends to z = 0: the terrain is unknown to the plan), search patterns
+  /// flown from and back to their waypoint, and science hover times.
+  [[nodiscard]] MissionStats statistics(
+      const StatsOptions& options = {},
+      const Eigen::Vector3d& start = Eigen::Vector3d::Zero()) const;
+};
+
+/// The points of a landing-site search pattern centred at `center` (xy), at z = task
+/// altitude, in flight order:
+///  - lawnmower (boustrophedon): rows parallel to x (east), `spacing` apart, the first and last
+///    half a spacing inside the disc of `radius`, each row clipped to the disc, alternate rows
+///    reversed;
+///  - spiral: Archimedean spiral r = spacing * theta / (2 pi) from the centre outwards to
+///    `radius`, sampled every ~spacing of arc length (at least 8 points per turn).
+/// Throws std::invalid_argument for non-positive radius/spacing.
+[[nodiscard]] std::vector<Eigen::Vector3d> search_pattern(const LandingSiteSearchTask& task,
+                                                          const Eigen::Vector3d& center);
+
+/// Length of a polyline [m].
+[[nodiscard]] double polyline_length(const std::vector<Eigen::Vector3d>& points);
+
+}  // namespace msh::autonomy
