@@ -1,0 +1,87 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace msh::scenarios {
+
+/// An autonomy-level event delivered to the Coordinator as the Healthguard would send it
+/// (the paper's first campaign). Exactly one trigger applies.
+struct EventInjection {
+  enum class Trigger : std::uint8_t { kAtTime, kOnState, kAtWaypoint };
+  std::string event;  // event name, e.g. "BatteryLow"
+  Trigger trigger = Trigger::kAtTime;
+  double time_s = 0.0;   // kAtTime: simulation time [s]
+  std::string state;     // kOnState: FSM state to wait for
+  int waypoint = 0;      // kAtWaypoint: index of the waypoint reached
+  double delay_s = 0.0;  // after the state is entered / waypoint reached [s]
+};
+
+/// A physical fault injected into the vehicle's FaultTable (the second campaign): the
+/// Healthguard has to detect it from telemetry.
+struct FaultInjection {
+  std::string component;   // rotor | battery | estimator | lrf | camera
+  int index = 0;           // which rotor / cell group
+  std::string type;        // off | stuck | degraded | noisy | delayed | divergence | freeze ...
+  double onset_s = 0.0;    // [s]
+  double magnitude = 1.0;  // meaning depends on the fault (fraction lost, drift rate ...)
+};
+
+/// Simulation rates (DESIGN.md lockstep). Integral hertz so the scheduler is drift-free.
+struct Rates {
+  int physics_hz = 400;
+  int controller_hz = 200;
+  int lrf_hz = 20;
+  int camera_hz = 1;
+  int autonomy_hz = 20;
+  int telemetry_hz = 50;
+  int trace_hz = 10;  // sampled state into the trace / series
+};
+
+/// A scenario as written by its author: validated, with paths resolved relative to the file.
+/// Sub-sections owned by other modules (terrain generator, vehicle overrides, autonomy params)
+/// are kept as YAML nodes and validated by those modules' loaders when the model is built.
+struct ScenarioSpec {
+  std::string file;  // the scenario file (for error messages)
+  std::string name;
+  std::uint64_t seed = 1;
+  // terrain
+  std::string dem_file;         // set: import this DEM
+  YAML::Node terrain_generate;  // set: procedural terrain parameters
+  double terrain_resolution_m = 0.5;
+  // vehicle
+  std::string vehicle_preset;  // path to a preset YAML
+  YAML::Node vehicle_overrides;
+  // mission and autonomy
+  std::string mission_plan;     // our YAML/JSON plan or a QGC .plan
+  std::string autonomy_config;  // transition table + BT files
+  YAML::Node autonomy_params;   // parameter overrides
+  Rates rates;
+  double wind_mps = 0.0;
+  double gust_mps = 0.0;
+  double initial_soc = 1.0;
+  std::vector<EventInjection> events;
+  std::vector<FaultInjection> faults;
+  double max_sim_time_s = 1800.0;
+};
+
+/// Per-trial changes a campaign's dispersions make to the base scenario.
+struct TrialOverrides {
+  std::optional<std::uint64_t> terrain_seed;
+  std::optional<int> waypoints;            // generate a random plan with this many waypoints
+  std::optional<double> mission_length_m;  // ... and about this path length
+  std::optional<double> wind_mps;
+  std::optional<double> battery_capacity_scale;
+  std::optional<double> initial_soc;
+  std::optional<double> sensor_noise_scale;
+  std::vector<EventInjection> events;  // replace the scenario's events when non-empty
+  std::vector<FaultInjection> faults;  // replace the scenario's faults when non-empty
+};
+
+/// Loads and validates a scenario file; throws YamlError with file:line:col.
+ScenarioSpec load_scenario_spec(const std::string& path);
+
+}  // namespace msh::scenarios

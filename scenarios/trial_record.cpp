@@ -1,0 +1,23 @@
+#include "scenarios/trial_record.hpp"
+
+namespace msh::scenarios {
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::kCompleted:
+      return "completed";
+    case Outcome::kLandedEarly:
+      return "landed_early";
+    case Outcome::kEmergencyLanded:
+      return "emergency_landed";
+    case Outcome::kCrash:
+      return "crash";
+    case Outcome::kHung:
+      return "hung";
+    case Outcome::kError:
+      return "error";
+  }
+  return "error";
+}
+
+}  // namespace msh::scenarios

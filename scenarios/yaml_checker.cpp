@@ -1,0 +1,61 @@
+#include "scenarios/yaml_checker.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+namespace msh::scenarios {
+namespace {
+std::string where(const std::string& file, const YAML::Mark& mark) {
+  if (mark.line < 0) return file;
+  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+}  // namespace
+
+YamlError::YamlError(const std::string& file, const YAML::Mark& mark, const std::string& message)
+    : std::runtime_error(where(file, mark) + ": " + message) {}
+
+YAML::Node YamlChecker::load_file(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw YamlError(path, YAML::Mark::null_mark(), "no such file");
+  }
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw YamlError(path, e.mark, e.msg);
+  }
+}
+
+void YamlChecker::fail(const YAML::Node& at, const std::string& message) const {
+  throw YamlError(file_, at.Mark(), message);
+}
+
+void YamlChecker::require_map(const YAML::Node& node, std::string_view what,
+                              std::initializer_list<std::string_view> allowed) const {
+  if (!node.IsMap()) fail(node, std::string(what) + ": expected a map");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.Scalar();
+    bool known = false;
+    for (std::string_view a : allowed)
+      known = known || a == key;
+    if (!known) {
+      std::string list;
+      for (std::string_view a : allowed)
+        list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(kv.first, std::string(what) + ": unknown key '" + key + "' (allowed: " + list + ")");
+    }
+  }
+}
+
+double YamlChecker::number_in(const YAML::Node& map, const char* key, double fallback, double lo,
+                              double hi) const {
+  const YAML::Node n = map[key];
+  if (!n) return fallback;
+  const double v = as<double>(n, key);
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    fail(n, std::string(key) + ": " + n.Scalar() + " is outside [" + std::to_string(lo) + ", " +
+                std::to_string(hi) + "]");
+  }
+  return v;
+}
+
+}  // namespace msh::scenarios
