@@ -4,7 +4,8 @@ list(APPEND MSH_AUTONOMY_SOURCES
      ${CMAKE_CURRENT_LIST_DIR}/transition_table.cpp
      ${CMAKE_CURRENT_LIST_DIR}/state.cpp
      ${CMAKE_CURRENT_LIST_DIR}/fsm.cpp
-     ${CMAKE_CURRENT_LIST_DIR}/event_queue.cpp)
+     ${CMAKE_CURRENT_LIST_DIR}/event_queue.cpp
+     ${CMAKE_CURRENT_LIST_DIR}/verifier.cpp)
 if(TARGET yaml-cpp::yaml-cpp)
   list(APPEND MSH_AUTONOMY_DEPS yaml-cpp::yaml-cpp)
 else()

@@ -119,6 +119,8 @@ TransitionTable TransitionTable::parse(const std::string& text, const std::strin
 
   YAML::Node states_node;
   YAML::Node priorities_node;
+  bool have_states = false;
+  bool have_priorities = false;
   p.for_each_key(root, {"parameters", "events", "priorities", "states"}, "the configuration",
                  [&](const std::string& key, const YAML::Node& /*k*/, const YAML::Node& v) {
                    if (key == "parameters") {
@@ -133,11 +135,13 @@ TransitionTable TransitionTable::parse(const std::string& text, const std::strin
                      }
                    } else if (key == "priorities") {
                      priorities_node = v;
+                     have_priorities = true;
                    } else {
                      states_node = v;
+                     have_states = true;
                    }
                  });
-  if (!states_node) p.fail(root, "missing 'states'");
+  if (!have_states) p.fail(root, "missing 'states'");
   p.expect_map(states_node, "states");
   if (states_node.size() == 0) p.fail(states_node, "no states");
 
@@ -206,7 +210,7 @@ TransitionTable TransitionTable::parse(const std::string& text, const std::strin
 
   // Priorities.
   t.rank_.assign(t.events_.size(), kNone);
-  if (priorities_node) {
+  if (have_priorities) {
     if (!priorities_node.IsSequence()) p.fail(priorities_node, "priorities must be a list");
     for (const auto& e : priorities_node) {
       const std::string name = p.scalar(e, "an event name");
