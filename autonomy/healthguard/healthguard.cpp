@@ -1,0 +1,386 @@
+#include "autonomy/healthguard/healthguard.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace msh::autonomy {
+
+namespace {
+
+constexpr double kNsPerS = 1e9;
+
+/// Static description of one monitor: key, event, direction, default thresholds, range.
+struct MonitorDef {
+  MonitorId id;
+  const char* key;
+  const char* event;
+  bool above;  // condition is "signal > trip" (else "signal < trip")
+  MonitorConfig defaults;
+  double min;  // range of trip/clear
+  double max;
+  const char* what;  // signal description for the docs
+};
+
+// Defaults. Thresholds are engineering defaults for an MSH-class vehicle, not physical
+// constants; each vehicle/scenario sets its own through the ParameterServer.
+//  - SoC levels 30 / 15 / 7 %: land with margin / land now / land here; clear 5 points above.
+//  - Pack voltage: Ingenuity's pack is six Li-ion cells in series (Balaram et al., "Mars
+//    Helicopter Technology Demonstrator", AIAA 2018-0023); 3.3 V per cell under load, i.e.
+//    19.8 V, keeps a margin above the 2.5 V discharge cut-off of Sony 18650 Li-ion cells
+//    (Sony US18650VTC4 datasheet). Debounced 2 s because manoeuvres sag the pack briefly.
+//  - Current 40 A: above the pack's continuous rating a landing is due; 2 s debounce.
+//  - Estimator: 2 m 1-sigma position, confidence 0.3, 5-sigma normalised innovation.
+//  - Actuator: 20 % relative speed error for 0.3 s (a stuck or failing rotor).
+//  - Link: 3 s = three missed HEARTBEATs at MAVLink's nominal 1 Hz rate (MAVLink heartbeat
+//    protocol, mavlink.io/en/services/heartbeat.html).
+//  - Altimeter residual 2 m over a 2 s window.
+constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
+    {MonitorId::kBatterySocLow,
+     "battery.soc_low",
+     events::kBatteryLow,
+     false,
+     {true, 0.30, 0.35, 1.0, 2.0},
+     0.0,
+     1.0,
+     "battery state of charge [0..1]"},
+    {MonitorId::kBatterySocCritical,
+     "battery.soc_critical",
+     events::kBatteryCritical,
+     false,
+     {true, 0.15, 0.20, 1.0, 2.0},
+     0.0,
+     1.0,
+     "battery state of charge [0..1]"},
+    {MonitorId::kBatterySocEmergency,
+     "battery.soc_emergency",
+     events::kEmergencyBattery,
+     false,
+     {true, 0.07, 0.10, 0.5, 2.0},
+     0.0,
+     1.0,
+     "battery state of charge [0..1]"},
+    {MonitorId::kBatteryVoltage,
+     "battery.voltage",
+     events::kBatteryCritical,
+     false,
+     {true, 19.8, 20.4, 2.0, 2.0},
+     0.0,
+     1000.0,
+     "pack voltage under load [V]"},
+    {MonitorId::kBatteryCurrent,
+     "battery.current",
+     events::kBatteryCritical,
+     true,
+     {true, 40.0, 35.0, 2.0, 2.0},
+     0.0,
+     10000.0,
+     "discharge current [A]"},
+    {MonitorId::kEstimatorSigma,
+     "estimator.sigma",
+     events::kStateEstimatorFailure,
+     true,
+     {true, 2.0, 1.0, 0.5, 2.0},
+     0.0,
+     1000.0,
+     "1-sigma horizontal position uncertainty [m]"},
+    {MonitorId::kEstimatorConfidence,
+     "estimator.confidence",
+     events::kStateEstimatorFailure,
+     false,
+     {true, 0.3, 0.5, 0.5, 2.0},
+     0.0,
+     1.0,
+     "estimator confidence [0..1], invalid = 0"},
+    {MonitorId::kEstimatorInnovation,
+     "estimator.innovation",
+     events::kStateEstimatorFailure,
+     true,
+     {true, 5.0, 3.0, 0.5, 2.0},
+     0.0,
+     1000.0,
+     "normalised innovation [-]"},
+    {MonitorId::kActuatorSpeedError,
+     "actuator.speed_error",
+     events::kActuatorFailure,
+     true,
+     {true, 0.20, 0.10, 0.3, 1.0},
+     0.0,
+     100.0,
+     "worst rotor relative speed error [-]"},
+    {MonitorId::kLinkHeartbeatAge,
+     "link.heartbeat_age",
+     events::kLinkLost,
+     true,
+     {true, 3.0, 1.0, 0.0, 1.0},
+     0.0,
+     3600.0,
+     "heartbeat age [s], disconnected = inf"},
+    {MonitorId::kAltimeterResidual,
+     "altimeter.residual",
+     events::kAltimeterInconsistent,
+     true,
+     {true, 2.0, 1.0, 0.5, 2.0},
+     0.0,
+     1000.0,
+     "altimeter residual [m] (see healthguard.hpp)"},
+}};
+
+std::string fmt(double v) {
+  char buf[32];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof(buf), v);
+  return {buf, ec == std::errc() ? p : buf};
+}
+
+std::string prefix(const MonitorDef& d) {
+  return std::string("healthguard.") + d.key;
+}
+
+}  // namespace
+
+const char* monitor_phase_name(MonitorPhase phase) {
+  switch (phase) {
+    case MonitorPhase::kDisabled:
+      return "disabled";
+    case MonitorPhase::kNominal:
+      return "nominal";
+    case MonitorPhase::kPending:
+      return "pending";
+    case MonitorPhase::kTripped:
+      return "tripped";
+    case MonitorPhase::kRecovering:
+      return "recovering";
+  }
+  return "?";
+}
+
+HealthguardConfig HealthguardConfig::defaults() {
+  HealthguardConfig c;
+  for (const auto& d : kDefs)
+    c.monitors[static_cast<std::size_t>(d.id)] = d.defaults;
+  return c;
+}
+
+void HealthguardConfig::declare_parameters(ParameterServer* params) {
+  const HealthguardConfig c = defaults();
+  for (const auto& d : kDefs) {
+    const std::string p = prefix(d);
+    const std::string dir = d.above ? "above" : "below";
+    params->declare(p + ".enabled", d.defaults.enabled,
+                    std::string("monitor ") + d.what + " -> " + d.event);
+    params->declare(p + ".trip", d.defaults.trip, d.min, d.max,
+                    std::string("condition: ") + d.what + " " + dir + " this -> " + d.event);
+    params->declare(p + ".clear", d.defaults.clear, d.min, d.max,
+                    "re-arm only once the signal is back " +
+                        std::string(d.above ? "below" : "above") + " this (hysteresis)");
+    params->declare(p + ".debounce_s", d.defaults.debounce_s, 0.0, 3600.0,
+                    "condition must persist this long before the event [s]");
+    params->declare(p + ".recover_s", d.defaults.recover_s, 0.0, 3600.0,
+                    "recovery must persist this long before re-arming [s]");
+  }
+  params->declare("healthguard.actuator.min_command", c.actuator_min_command, 0.001, 1.0e5,
+                  "floor of |commanded| in the relative rotor speed error [rad/s]");
+  params->declare("healthguard.altimeter.window_s", c.altimeter_window_s, 0.01, 600.0,
+                  "altimeter residual window [s]");
+  params->declare("healthguard.altimeter.max_slope", c.altimeter_max_slope, 0.0, 100.0,
+                  "steepest terrain slope expected, tan(angle) [-]");
+  params->declare("healthguard.altimeter.min_agl", c.altimeter_min_agl, 0.0, 1000.0,
+                  "range finder readings below this height are not used [m]");
+}
+
+HealthguardConfig HealthguardConfig::from_params(const ParameterServer& params) {
+  HealthguardConfig c;
+  for (const auto& d : kDefs) {
+    const std::string p = prefix(d);
+    MonitorConfig& m = c.monitors[static_cast<std::size_t>(d.id)];
+    m.enabled = params.get<bool>(p + ".enabled");
+    m.trip = params.get<double>(p + ".trip");
+    m.clear = params.get<double>(p + ".clear");
+    m.debounce_s = params.get<double>(p + ".debounce_s");
+    m.recover_s = params.get<double>(p + ".recover_s");
+    const bool wrong_side = d.above ? (m.clear > m.trip) : (m.clear < m.trip);
+    if (wrong_side) {
+      throw std::invalid_argument(params.origin(p + ".clear") + ": parameter '" + p + ".clear' (" +
+                                  fmt(m.clear) + ") must be " + (d.above ? "<=" : ">=") + " '" + p +
+                                  ".trip' (" + fmt(m.trip) + ", from " +
+                                  params.origin(p + ".trip") + ")");
+    }
+  }
+  c.actuator_min_command = params.get<double>("healthguard.actuator.min_command");
+  c.altimeter_window_s = params.get<double>("healthguard.altimeter.window_s");
+  c.altimeter_max_slope = params.get<double>("healthguard.altimeter.max_slope");
+  c.altimeter_min_agl = params.get<double>("healthguard.altimeter.min_agl");
+  return c;
+}
+
+Healthguard::Healthguard(const HealthguardConfig& config) : config_(config) {
+  for (const auto& d : kDefs) {
+    const MonitorConfig& m = config_.monitors[static_cast<std::size_t>(d.id)];
+    if (d.above ? (m.clear > m.trip) : (m.clear < m.trip)) {
+      throw std::invalid_argument(std::string("healthguard.") + d.key +
+                                  ": clear is on the wrong side of trip");
+    }
+  }
+  detections_.reserve(64);
+  reset();
+}
+
+void Healthguard::reset() {
+  for (const auto& d : kDefs) {
+    const auto i = static_cast<std::size_t>(d.id);
+    MonitorStatus s;
+    s.id = d.id;
+    s.key = d.key;
+    s.event = d.event;
+    s.phase = config_.monitors[i].enabled ? MonitorPhase::kNominal : MonitorPhase::kDisabled;
+    status_[i] = s;
+    first_value_[i] = 0.0;
+  }
+  detections_.clear();
+  alt_count_ = 0;
+  alt_head_ = 0;
+}
+
+void Healthguard::update(MonitorId id, TimeNs now, bool valid, double value,
+                         std::vector<Event>* out) {
+  const auto i = static_cast<std::size_t>(id);
+  const MonitorDef& d = kDefs[i];
+  const MonitorConfig& cfg = config_.monitors[i];
+  MonitorStatus& s = status_[i];
+  s.input_valid = valid;
+  if (s.phase == MonitorPhase::kDisabled || !valid) return;
+  s.value = value;
+  const bool bad = d.above ? (value > cfg.trip) : (value < cfg.trip);
+  const bool recovered = d.above ? (value < cfg.clear) : (value > cfg.clear);
+  const auto debounce_ns = static_cast<TimeNs>(std::llround(cfg.debounce_s * kNsPerS));
+  const auto recover_ns = static_cast<TimeNs>(std::llround(cfg.recover_s * kNsPerS));
+
+  switch (s.phase) {
+    case MonitorPhase::kNominal:
+      if (!bad) break;
+      s.phase = MonitorPhase::kPending;
+      s.condition_since = now;
+      first_value_[i] = value;
+      [[fallthrough]];
+    case MonitorPhase::kPending:
+      if (!bad) {
+        s.phase = MonitorPhase::kNominal;
+        ++s.transients_rejected;
+        break;
+      }
+      if (now - s.condition_since >= debounce_ns) {
+        s.phase = MonitorPhase::kTripped;
+        s.last_emitted = now;
+        ++s.events;
+        detections_.push_back({id, d.event, s.condition_since, now, first_value_[i], value});
+        if (out != nullptr) {
+          Event e;
+          e.name = d.event;
+          e.source = EventSource::kHealthguard;
+          e.stamp = now;
+          e.measurement = value;
+          e.detail = std::string("monitor=") + d.key + " value=" + fmt(value) +
+                     " trip=" + fmt(cfg.trip) + " since_ns=" + std::to_string(s.condition_since) +
+                     " latency_ns=" + std::to_string(now - s.condition_since);
+          out->push_back(std::move(e));
+        }
+      }
+      break;
+    case MonitorPhase::kTripped:
+      if (!recovered) break;
+      s.phase = MonitorPhase::kRecovering;
+      s.recovering_since = now;
+      [[fallthrough]];
+    case MonitorPhase::kRecovering:
+      if (!recovered) {
+        s.phase = MonitorPhase::kTripped;
+        break;
+      }
+      if (now - s.recovering_since >= recover_ns) {
+        s.phase = MonitorPhase::kNominal;
+        s.condition_since = -1;
+      }
+      break;
+    case MonitorPhase::kDisabled:
+      break;
+  }
+}
+
+double Healthguard::altimeter_residual(TimeNs now, const VehicleTelemetry& tm, bool* valid) {
+  *valid = false;
+  if (!tm.estimate.valid || !tm.range.valid || !std::isfinite(tm.range.agl) ||
+      tm.range.agl < config_.altimeter_min_agl) {
+    alt_count_ = 0;  // the history must be contiguous
+    return 0.0;
+  }
+  const AltSample cur{now, tm.estimate.p_W.z() - tm.range.agl, tm.estimate.p_W.x(),
+                      tm.estimate.p_W.y()};
+  const auto window_ns = static_cast<TimeNs>(std::llround(config_.altimeter_window_s * kNsPerS));
+  const TimeNs slot_ns = std::max<TimeNs>(1, window_ns / static_cast<TimeNs>(kAltimeterSlots));
+  if (alt_count_ == 0) {
+    alt_ring_[0] = cur;
+    alt_head_ = 0;
+    alt_count_ = 1;
+    return 0.0;
+  }
+  // Store a sample every slot_ns; the reference is the oldest stored sample, which is at most
+  // window + one slot old.
+  if (now - alt_ring_[alt_head_].t >= slot_ns) {
+    alt_head_ = (alt_head_ + 1) % kAltimeterSlots;
+    alt_ring_[alt_head_] = cur;
+    alt_count_ = std::min(alt_count_ + 1, kAltimeterSlots);
+  }
+  const std::size_t oldest = (alt_head_ + kAltimeterSlots + 1 - alt_count_) % kAltimeterSlots;
+  const AltSample& ref = alt_ring_[oldest];
+  const double dxy = std::hypot(cur.x - ref.x, cur.y - ref.y);
+  *valid = true;
+  return std::abs(cur.d - ref.d) - config_.altimeter_max_slope * dxy;
+}
+
+void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
+  // Battery.
+  const bool bat = tm.battery.valid;
+  const double soc = tm.battery.state_of_charge;
+  update(MonitorId::kBatterySocLow, now, bat && std::isfinite(soc), soc, out);
+  update(MonitorId::kBatterySocCritical, now, bat && std::isfinite(soc), soc, out);
+  update(MonitorId::kBatterySocEmergency, now, bat && std::isfinite(soc), soc, out);
+  update(MonitorId::kBatteryVoltage, now, bat && std::isfinite(tm.battery.voltage),
+         tm.battery.voltage, out);
+  update(MonitorId::kBatteryCurrent, now, bat && std::isfinite(tm.battery.current),
+         tm.battery.current, out);
+
+  // Estimator: an invalid estimate counts as zero confidence; sigma/innovation need a valid one.
+  const PoseEstimate& est = tm.estimate;
+  const double sigma = est.position_sigma;
+  const double innov = est.innovation;
+  update(MonitorId::kEstimatorSigma, now, est.valid && !std::isnan(sigma), sigma, out);
+  const double conf = est.valid && std::isfinite(est.confidence) ? est.confidence : 0.0;
+  update(MonitorId::kEstimatorConfidence, now, true, conf, out);
+  update(MonitorId::kEstimatorInnovation, now, est.valid && !std::isnan(innov), innov, out);
+
+  // Actuators: worst relative speed error over the rotors.
+  const int n = std::clamp(tm.actuators.rotor_count, 0, ActuatorStatus::kMaxRotors);
+  double worst = 0.0;
+  for (int r = 0; r < n; ++r) {
+    const auto ri = static_cast<std::size_t>(r);
+    const double cmd = tm.actuators.commanded[ri];
+    const double err = std::abs(tm.actuators.measured[ri] - cmd) /
+                       std::max(std::abs(cmd), config_.actuator_min_command);
+    worst = std::isnan(err) ? std::numeric_limits<double>::infinity() : std::max(worst, err);
+  }
+  update(MonitorId::kActuatorSpeedError, now, n > 0, worst, out);
+
+  // Link.
+  const double age =
+      tm.link.connected ? tm.link.heartbeat_age : std::numeric_limits<double>::infinity();
+  update(MonitorId::kLinkHeartbeatAge, now, !std::isnan(age), age, out);
+
+  // Altimeter consistency.
+  bool alt_valid = false;
+  const double residual = altimeter_residual(now, tm, &alt_valid);
+  update(MonitorId::kAltimeterResidual, now, alt_valid, residual, out);
+}
+
+}  // namespace msh::autonomy

@@ -1,0 +1,320 @@
+#include "autonomy/healthguard/healthguard.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace msh::autonomy {
+namespace {
+
+constexpr TimeNs kStep = 10'000'000;  // 100 Hz [ns]
+constexpr TimeNs kSec = 1'000'000'000;
+
+/// Nominal telemetry: every monitor comfortably healthy.
+VehicleTelemetry nominal() {
+  VehicleTelemetry tm;
+  tm.estimate.valid = true;
+  tm.estimate.position_sigma = 0.2;
+  tm.estimate.confidence = 0.95;
+  tm.estimate.innovation = 0.5;
+  tm.estimate.p_W = Eigen::Vector3d(0, 0, 10);
+  tm.battery = {24.0, 10.0, 0.9, true};
+  tm.actuators.rotor_count = 6;
+  for (int i = 0; i < 6; ++i) {
+    tm.actuators.commanded[static_cast<std::size_t>(i)] = 250.0;
+    tm.actuators.measured[static_cast<std::size_t>(i)] = 250.0;
+  }
+  tm.link = {0.1, true};
+  tm.range = {10.0, 10.0, true};
+  return tm;
+}
+
+/// Deterministic pseudo-noise in [-1, 1] (a fixed LCG; no std distributions).
+struct Noise {
+  std::uint64_t s = 12345;
+  double next() {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) / static_cast<double>(1ULL << 52) - 1.0;
+  }
+};
+
+/// Runs `seconds` of 100 Hz steps with `shape(t_s, tm)` modifying the nominal telemetry.
+std::vector<Event> run(Healthguard* hg, double seconds,
+                       const std::function<void(double, VehicleTelemetry*)>& shape,
+                       TimeNs start = 0) {
+  std::vector<Event> out;
+  const auto steps = static_cast<int>(std::llround(seconds * 100));
+  for (int k = 0; k <= steps; ++k) {
+    const TimeNs now = start + k * kStep;
+    VehicleTelemetry tm = nominal();
+    shape(static_cast<double>(k * kStep) / 1e9, &tm);
+    tm.stamp = now;
+    hg->step(now, tm, &out);
+  }
+  return out;
+}
+
+std::vector<Event> named(const std::vector<Event>& events, const std::string& name) {
+  std::vector<Event> r;
+  for (const auto& e : events) {
+    if (e.name == name) r.push_back(e);
+  }
+  return r;
+}
+
+TEST(Healthguard, NominalTelemetryRaisesNothing) {
+  Healthguard hg;
+  const auto ev = run(&hg, 10.0, [](double, VehicleTelemetry*) {});
+  EXPECT_TRUE(ev.empty());
+  for (const auto& s : hg.status()) {
+    EXPECT_EQ(s.phase, MonitorPhase::kNominal) << s.key;
+    EXPECT_TRUE(s.input_valid) << s.key;
+  }
+}
+
+TEST(Healthguard, SocStepFiresOnceAfterDebounceWithMeasurement) {
+  Healthguard hg;  // soc_low: trip 0.30, debounce 1.0 s
+  const auto ev = run(&hg, 5.0, [](double t, VehicleTelemetry* tm) {
+    tm->battery.state_of_charge = t >= 1.0 ? 0.28 : 0.5;
+  });
+  const auto low = named(ev, events::kBatteryLow);
+  ASSERT_EQ(low.size(), 1U);
+  EXPECT_EQ(low[0].stamp, 2 * kSec);  // condition from t = 1 s, debounce 1 s
+  EXPECT_DOUBLE_EQ(low[0].measurement, 0.28);
+  EXPECT_EQ(low[0].source, EventSource::kHealthguard);
+  EXPECT_NE(low[0].detail.find("monitor=battery.soc_low"), std::string::npos) << low[0].detail;
+  EXPECT_NE(low[0].detail.find("latency_ns=1000000000"), std::string::npos) << low[0].detail;
+  EXPECT_TRUE(named(ev, events::kBatteryCritical).empty());
+  ASSERT_EQ(hg.detections().size(), 1U);
+  EXPECT_EQ(hg.detections()[0].condition_since, kSec);
+  EXPECT_EQ(hg.detections()[0].emitted, 2 * kSec);
+  EXPECT_EQ(hg.status(MonitorId::kBatterySocLow).phase, MonitorPhase::kTripped);
+}
+
+TEST(Healthguard, SocRampCrossesLowCriticalEmergencyInOrder) {
+  Healthguard hg;
+  // 0.5 -> 0.0 over 50 s (1 %/s).
+  const auto ev = run(&hg, 60.0, [](double t, VehicleTelemetry* tm) {
+    tm->battery.state_of_charge = std::max(0.0, 0.5 - 0.01 * t);
+  });
+  ASSERT_EQ(ev.size(), 3U);
+  EXPECT_EQ(ev[0].name, events::kBatteryLow);
+  EXPECT_EQ(ev[1].name, events::kBatteryCritical);
+  EXPECT_EQ(ev[2].name, events::kEmergencyBattery);
+  // Each fires debounce after the ramp crossed its trip; the measurement is below the trip.
+  EXPECT_NEAR(static_cast<double>(ev[0].stamp) / 1e9, 20.0 + 1.0, 0.02);
+  EXPECT_NEAR(static_cast<double>(ev[1].stamp) / 1e9, 35.0 + 1.0, 0.02);
+  EXPECT_NEAR(static_cast<double>(ev[2].stamp) / 1e9, 43.0 + 0.5, 0.02);
+  EXPECT_LT(ev[0].measurement, 0.30);
+  EXPECT_LT(ev[1].measurement, 0.15);
+  EXPECT_LT(ev[2].measurement, 0.07);
+}
+
+TEST(Healthguard, NoiseAroundTripDoesNotChatter) {
+  Healthguard hg;
+  Noise noise;
+  // SoC dithering +-0.02 around the 0.30 trip for 60 s: inside the hysteresis band (clear 0.35)
+  // it may fire once, never twice.
+  const auto ev = run(&hg, 60.0, [&](double, VehicleTelemetry* tm) {
+    tm->battery.state_of_charge = 0.30 + 0.02 * noise.next();
+  });
+  EXPECT_LE(named(ev, events::kBatteryLow).size(), 1U);
+  // Noise on the innovation around its 5.0 trip, with a debounce of 0.5 s: white noise at 100 Hz
+  // never stays above trip for 50 consecutive samples, so nothing fires.
+  Healthguard hg2;
+  const auto ev2 = run(&hg2, 60.0, [&](double, VehicleTelemetry* tm) {
+    tm->estimate.innovation = 4.8 + 0.5 * noise.next();
+  });
+  EXPECT_TRUE(ev2.empty());
+  EXPECT_GT(hg2.status(MonitorId::kEstimatorInnovation).transients_rejected, 10U);
+}
+
+TEST(Healthguard, SpikeShorterThanDebounceIsRejected) {
+  Healthguard hg;  // estimator.sigma: trip 2 m, debounce 0.5 s
+  const auto ev = run(&hg, 5.0, [](double t, VehicleTelemetry* tm) {
+    if (t >= 1.0 && t < 1.4) tm->estimate.position_sigma = 10.0;  // 0.4 s spike
+  });
+  EXPECT_TRUE(ev.empty());
+  EXPECT_EQ(hg.status(MonitorId::kEstimatorSigma).transients_rejected, 1U);
+  EXPECT_EQ(hg.status(MonitorId::kEstimatorSigma).phase, MonitorPhase::kNominal);
+}
+
+TEST(Healthguard, RecoveryThenSecondCrossingGivesSecondEvent) {
+  Healthguard hg;  // estimator.confidence: trip 0.3, clear 0.5, debounce 0.5, recover 2.0
+  const auto ev = run(&hg, 20.0, [](double t, VehicleTelemetry* tm) {
+    if (t >= 1.0 && t < 4.0) tm->estimate.confidence = 0.1;   // crossing 1
+    if (t >= 4.0 && t < 5.0) tm->estimate.confidence = 0.6;   // 1 s recovery: too short
+    if (t >= 5.0 && t < 6.0) tm->estimate.confidence = 0.1;   // still the same episode
+    if (t >= 6.0 && t < 10.0) tm->estimate.confidence = 0.6;  // real recovery (>= 2 s)
+    if (t >= 12.0) tm->estimate.confidence = 0.2;             // crossing 2
+  });
+  const auto f = named(ev, events::kStateEstimatorFailure);
+  ASSERT_EQ(f.size(), 2U);
+  EXPECT_EQ(f[0].stamp, kSec + kSec / 2);
+  EXPECT_DOUBLE_EQ(f[0].measurement, 0.1);
+  EXPECT_EQ(f[1].stamp, 12 * kSec + kSec / 2);
+  EXPECT_DOUBLE_EQ(f[1].measurement, 0.2);
+  EXPECT_EQ(hg.status(MonitorId::kEstimatorConfidence).events, 2U);
+}
+
+TEST(Healthguard, InvalidEstimateCountsAsLostConfidence) {
+  Healthguard hg;
+  const auto ev = run(&hg, 2.0, [](double t, VehicleTelemetry* tm) {
+    if (t >= 0.5) tm->estimate.valid = false;
+  });
+  const auto f = named(ev, events::kStateEstimatorFailure);
+  ASSERT_EQ(f.size(), 1U);
+  EXPECT_DOUBLE_EQ(f[0].measurement, 0.0);
+  EXPECT_NE(f[0].detail.find("estimator.confidence"), std::string::npos);
+}
+
+TEST(Healthguard, VoltageSagAndOvercurrent) {
+  Healthguard hg;  // voltage trip 19.8 V, current trip 40 A, both debounce 2 s
+  const auto ev = run(&hg, 10.0, [](double t, VehicleTelemetry* tm) {
+    if (t >= 1.0 && t < 2.5) tm->battery.voltage = 19.0;  // 1.5 s sag: rejected
+    if (t >= 5.0) tm->battery.voltage = 19.5;             // sustained
+    if (t >= 3.0 && t < 3.5) tm->battery.current = 80.0;  // short burst: rejected
+  });
+  const auto c = named(ev, events::kBatteryCritical);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].stamp, 7 * kSec);
+  EXPECT_DOUBLE_EQ(c[0].measurement, 19.5);
+  EXPECT_NE(c[0].detail.find("battery.voltage"), std::string::npos);
+  EXPECT_EQ(hg.status(MonitorId::kBatteryCurrent).transients_rejected, 1U);
+
+  Healthguard hg2;
+  const auto ev2 = run(&hg2, 5.0, [](double t, VehicleTelemetry* tm) {
+    if (t >= 1.0) tm->battery.current = 45.0;
+  });
+  ASSERT_EQ(named(ev2, events::kBatteryCritical).size(), 1U);
+  EXPECT_DOUBLE_EQ(ev2[0].measurement, 45.0);
+}
+
+TEST(Healthguard, InvalidBatteryHoldsState) {
+  Healthguard hg;
+  const auto ev = run(&hg, 6.0, [](double t, VehicleTelemetry* tm) {
+    tm->battery.state_of_charge = 0.0;
+    tm->battery.valid = t > 4.0;  // invalid readings are ignored, then 0 %
+  });
+  ASSERT_EQ(named(ev, events::kBatteryLow).size(), 1U);
+  EXPECT_EQ(named(ev, events::kBatteryLow)[0].stamp, 5 * kSec + kStep);  // 4.01 s + 1 s
+}
+
+TEST(Healthguard, ActuatorRotorSlowdown) {
+  Healthguard hg;  // speed_error trip 0.2, debounce 0.3 s
+  const auto ev = run(&hg, 3.0, [](double t, VehicleTelemetry* tm) {
+    // Rotor 3 ramps down from 250 to 150 rad/s between t = 1 and 2 s (40 % error at the end).
+    if (t >= 1.0) tm->actuators.measured[3] = 250.0 - 100.0 * std::min(1.0, t - 1.0);
+    tm->actuators.measured[1] = 255.0;  // 2 % on another rotor: harmless
+  });
+  const auto a = named(ev, events::kActuatorFailure);
+  ASSERT_EQ(a.size(), 1U);
+  // The error passes 0.2 at 50 rad/s down, t = 1.5 s; + 0.3 s debounce.
+  EXPECT_NEAR(static_cast<double>(a[0].stamp) / 1e9, 1.8, 0.02);
+  EXPECT_GT(a[0].measurement, 0.2);
+  EXPECT_LT(a[0].measurement, 0.35);
+}
+
+TEST(Healthguard, ActuatorIdleRotorsOnTheGroundAreFine) {
+  Healthguard hg;
+  const auto ev = run(&hg, 2.0, [](double, VehicleTelemetry* tm) {
+    for (auto& c : tm->actuators.commanded)
+      c = 0.0;
+    for (auto& m : tm->actuators.measured)
+      m = 3.0;  // noise below min_command
+  });
+  EXPECT_TRUE(ev.empty());
+}
+
+TEST(Healthguard, LinkLostOnHeartbeatAgeAndDisconnect) {
+  Healthguard hg;  // trip 3 s, no debounce
+  const auto ev = run(&hg, 10.0, [](double t, VehicleTelemetry* tm) {
+    if (t >= 1.0 && t < 5.0) tm->link.heartbeat_age = t - 1.0;  // ramps to 4 s
+    if (t >= 7.0) tm->link.connected = false;
+  });
+  const auto l = named(ev, events::kLinkLost);
+  ASSERT_EQ(l.size(), 2U);
+  EXPECT_NEAR(static_cast<double>(l[0].stamp) / 1e9, 4.01, 0.011);
+  EXPECT_GT(l[0].measurement, 3.0);
+  EXPECT_EQ(l[1].stamp, 7 * kSec);  // recovered at 5 s (1 s recovery), then disconnect
+  EXPECT_TRUE(std::isinf(l[1].measurement));
+}
+
+TEST(Healthguard, AltimeterFollowsTerrainButCatchesRangeFinderFault) {
+  Healthguard hg;  // residual trip 2 m over 2 s, max slope 1.0
+  // Flying east at 5 m/s at z = 20 over terrain rising with slope 0.3 (well within 1.0): the
+  // LRF AGL shrinks as the ground rises; d = z - agl grows, but slower than slope x distance.
+  const auto terrain = [](double x) { return 0.3 * x; };
+  const auto ev = run(&hg, 20.0, [&](double t, VehicleTelemetry* tm) {
+    const double x = 5.0 * t;
+    tm->estimate.p_W = Eigen::Vector3d(x, 0, 20.0 + 0.5 * terrain(x));
+    tm->range.agl = tm->estimate.p_W.z() - terrain(x);
+  });
+  EXPECT_TRUE(named(ev, events::kAltimeterInconsistent).empty());
+
+  // Hovering, then the LRF jumps by +6 m (a stuck/ghost return) at t = 5 s.
+  Healthguard hg2;
+  const auto ev2 = run(&hg2, 10.0, [](double t, VehicleTelemetry* tm) {
+    tm->estimate.p_W = Eigen::Vector3d(0, 0, 15.0);
+    tm->range.agl = t >= 5.0 ? 21.0 : 15.0;
+  });
+  const auto a = named(ev2, events::kAltimeterInconsistent);
+  ASSERT_EQ(a.size(), 1U);
+  EXPECT_NEAR(static_cast<double>(a[0].stamp) / 1e9, 5.5, 0.02);
+  EXPECT_NEAR(a[0].measurement, 6.0, 1e-9);
+}
+
+TEST(Healthguard, AltimeterCatchesVerticalEstimateDriftWhileHovering) {
+  Healthguard hg;
+  // The estimate drifts up at 2 m/s while the true height (LRF) stays 10 m: in a 2 s window the
+  // residual reaches ~4 m > 2 m.
+  const auto ev = run(&hg, 6.0, [](double t, VehicleTelemetry* tm) {
+    tm->estimate.p_W = Eigen::Vector3d(0, 0, 10.0 + (t >= 2.0 ? 2.0 * (t - 2.0) : 0.0));
+    tm->range.agl = 10.0;
+  });
+  const auto a = named(ev, events::kAltimeterInconsistent);
+  ASSERT_EQ(a.size(), 1U);
+  // Residual > 2 m about 1 s after the drift starts, + 0.5 s debounce.
+  EXPECT_NEAR(static_cast<double>(a[0].stamp) / 1e9, 3.5, 0.15);
+}
+
+TEST(Healthguard, ConfigFromParametersAndDisabledMonitor) {
+  ParameterServer p;
+  HealthguardConfig::declare_parameters(&p);
+  p.load_yaml_string(
+      "healthguard:\n  battery:\n    soc_low: {trip: 0.5, clear: 0.6, debounce_s: 0.0}\n"
+      "  link.heartbeat_age.enabled: false\n",
+      "hg.yaml");
+  Healthguard hg(HealthguardConfig::from_params(p));
+  const auto ev = run(&hg, 1.0, [](double, VehicleTelemetry* tm) {
+    tm->battery.state_of_charge = 0.45;
+    tm->link.connected = false;
+  });
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].name, events::kBatteryLow);
+  EXPECT_EQ(ev[0].stamp, 0);  // no debounce: the first sample
+  EXPECT_EQ(hg.status(MonitorId::kLinkHeartbeatAge).phase, MonitorPhase::kDisabled);
+}
+
+TEST(Healthguard, ResetClearsEverything) {
+  Healthguard hg;
+  (void)run(&hg, 3.0, [](double, VehicleTelemetry* tm) { tm->battery.state_of_charge = 0.1; });
+  EXPECT_FALSE(hg.detections().empty());
+  hg.reset();
+  EXPECT_TRUE(hg.detections().empty());
+  for (const auto& s : hg.status())
+    EXPECT_EQ(s.events, 0U);
+}
+
+TEST(Healthguard, RejectsClearOnWrongSide) {
+  HealthguardConfig c = HealthguardConfig::defaults();
+  c.monitors[0].clear = 0.1;  // below the 0.30 trip of a "below" monitor
+  EXPECT_THROW(Healthguard{c}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace msh::autonomy

@@ -1,0 +1,2 @@
+test:
+  gains: [1.0, abc]

@@ -1,0 +1,3 @@
+test:
+  count: 1
+  count: 2

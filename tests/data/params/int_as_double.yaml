@@ -1,0 +1,2 @@
+test:
+  count: 2.5

@@ -1,0 +1,3 @@
+test:
+  count: 3
+  gain: 12.5

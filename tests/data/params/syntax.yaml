@@ -1,0 +1,2 @@
+test:
+  count: [1

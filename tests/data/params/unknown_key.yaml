@@ -1,0 +1,3 @@
+test:
+  count: 7
+  colour: red

@@ -1,0 +1,3 @@
+test:
+  flag: true
+  gain: fast
