@@ -11,3 +11,5 @@ endforeach()
 msh_library(msh_autonomy autonomy
   SOURCES ${MSH_AUTONOMY_SOURCES}
   DEPS Eigen3::Eigen ${MSH_AUTONOMY_DEPS})
+# Test doubles (FakeConnector): msh_autonomy_testing, test-only.
+msh_add_optional_subdirectory(testing)
