@@ -1,0 +1,156 @@
+// The only LSD translation unit that includes PCL (it is slow to compile).
+#include "autonomy/lsd/cloud_processor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <pcl/common/transforms.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
+#include <Eigen/Geometry>
+
+namespace msh::autonomy::lsd {
+namespace {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+/// PCL 1.13 seeds every SampleConsensusModel's sampler with 12345 (or the wall clock when
+/// random=true, which we never pass; sac_model.h) and has no setSeed: this subclass re-seeds the
+/// protected generator with our own fixed seed.
+class SeededPlaneModel : public pcl::SampleConsensusModelPlane<pcl::PointXYZ> {
+ public:
+  SeededPlaneModel(const Cloud::ConstPtr& cloud, unsigned seed)
+      : pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud, /*random=*/false) {
+    rng_alg_.seed(seed);
+  }
+};
+
+}  // namespace
+
+struct CloudProcessor::Impl {
+  Cloud::Ptr camera{new Cloud};
+  Cloud::Ptr downsampled{new Cloud};
+  Cloud world;
+  pcl::VoxelGrid<pcl::PointXYZ> voxel;
+};
+
+CloudProcessor::CloudProcessor(const LsdParams& params)
+    : params_(params), impl_(std::make_unique<Impl>()) {
+  const auto leaf = static_cast<float>(params_.voxel_leaf);
+  impl_->voxel.setLeafSize(leaf, leaf, leaf);
+}
+
+CloudProcessor::~CloudProcessor() = default;
+CloudProcessor::CloudProcessor(CloudProcessor&&) noexcept = default;
+CloudProcessor& CloudProcessor::operator=(CloudProcessor&&) noexcept = default;
+
+void CloudProcessor::process(const DepthFrame& frame, std::vector<HeightSample>* out) {
+  out->clear();
+  Cloud& cam = *impl_->camera;
+  cam.clear();
+  cam.reserve(frame.points_C.size());
+  const auto max_range2 = static_cast<float>(params_.max_range * params_.max_range);
+  for (const Eigen::Vector3f& p : frame.points_C) {
+    if (!p.allFinite() || p.z() <= 0.0F || p.squaredNorm() > max_range2) {
+      continue;
+    }
+    cam.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  }
+  if (cam.empty()) {
+    return;
+  }
+  impl_->voxel.setInputCloud(impl_->camera);
+  impl_->voxel.filter(*impl_->downsampled);
+
+  Eigen::Affine3f t_wc = Eigen::Affine3f::Identity();
+  t_wc.linear() = frame.q_WC.normalized().toRotationMatrix().cast<float>();
+  t_wc.translation() = frame.p_WC.cast<float>();
+  pcl::transformPointCloud(*impl_->downsampled, impl_->world, t_wc);
+
+  const Cloud& ds = *impl_->downsampled;
+  out->reserve(ds.size());
+  const double k = std::max(0.0, static_cast<double>(frame.range_sigma_per_m));
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    const pcl::PointXYZ& pc = ds.points[i];
+    const double range2 = static_cast<double>(pc.x) * pc.x + static_cast<double>(pc.y) * pc.y +
+                          static_cast<double>(pc.z) * pc.z;
+    // DepthFrame: sigma = k * range^2 (stereo / SfM depth error grows with range squared).
+    const double sigma = std::max(params_.min_point_sigma, k * range2);
+    if (sigma > params_.max_point_sigma) {
+      continue;
+    }
+    const pcl::PointXYZ& pw = impl_->world.points[i];
+    out->push_back(HeightSample{Eigen::Vector3f(pw.x, pw.y, pw.z), static_cast<float>(sigma)});
+  }
+}
+
+PlaneFit CloudProcessor::fit_plane(std::span<const HeightSample> points) const {
+  PlaneFit fit;
+  fit.points = static_cast<int>(points.size());
+  if (points.size() < 3) {
+    return fit;
+  }
+  // Fit in coordinates centred on the mean: world coordinates of hundreds of metres in float
+  // would cost the fit its precision.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double var_sum = 0.0;
+  for (const HeightSample& s : points) {
+    mean += s.p_W.cast<double>();
+    var_sum += static_cast<double>(s.sigma) * s.sigma;
+  }
+  mean /= static_cast<double>(points.size());
+  const double rms_sigma = std::sqrt(var_sum / static_cast<double>(points.size()));
+  Cloud::Ptr cloud(new Cloud);
+  cloud->reserve(points.size());
+  for (const HeightSample& s : points) {
+    const Eigen::Vector3f q = (s.p_W.cast<double>() - mean).cast<float>();
+    cloud->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+  }
+  fit.threshold = std::max(params_.ransac_threshold, 2.5 * rms_sigma);
+
+  auto model = std::make_shared<SeededPlaneModel>(cloud, params_.ransac_seed);
+  // RandomSampleConsensus passes random=false to SampleConsensus (seed 12345, sac.h); its samples
+  // come from the model's generator, seeded above.
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, fit.threshold);
+  ransac.setMaxIterations(params_.ransac_max_iterations);
+  ransac.setNumberOfThreads(-1);  // no OpenMP: the sample order must not depend on threads
+  if (!ransac.computeModel()) {
+    return fit;
+  }
+  Eigen::VectorXf coeffs;
+  ransac.getModelCoefficients(coeffs);
+  pcl::Indices inliers;
+  ransac.getInliers(inliers);
+  if (coeffs.size() != 4) {
+    return fit;
+  }
+  Eigen::Vector3d nrm(coeffs[0], coeffs[1], coeffs[2]);
+  double d_local = coeffs[3];
+  const double len = nrm.norm();
+  if (!(len > 0.0)) {
+    return fit;
+  }
+  nrm /= len;
+  d_local /= len;
+  if (nrm.z() < 0.0) {
+    nrm = -nrm;
+    d_local = -d_local;
+  }
+  fit.ok = true;
+  fit.slope = std::acos(std::min(1.0, nrm.z()));
+  fit.inlier_fraction = static_cast<double>(inliers.size()) / static_cast<double>(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const pcl::PointXYZ& q = cloud->points[i];
+    const double above = nrm.x() * q.x + nrm.y() * q.y + nrm.z() * q.z + d_local;
+    if (above > params_.max_rock_height + 3.0 * static_cast<double>(points[i].sigma)) {
+      ++fit.rock_points;
+    }
+  }
+  fit.coefficients = Eigen::Vector4d(nrm.x(), nrm.y(), nrm.z(), d_local - nrm.dot(mean));
+  return fit;
+}
+
+}  // namespace msh::autonomy::lsd

@@ -1,0 +1,162 @@
+#include "autonomy/lsd/elevation_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace msh::autonomy::lsd {
+
+void ElevationCell::add(double z, double w) {
+  // Weighted incremental mean and sum of squares (West 1979).
+  const double new_sum_w = sum_w + w;
+  const double delta = z - mean;
+  const double r = delta * w / new_sum_w;
+  mean += r;
+  m2 += sum_w * delta * r;
+  sum_w = new_sum_w;
+  ++count;
+}
+
+double ElevationCell::intrinsic_variance() const {
+  if (count < 2 || sum_w <= 0.0) {
+    return 0.0;
+  }
+  return std::max(0.0, m2 - static_cast<double>(count - 1)) / sum_w;
+}
+
+ElevationMap::ElevationMap(const LsdParams& params)
+    : params_(params), cells_(params.map_cells), levels_(params.map_levels) {
+  layers_.assign(static_cast<std::size_t>(levels_),
+                 std::vector<ElevationCell>(static_cast<std::size_t>(cells_) *
+                                            static_cast<std::size_t>(cells_)));
+}
+
+double ElevationMap::resolution(int level) const {
+  return params_.map_resolution * static_cast<double>(1 << level);
+}
+
+Eigen::Vector2d ElevationMap::origin(int level) const {
+  const double half = 0.5 * static_cast<double>(cells_) * resolution(level);
+  return centre_ - Eigen::Vector2d(half, half);
+}
+
+const ElevationCell& ElevationMap::cell(int level, int c, int r) const {
+  return layers_[static_cast<std::size_t>(level)][index(c, r)];
+}
+
+bool ElevationMap::locate(int level, double x, double y, int* c, int* r) const {
+  const Eigen::Vector2d o = origin(level);
+  const double res = resolution(level);
+  const double fc = std::floor((x - o.x()) / res);
+  const double fr = std::floor((y - o.y()) / res);
+  if (!(fc >= 0.0 && fr >= 0.0 && fc < cells_ && fr < cells_)) {
+    return false;
+  }
+  *c = static_cast<int>(fc);
+  *r = static_cast<int>(fr);
+  return true;
+}
+
+void ElevationMap::clear() {
+  for (auto& layer : layers_) {
+    std::fill(layer.begin(), layer.end(), ElevationCell{});
+  }
+}
+
+bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
+  const double snap = resolution(levels_ - 1);
+  const Eigen::Vector2d target(std::round(p_W.x() / snap) * snap,
+                               std::round(p_W.y() / snap) * snap);
+  if (!placed_) {
+    placed_ = true;
+    centre_ = target;
+    return true;
+  }
+  if ((p_W - centre_).norm() <= params_.recentre_distance || target == centre_) {
+    return false;
+  }
+  // Whole coarsest cells of motion, so every layer shifts by whole cells of its own.
+  const auto steps_x = static_cast<long long>(std::llround((target.x() - centre_.x()) / snap));
+  const auto steps_y = static_cast<long long>(std::llround((target.y() - centre_.y()) / snap));
+  for (int l = 0; l < levels_; ++l) {
+    const long long per = 1LL << (levels_ - 1 - l);
+    const long long dc = steps_x * per;
+    const long long dr = steps_y * per;
+    if (std::llabs(dc) >= cells_ || std::llabs(dr) >= cells_) {
+      std::fill(layers_[static_cast<std::size_t>(l)].begin(),
+                layers_[static_cast<std::size_t>(l)].end(), ElevationCell{});
+    } else {
+      shift(l, static_cast<int>(dc), static_cast<int>(dr));
+    }
+  }
+  centre_ +=
+      Eigen::Vector2d(static_cast<double>(steps_x) * snap, static_cast<double>(steps_y) * snap);
+  return true;
+}
+
+void ElevationMap::shift(int level, int dc, int dr) {
+  // New cell (c, r) is old cell (c + dc, r + dr).
+  auto& layer = layers_[static_cast<std::size_t>(level)];
+  scratch_.assign(layer.size(), ElevationCell{});
+  for (int r = 0; r < cells_; ++r) {
+    const int sr = r + dr;
+    if (sr < 0 || sr >= cells_) {
+      continue;
+    }
+    for (int c = 0; c < cells_; ++c) {
+      const int sc = c + dc;
+      if (sc >= 0 && sc < cells_) {
+        scratch_[index(c, r)] = layer[index(sc, sr)];
+      }
+    }
+  }
+  layer.swap(scratch_);
+}
+
+void ElevationMap::insert(std::span<const HeightSample> samples) {
+  for (const HeightSample& s : samples) {
+    const double sigma = std::max(static_cast<double>(s.sigma), params_.min_point_sigma);
+    const double w = 1.0 / (sigma * sigma);
+    for (int l = 0; l < levels_; ++l) {
+      // Schoppmann 2021: a measurement updates the layers whose cells are coarse enough for its
+      // uncertainty.
+      if (sigma > params_.level_sigma_ratio * resolution(l)) {
+        continue;
+      }
+      int c = 0;
+      int r = 0;
+      if (!locate(l, s.p_W.x(), s.p_W.y(), &c, &r)) {
+        continue;
+      }
+      layers_[static_cast<std::size_t>(l)][index(c, r)].add(s.p_W.z(), w);
+    }
+  }
+}
+
+void ElevationMap::fuse(std::vector<FusedCell>* out) const {
+  out->assign(static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_), FusedCell{});
+  const int half = cells_ / 2;
+  for (int r = 0; r < cells_; ++r) {
+    for (int c = 0; c < cells_; ++c) {
+      FusedCell& f = (*out)[index(c, r)];
+      for (int l = 0; l < levels_; ++l) {
+        // Fine cell (c, r) lies in cell ((c + half (2^l - 1)) >> l, ...) of layer l: the layers
+        // share their centre.
+        const int off = half * ((1 << l) - 1);
+        const ElevationCell& e =
+            layers_[static_cast<std::size_t>(l)][index((c + off) >> l, (r + off) >> l)];
+        if (e.count < params_.min_cell_points) {
+          continue;
+        }
+        const double spread = e.intrinsic_variance();
+        f.mean = e.mean;
+        f.intrinsic_std = std::sqrt(spread);
+        // A coarse cell says little about where inside it the height is: its spread counts.
+        f.variance = e.variance_of_mean() + (l > 0 ? spread : 0.0);
+        f.level = l;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace msh::autonomy::lsd

@@ -1,0 +1,95 @@
+#pragma once
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "autonomy/lsd/lsd_params.hpp"
+
+namespace msh::autonomy::lsd {
+
+/// A height measurement in the world frame (ENU) with its 1-sigma height uncertainty.
+struct HeightSample {
+  Eigen::Vector3f p_W = Eigen::Vector3f::Zero();  // [m]
+  float sigma = 0.0F;                             // [m]
+};
+
+/// One elevation cell: inverse-variance weighted mean height, fused incrementally (weighted
+/// Welford update, West 1979), so the uncertainty of the mean and the spread of the heights inside
+/// the cell are both known.
+struct ElevationCell {
+  double sum_w = 0.0;  // sum of 1/sigma^2 of the fused points [1/m^2]
+  double mean = 0.0;   // weighted mean height [m]
+  double m2 = 0.0;     // sum of w * (z - mean)^2 [-]
+  int count = 0;       // fused points [-]
+
+  /// Fuses one height z [m] with weight w = 1/sigma^2 [1/m^2].
+  void add(double z, double w);
+  /// Variance of the mean height [m^2] (the Kalman posterior of a constant height).
+  [[nodiscard]] double variance_of_mean() const { return sum_w > 0.0 ? 1.0 / sum_w : 0.0; }
+  /// Spread of the terrain inside the cell with the expected measurement-noise part removed
+  /// [m^2]: for pure noise E[m2] = count - 1.
+  [[nodiscard]] double intrinsic_variance() const;
+};
+
+/// A cell of the finest layer after multi-resolution fusion: its own data when observed, else
+/// the finest coarser layer's, with that layer's spread added to the uncertainty.
+struct FusedCell {
+  double mean = 0.0;           // [m]
+  double variance = 0.0;       // uncertainty of the height of this cell [m^2]
+  double intrinsic_std = 0.0;  // terrain spread inside the (source) cell [m]
+  int level = -1;              // layer the value came from, -1 = unobserved
+};
+
+/// Local, robot-centred, rolling, multi-resolution elevation map in the manner of JPL's LSD
+/// (Schoppmann et al. 2021): `levels` square layers of `cells` x `cells`, layer l with cells of
+/// resolution * 2^l, all centred on the same point. A measurement enters every layer whose cell
+/// is large compared to its uncertainty (precise near points reach the fine layer, noisy far
+/// points only the coarse ones); the fused view takes, per fine cell, the finest layer that
+/// observed it. The centre snaps to the coarsest layer's grid, so recentring shifts every layer
+/// by whole cells and cells nest exactly.
+class ElevationMap {
+ public:
+  /// params must be valid (LsdParams::validate).
+  explicit ElevationMap(const LsdParams& params);
+
+  /// Moves the map centre to p_W when it is farther than recentre_distance from it (or on the
+  /// first call); cells leaving the map are dropped. Returns true when the map moved.
+  bool follow(const Eigen::Vector2d& p_W);
+  /// Fuses samples; samples outside the map or too noisy for any layer are ignored.
+  void insert(std::span<const HeightSample> samples);
+  /// Empties every layer (the centre stays).
+  void clear();
+
+  [[nodiscard]] int cells() const { return cells_; }
+  [[nodiscard]] int levels() const { return levels_; }
+  /// Cell size of layer `level` [m].
+  [[nodiscard]] double resolution(int level) const;
+  /// World xy of the map centre [m].
+  [[nodiscard]] const Eigen::Vector2d& centre() const { return centre_; }
+  /// World xy of the outer corner of cell (0, 0) of layer `level` [m].
+  [[nodiscard]] Eigen::Vector2d origin(int level) const;
+  /// Cell (c, r) of a layer: c grows east, r grows north.
+  [[nodiscard]] const ElevationCell& cell(int level, int c, int r) const;
+  /// Cell of a layer holding world (x, y); false when outside.
+  [[nodiscard]] bool locate(int level, double x, double y, int* c, int* r) const;
+  /// The fused finest layer, row-major (cells() * cells()).
+  void fuse(std::vector<FusedCell>* out) const;
+
+ private:
+  [[nodiscard]] std::size_t index(int c, int r) const {
+    return static_cast<std::size_t>(r) * static_cast<std::size_t>(cells_) +
+           static_cast<std::size_t>(c);
+  }
+  void shift(int level, int dc, int dr);
+
+  LsdParams params_;
+  int cells_ = 0;
+  int levels_ = 0;
+  bool placed_ = false;
+  Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
+  std::vector<std::vector<ElevationCell>> layers_;
+  std::vector<ElevationCell> scratch_;
+};
+
+}  // namespace msh::autonomy::lsd

@@ -1,0 +1,308 @@
+#include "autonomy/lsd/hazard_segmenter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace msh::autonomy::lsd {
+namespace {
+
+// Summed-area-table channels.
+enum Channel : int { kN, kX, kY, kZ, kXX, kXY, kYY, kXZ, kYZ, kZZ, kVar, kSpread, kChannels };
+
+double clamp01(double v) {
+  return std::min(1.0, std::max(0.0, v));
+}
+
+}  // namespace
+
+const HazardCell* HazardGrid::at(double x, double y) const {
+  const double fc = std::floor((x - origin.x()) / resolution);
+  const double fr = std::floor((y - origin.y()) / resolution);
+  if (!(fc >= 0.0 && fr >= 0.0 && fc < cells && fr < cells)) {
+    return nullptr;
+  }
+  return &data[static_cast<std::size_t>(fr) * static_cast<std::size_t>(cells) +
+               static_cast<std::size_t>(fc)];
+}
+
+HazardSegmenter::HazardSegmenter(const LsdParams& params) : params_(params) {
+  // DESIGN.md: OpenCV inside a trial runs single-threaded.
+  cv::setNumThreads(1);
+}
+
+float HazardSegmenter::confidence(const HazardCell& h) const {
+  const double k = params_.hazard_sigma_margin * static_cast<double>(h.sigma);
+  const double c_clear = clamp01(static_cast<double>(h.clearance) / params_.full_clearance);
+  const double c_slope = clamp01(1.0 - static_cast<double>(h.slope) / params_.max_slope);
+  const double c_rough =
+      clamp01(1.0 - std::max((static_cast<double>(h.roughness) + k) / params_.max_roughness,
+                             (static_cast<double>(h.rock) + k) / params_.max_rock_height));
+  const double c_unc =
+      std::min(clamp01(1.0 - static_cast<double>(h.sigma) / params_.max_height_sigma),
+               clamp01(static_cast<double>(h.coverage)));
+  const double wsum = params_.weight_clearance + params_.weight_slope + params_.weight_roughness +
+                      params_.weight_uncertainty;
+  return static_cast<float>((params_.weight_clearance * c_clear + params_.weight_slope * c_slope +
+                             params_.weight_roughness * c_rough +
+                             params_.weight_uncertainty * c_unc) /
+                            wsum);
+}
+
+void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
+  const int n = map.cells();
+  const auto un = static_cast<std::size_t>(n);
+  const double res = map.resolution(0);
+  const int rad = static_cast<int>(std::ceil(params_.footprint_radius / res - 1e-9));
+  const double window_cells = static_cast<double>((2 * rad + 1) * (2 * rad + 1));
+  out->cells = n;
+  out->resolution = res;
+  out->origin = map.origin(0);
+  out->data.assign(un * un, HazardCell{});
+  map.fuse(&fused_);
+
+  // Heights relative to the mean observed height keep the moment sums well conditioned.
+  double z_ref = 0.0;
+  std::size_t observed = 0;
+  for (const FusedCell& f : fused_) {
+    if (f.level >= 0) {
+      z_ref += f.mean;
+      ++observed;
+    }
+  }
+  if (observed == 0) {
+    return;
+  }
+  z_ref /= static_cast<double>(observed);
+
+  // 1. Summed-area tables of the plane-fit moments, (n + 1)^2 entries per channel.
+  const std::size_t stride = un + 1;
+  integral_.assign(stride * stride * kChannels, 0.0);
+  auto sat = [&](std::size_t c, std::size_t r) { return &integral_[(r * stride + c) * kChannels]; };
+  for (std::size_t r = 0; r < un; ++r) {
+    double row[kChannels] = {};
+    for (std::size_t c = 0; c < un; ++c) {
+      const FusedCell& f = fused_[r * un + c];
+      if (f.level >= 0) {
+        const double x = static_cast<double>(c);
+        const double y = static_cast<double>(r);
+        const double z = f.mean - z_ref;
+        row[kN] += 1.0;
+        row[kX] += x;
+        row[kY] += y;
+        row[kZ] += z;
+        row[kXX] += x * x;
+        row[kXY] += x * y;
+        row[kYY] += y * y;
+        row[kXZ] += x * z;
+        row[kYZ] += y * z;
+        row[kZZ] += z * z;
+        row[kVar] += f.variance;
+        row[kSpread] += f.intrinsic_std * f.intrinsic_std;
+      }
+      const double* up = sat(c + 1, r);
+      double* dst = sat(c + 1, r + 1);
+      for (int k = 0; k < kChannels; ++k) {
+        dst[k] = up[k] + row[k];
+      }
+    }
+  }
+
+  // 2. Least-squares plane per footprint window, in coordinates centred on the cell.
+  top_.assign(un * un, 0.0F);
+  bottom_.assign(un * un, 0.0F);
+  const double tan_unit = 1.0 / res;
+  for (int r = 0; r < n; ++r) {
+    const auto r0 = static_cast<std::size_t>(std::max(0, r - rad));
+    const auto r1 = static_cast<std::size_t>(std::min(n - 1, r + rad)) + 1;
+    for (int c = 0; c < n; ++c) {
+      const auto c0 = static_cast<std::size_t>(std::max(0, c - rad));
+      const auto c1 = static_cast<std::size_t>(std::min(n - 1, c + rad)) + 1;
+      double s[kChannels];
+      const double* a = sat(c1, r1);
+      const double* b = sat(c0, r1);
+      const double* d = sat(c1, r0);
+      const double* e = sat(c0, r0);
+      for (int k = 0; k < kChannels; ++k) {
+        s[k] = a[k] - b[k] - d[k] + e[k];
+      }
+      const double cnt = s[kN];
+      if (cnt < 6.0) {
+        continue;
+      }
+      const double cx = c;
+      const double cy = r;
+      const double su = s[kX] - cnt * cx;
+      const double sv = s[kY] - cnt * cy;
+      const double suu = s[kXX] - 2.0 * cx * s[kX] + cnt * cx * cx;
+      const double svv = s[kYY] - 2.0 * cy * s[kY] + cnt * cy * cy;
+      const double suv = s[kXY] - cx * s[kY] - cy * s[kX] + cnt * cx * cy;
+      const double suz = s[kXZ] - cx * s[kZ];
+      const double svz = s[kYZ] - cy * s[kZ];
+      const double sz = s[kZ];
+      // Symmetric 3x3 normal equations [suu suv su; suv svv sv; su sv cnt] [ga gb z0] = rhs.
+      const double m00 = svv * cnt - sv * sv;
+      const double m01 = su * sv - suv * cnt;
+      const double m02 = suv * sv - svv * su;
+      const double m11 = suu * cnt - su * su;
+      const double m12 = suv * su - suu * sv;
+      const double m22 = suu * svv - suv * suv;
+      const double det = suu * m00 + suv * m01 + su * m02;
+      if (!(det > 1e-9 * cnt * cnt * cnt)) {
+        continue;
+      }
+      const double ga = (m00 * suz + m01 * svz + m02 * sz) / det;
+      const double gb = (m01 * suz + m11 * svz + m12 * sz) / det;
+      const double z0 = (m02 * suz + m12 * svz + m22 * sz) / det;
+      const double rss = s[kZZ] - (ga * suz + gb * svz + z0 * sz);
+      const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
+      HazardCell& h = out->data[i];
+      h.coverage = static_cast<float>(cnt / window_cells);
+      h.slope = static_cast<float>(std::atan(std::hypot(ga, gb) * tan_unit));
+      h.roughness = static_cast<float>(std::sqrt(std::max(0.0, rss) / cnt + s[kSpread] / cnt));
+      h.sigma = static_cast<float>(std::sqrt(std::max(0.0, s[kVar]) / cnt));
+      h.plane_z = static_cast<float>(z0 + z_ref);
+      h.observed = h.coverage >= static_cast<float>(params_.min_coverage);
+      const FusedCell& f = fused_[i];
+      if (f.level >= 0) {
+        const double z = f.mean - z_ref;
+        top_[i] = static_cast<float>(std::max(0.0, z + 2.0 * f.intrinsic_std - z0));
+        bottom_[i] = static_cast<float>(std::max(0.0, z0 - (z - 2.0 * f.intrinsic_std)));
+      }
+    }
+  }
+
+  // 3. Rocks and holes: the largest step of any cell in the footprint (max filter).
+  rock_.assign(un * un, 0.0F);
+  {
+    cv::Mat top(n, n, CV_32F, top_.data());
+    cv::Mat bottom(n, n, CV_32F, bottom_.data());
+    cv::Mat rock(n, n, CV_32F, rock_.data());
+    const cv::Mat kernel =
+        cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * rad + 1, 2 * rad + 1));
+    cv::Mat top_max;
+    cv::Mat bottom_max;
+    cv::dilate(top, top_max, kernel);
+    cv::dilate(bottom, bottom_max, kernel);
+    cv::max(top_max, bottom_max, rock);
+  }
+
+  // 4. Safe mask: every test at value + margin * sigma; the border ring (truncated windows) is
+  // never safe.
+  mask_.assign(un * un, 0);
+  std::vector<unsigned char> hazard_mask(un * un, 255);
+  const double k = params_.hazard_sigma_margin;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
+      HazardCell& h = out->data[i];
+      h.rock = rock_[i];
+      if (!h.observed) {
+        continue;
+      }
+      const double sig = h.sigma;
+      const bool safe =
+          static_cast<double>(h.slope) + std::atan(k * sig / params_.footprint_radius) <=
+              params_.max_slope &&
+          static_cast<double>(h.roughness) + k * sig <= params_.max_roughness &&
+          static_cast<double>(h.rock) + k * sig <= params_.max_rock_height &&
+          sig <= params_.max_height_sigma;
+      const bool inner = r >= rad && c >= rad && r < n - rad && c < n - rad;
+      h.safe = safe && inner;
+      mask_[i] = h.safe ? 255 : 0;
+      if (!safe) {
+        hazard_mask[i] = 0;
+      }
+    }
+  }
+
+  // 5. Clearance: OpenCV distance transform of the safe mask (distance to the nearest zero).
+  distance_.assign(un * un, 0.0F);
+  const float max_dist = static_cast<float>(n) * static_cast<float>(res);
+  {
+    cv::Mat mask(n, n, CV_8U, mask_.data());
+    cv::Mat dist(n, n, CV_32F, distance_.data());
+    cv::distanceTransform(mask, dist, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
+    for (std::size_t i = 0; i < un * un; ++i) {
+      out->data[i].clearance = std::min(max_dist, distance_[i] * static_cast<float>(res));
+    }
+    cv::Mat hmask(n, n, CV_8U, hazard_mask.data());
+    cv::distanceTransform(hmask, dist, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
+    for (std::size_t i = 0; i < un * un; ++i) {
+      out->data[i].hazard_clearance = std::min(max_dist, distance_[i] * static_cast<float>(res));
+    }
+  }
+  for (HazardCell& h : out->data) {
+    if (h.safe) {
+      h.confidence = confidence(h);
+    }
+  }
+}
+
+std::vector<SiteCandidate> HazardSegmenter::candidates(const HazardGrid& grid) const {
+  std::vector<SiteCandidate> out;
+  const int n = grid.cells;
+  if (n == 0 || grid.data.empty()) {
+    return out;
+  }
+  const auto un = static_cast<std::size_t>(n);
+  const int block =
+      std::max(1, static_cast<int>(std::lround(params_.site_separation / grid.resolution)));
+  // Best cell of each block (ties: lowest index), then a greedy spacing pass over the blocks'
+  // bests in confidence order.
+  struct Best {
+    float conf;
+    std::size_t index;
+  };
+  std::vector<Best> bests;
+  for (int br = 0; br < n; br += block) {
+    for (int bc = 0; bc < n; bc += block) {
+      Best best{-1.0F, 0};
+      for (int r = br; r < std::min(n, br + block); ++r) {
+        for (int c = bc; c < std::min(n, bc + block); ++c) {
+          const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
+          const HazardCell& h = grid.data[i];
+          if (!h.safe || static_cast<double>(h.clearance) < params_.min_clearance ||
+              static_cast<double>(h.confidence) < params_.min_confidence) {
+            continue;
+          }
+          if (h.confidence > best.conf) {
+            best = Best{h.confidence, i};
+          }
+        }
+      }
+      if (best.conf >= 0.0F) {
+        bests.push_back(best);
+      }
+    }
+  }
+  std::sort(bests.begin(), bests.end(), [](const Best& a, const Best& b) {
+    return a.conf != b.conf ? a.conf > b.conf : a.index < b.index;
+  });
+  const double sep2 = params_.site_separation * params_.site_separation;
+  for (const Best& b : bests) {
+    if (static_cast<int>(out.size()) >= params_.max_candidates_per_update) {
+      break;
+    }
+    const int c = static_cast<int>(b.index % un);
+    const int r = static_cast<int>(b.index / un);
+    const Eigen::Vector2d xy = grid.centre(c, r);
+    bool spaced = true;
+    for (const SiteCandidate& o : out) {
+      if ((o.p_W.head<2>() - xy).squaredNorm() < sep2) {
+        spaced = false;
+        break;
+      }
+    }
+    if (spaced) {
+      const HazardCell& h = grid.data[b.index];
+      out.push_back(SiteCandidate{Eigen::Vector3d(xy.x(), xy.y(), h.plane_z), h});
+    }
+  }
+  return out;
+}
+
+}  // namespace msh::autonomy::lsd

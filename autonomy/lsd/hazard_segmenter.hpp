@@ -1,0 +1,80 @@
+#pragma once
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "autonomy/lsd/elevation_map.hpp"
+#include "autonomy/lsd/lsd_params.hpp"
+
+namespace msh::autonomy::lsd {
+
+/// Hazard assessment of one fine cell as the centre of a landing footprint.
+struct HazardCell {
+  float slope = 0.0F;      // tilt of the plane fitted over the footprint [rad]
+  float roughness = 0.0F;  // RMS residual of that fit [m]
+  float rock = 0.0F;       // largest step above / below the local planes in the footprint [m]
+  float sigma = 0.0F;      // RMS height uncertainty over the footprint [m]
+  float coverage = 0.0F;   // observed fraction of the footprint [-]
+  float plane_z = 0.0F;    // height of the fitted plane at the cell centre [m]
+  float clearance = 0.0F;  // distance to the nearest unsafe or unknown cell [m]
+  float hazard_clearance = 0.0F;  // distance to the nearest observed unsafe cell [m]
+  float confidence = 0.0F;        // [0..1]
+  bool observed = false;          // enough coverage for a plane fit
+  bool safe = false;              // every hazard test passed
+};
+
+/// The hazard layer over the fused finest map layer (same cells and origin).
+struct HazardGrid {
+  int cells = 0;                                     // per side [-]
+  double resolution = 0.0;                           // [m]
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // outer corner of cell (0, 0), world [m]
+  std::vector<HazardCell> data;                      // row-major, cells * cells
+
+  /// Cell holding world (x, y), or nullptr when outside.
+  [[nodiscard]] const HazardCell* at(double x, double y) const;
+  /// World xy of the centre of cell (c, r) [m].
+  [[nodiscard]] Eigen::Vector2d centre(int c, int r) const {
+    return origin + (Eigen::Vector2d(c, r) + Eigen::Vector2d::Constant(0.5)) * resolution;
+  }
+};
+
+/// A candidate landing site of one map update.
+struct SiteCandidate {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // cell centre on the fitted plane [m]
+  HazardCell hazard;
+};
+
+/// Per-cell hazard segmentation and candidate-site extraction (JPL LSD: Proença et al. 2022).
+///
+/// For every cell a plane is fitted by least squares over the footprint window (the square of
+/// half-side ceil(footprint_radius / resolution) cells, which covers the footprint disc) using
+/// summed-area tables, so the cost per cell is constant: slope from its normal, roughness from
+/// its RMS residual. Rocks: each cell's top (mean + 2 spread) above the plane fitted around that
+/// cell, max-filtered over the footprint (holes likewise). Uncertainty: RMS of the cell
+/// variances, and the observed fraction. The safe mask goes through an OpenCV distance transform;
+/// candidates are cells with clearance >= min_clearance, one best per site_separation block,
+/// ranked by confidence and spaced by site_separation.
+class HazardSegmenter {
+ public:
+  /// params must be valid (LsdParams::validate). Sets OpenCV to one thread (DESIGN.md).
+  explicit HazardSegmenter(const LsdParams& params);
+
+  /// Computes the hazard layer of the map's current fused finest layer.
+  void segment(const ElevationMap& map, HazardGrid* out);
+  /// Candidate sites of a hazard layer, best first (deterministic order).
+  [[nodiscard]] std::vector<SiteCandidate> candidates(const HazardGrid& grid) const;
+  /// Confidence in [0, 1] of a cell with the given hazards and clearance.
+  [[nodiscard]] float confidence(const HazardCell& cell) const;
+
+ private:
+  LsdParams params_;
+  std::vector<FusedCell> fused_;
+  std::vector<double> integral_;  // summed-area tables, interleaved channels
+  std::vector<float> top_;        // per-cell step above its own local plane [m]
+  std::vector<float> bottom_;     // per-cell step below its own local plane [m]
+  std::vector<float> rock_;       // max-filtered steps [m]
+  std::vector<unsigned char> mask_;
+  std::vector<float> distance_;
+};
+
+}  // namespace msh::autonomy::lsd

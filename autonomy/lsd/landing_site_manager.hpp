@@ -1,0 +1,81 @@
+#pragma once
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "autonomy/connector.hpp"
+#include "autonomy/event.hpp"
+#include "autonomy/lsd/hazard_segmenter.hpp"
+#include "autonomy/lsd/landing_site.hpp"
+#include "autonomy/lsd/lsd_params.hpp"
+
+namespace msh::autonomy::lsd {
+
+/// Landing Site Detection and the Landing Site Manager: turns the Connector's depth frames into
+/// a ranked, bounded list of fallback landing sites along the flight.
+///
+/// update(): frame -> voxel-downsampled world cloud (PCL) -> rolling multi-resolution elevation
+/// map -> per-cell hazards -> distance transform (OpenCV) -> candidates. Known sites inside the
+/// map are re-assessed every frame (evicted when the map now shows a hazard there); candidates
+/// within merge_radius of a known or rejected site are merged into it; sites not confirmed for
+/// max_site_age_ns are evicted; when over max_sites the lowest ranked go. Raw points around each
+/// site are kept for final_check(), a seeded PCL RANSAC plane fit.
+///
+/// Events (NoLandingSitesFound, LandingSiteCheckFailed) are returned by the calls that raise them
+/// and queued for take_events(). Deterministic: same frames, same sites, bit for bit.
+class LandingSiteManager {
+ public:
+  /// Throws std::invalid_argument when params are invalid (LsdParams::validate).
+  explicit LandingSiteManager(const LsdParams& params = LsdParams{});
+  ~LandingSiteManager();
+  LandingSiteManager(const LandingSiteManager&) = delete;
+  LandingSiteManager& operator=(const LandingSiteManager&) = delete;
+  LandingSiteManager(LandingSiteManager&&) noexcept;
+  LandingSiteManager& operator=(LandingSiteManager&&) noexcept;
+
+  /// Fuses one depth frame and refreshes the site list. Frames are expected in stamp order.
+  void update(const DepthFrame& frame);
+
+  /// Offered sites, best first: confidence descending, then id ascending. Never holds a
+  /// rejected site.
+  [[nodiscard]] const std::vector<LandingSite>& sites() const { return sites_; }
+  /// The site horizontally closest to p_W (ties: lower id), if any.
+  [[nodiscard]] std::optional<LandingSite> closest_safe(const Eigen::Vector3d& p_W) const;
+  /// The most confident site (ties: lower id), if any.
+  [[nodiscard]] std::optional<LandingSite> most_confident() const;
+  /// The offered site with this id, if any.
+  [[nodiscard]] std::optional<LandingSite> site(int id) const;
+  /// True when the site failed its final check (it is never offered again).
+  [[nodiscard]] bool is_rejected(int id) const;
+
+  /// Final check before landing: RANSAC plane over the raw points within the footprint; slope,
+  /// inlier fraction and rock points against the limits. A failed site is rejected for good
+  /// (it and any later detection within merge_radius of it) and LandingSiteCheckFailed is
+  /// queued (and written to *event when given). An unknown id fails without an event.
+  FinalCheckResult final_check(int id, TimeNs now, Event* event = nullptr);
+
+  /// Starts a landing site search (LandingSiteSearchTask).
+  void begin_search(TimeNs now);
+  /// Ends the search: true when a site is offered; otherwise queues NoLandingSitesFound (and
+  /// writes it to *event when given).
+  bool end_search(TimeNs now, Event* event = nullptr);
+
+  /// Drains the queued events, oldest first.
+  [[nodiscard]] std::vector<Event> take_events();
+
+  /// The hazard layer of the latest update (for displays and evaluation).
+  [[nodiscard]] const HazardGrid& hazards() const;
+  /// World xy of the centre of the rolling map [m].
+  [[nodiscard]] Eigen::Vector2d map_centre() const;
+  [[nodiscard]] const LsdParams& params() const { return params_; }
+
+ private:
+  struct Impl;
+  LsdParams params_;
+  std::unique_ptr<Impl> impl_;
+  std::vector<LandingSite> sites_;
+};
+
+}  // namespace msh::autonomy::lsd

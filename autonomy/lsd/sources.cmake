@@ -1,0 +1,33 @@
+# Landing Site Detection (LSD) and the Landing Site Manager: part of msh_autonomy.
+# PCL is used by cloud_processor.cpp only, OpenCV by hazard_segmenter.cpp only; no public header
+# includes either (DESIGN.md: keep builds fast on two cores).
+find_package(PCL 1.13 REQUIRED COMPONENTS common filters sample_consensus)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+
+if(NOT TARGET msh_lsd_thirdparty)
+  # PCL's include dirs as SYSTEM so -Wpedantic -Werror does not judge PCL's headers. /usr/include
+  # itself is dropped: -isystem /usr/include breaks libstdc++'s #include_next.
+  set(_msh_pcl_includes ${PCL_INCLUDE_DIRS})
+  list(REMOVE_ITEM _msh_pcl_includes /usr/include /usr/local/include)
+  add_library(msh_lsd_thirdparty INTERFACE)
+  target_include_directories(msh_lsd_thirdparty SYSTEM INTERFACE ${_msh_pcl_includes}
+                             ${OpenCV_INCLUDE_DIRS})
+  # PCL_DEFINITIONS is empty for the Ubuntu PCL 1.13 build; anything it might carry that changes
+  # code generation (-march=native, -mfpmath) would break determinism and the aarch64 build, so
+  # only -D definitions are passed on.
+  foreach(_def IN LISTS PCL_DEFINITIONS)
+    if(_def MATCHES "^-D")
+      string(REGEX REPLACE "^-D" "" _def_name "${_def}")
+      target_compile_definitions(msh_lsd_thirdparty INTERFACE ${_def_name})
+    endif()
+  endforeach()
+  target_link_libraries(msh_lsd_thirdparty INTERFACE ${PCL_LIBRARIES} ${OpenCV_LIBS})
+endif()
+
+list(APPEND MSH_AUTONOMY_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/lsd_params.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/elevation_map.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/hazard_segmenter.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cloud_processor.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/landing_site_manager.cpp)
+list(APPEND MSH_AUTONOMY_DEPS msh_lsd_thirdparty)
