@@ -1,0 +1,114 @@
+#pragma once
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "autonomy/bt/tree_node.hpp"
+
+namespace msh::autonomy::bt {
+
+/// Base of control nodes (one or more children). halt() halts running children.
+class ControlNode : public TreeNode {
+ public:
+  using TreeNode::TreeNode;
+  [[nodiscard]] NodeCategory category() const override { return NodeCategory::kControl; }
+  [[nodiscard]] std::span<TreeNode* const> children() const override { return children_; }
+  /// Appends a child (the factory does this while building).
+  virtual void add_child(TreeNode* child) { children_.push_back(child); }
+
+ protected:
+  void halt() override;
+  /// Halts child i if running, and resets it to Idle.
+  void halt_child(std::size_t i);
+  /// halt_child for every child.
+  void reset_children();
+  /// Number of children.
+  [[nodiscard]] std::size_t child_count() const { return children_.size(); }
+  /// Child i.
+  [[nodiscard]] TreeNode* child(std::size_t i) const { return children_[i]; }
+
+ private:
+  std::vector<TreeNode*> children_;
+};
+
+/// <Sequence>: ticks children in order; Failure of one fails it (and restarts from the first
+/// next time); Running returns Running and resumes that child next tick. Skipped children are
+/// passed over; all skipped -> Skipped.
+class SequenceNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ private:
+  NodeStatus tick() override;
+  void halt() override;
+  std::size_t current_ = 0;
+  bool all_skipped_ = true;
+};
+
+/// <SequenceWithMemory>: as Sequence, but after a Failure it resumes from the failed child
+/// (the memory is kept across halts too, as BT.CPP v4).
+class SequenceWithMemoryNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ private:
+  NodeStatus tick() override;
+  void halt() override;
+  std::size_t current_ = 0;
+  bool all_skipped_ = true;
+};
+
+/// <ReactiveSequence>: every tick re-ticks all children from the first; when one returns
+/// Running the others are halted/reset; an earlier Failure halts the running later child.
+class ReactiveSequenceNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ private:
+  NodeStatus tick() override;
+};
+
+/// <Fallback>: ticks children in order until one succeeds; all fail -> Failure.
+class FallbackNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ private:
+  NodeStatus tick() override;
+  void halt() override;
+  std::size_t current_ = 0;
+  bool all_skipped_ = true;
+};
+
+/// <ReactiveFallback>: every tick from the first child; an earlier Success halts the running
+/// later child.
+class ReactiveFallbackNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ private:
+  NodeStatus tick() override;
+};
+
+/// <Parallel success_count="-1" failure_count="1">: ticks all unfinished children each tick;
+/// Success when success_count children succeeded, Failure when failure_count failed or success
+/// became impossible. Negative thresholds count from the number of children (-1 = all).
+class ParallelNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+  /// Ports: success_count (int, -1), failure_count (int, 1).
+  static PortsList provided_ports();
+  void add_child(TreeNode* child) override;
+
+ private:
+  NodeStatus tick() override;
+  void halt() override;
+  void clear();
+  [[nodiscard]] std::size_t threshold(int t) const;
+  std::vector<std::uint8_t> completed_;
+  std::size_t success_ = 0;
+  std::size_t failure_ = 0;
+};
+
+}  // namespace msh::autonomy::bt

@@ -1,0 +1,654 @@
+#include "autonomy/bt/factory.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace msh::autonomy::bt {
+
+namespace {
+
+using tinyxml2::XMLAttribute;
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+
+struct Registration {
+  NodeManifest manifest;
+  NodeBuilder builder;
+};
+
+struct TreeDef {
+  std::string id;
+  std::string file;
+  const XMLElement* element = nullptr;
+};
+
+struct Rule {
+  std::string pattern;
+  std::string replacement_id;  // empty: use builder
+  NodeBuilder builder;
+};
+
+/// Glob match with '*' only.
+bool glob_match(std::string_view pattern, std::string_view text) {
+  std::size_t p = 0;
+  std::size_t t = 0;
+  std::size_t star = std::string_view::npos;
+  std::size_t mark = 0;
+  while (t < text.size()) {
+    if (p < pattern.size() && pattern[p] == text[t]) {
+      ++p;
+      ++t;
+    } else if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      mark = t;
+    } else if (star != std::string_view::npos) {
+      p = star + 1;
+      t = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*')
+    ++p;
+  return p == pattern.size();
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) out += sep;
+    out += v[i];
+  }
+  return out;
+}
+
+int count_children(const XMLElement* e) {
+  int n = 0;
+  for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
+    ++n;
+  return n;
+}
+
+/// "{key}" -> key (with "{=}" -> port); nullopt when `text` is not a reference.
+std::optional<std::string> reference_key(std::string_view text, std::string_view port) {
+  if (text.size() < 2 || text.front() != '{' || text.back() != '}') return std::nullopt;
+  std::string key(text.substr(1, text.size() - 2));
+  if (key == "=") key = std::string(port);
+  return key;
+}
+
+bool valid_key(std::string_view key) {
+  std::string_view k = key;
+  if (!k.empty() && k.front() == '@') k.remove_prefix(1);
+  if (k.empty()) return false;
+  return std::none_of(k.begin(), k.end(), [](char c) {
+    return c == '{' || c == '}' || c == ' ' || c == '\t' || c == '@' || c == '\n';
+  });
+}
+
+bool is_script_attribute(std::string_view a) {
+  static const std::set<std::string_view> kScripts = {"_skipIf",   "_successIf", "_failureIf",
+                                                      "_while",    "_onSuccess", "_onFailure",
+                                                      "_onHalted", "_post"};
+  return kScripts.count(a) > 0;
+}
+
+std::optional<NodeCategory> explicit_category(std::string_view tag) {
+  if (tag == "Action") return NodeCategory::kAction;
+  if (tag == "Condition") return NodeCategory::kCondition;
+  if (tag == "Control") return NodeCategory::kControl;
+  if (tag == "Decorator") return NodeCategory::kDecorator;
+  return std::nullopt;
+}
+
+}  // namespace
+
+struct Factory::Impl {
+  std::map<std::string, Registration, std::less<>> registry;
+  std::vector<std::unique_ptr<XMLDocument>> docs;
+  std::map<std::string, TreeDef, std::less<>> trees;
+  std::vector<Rule> rules;
+  Clock clock;
+  std::string last_file = "<none>";
+
+  /// Per create_tree call.
+  struct Build {
+    Tree::Parts parts;
+    std::vector<std::string> stack;  // subtree IDs being expanded
+    std::uint16_t next_uid = 1;
+  };
+
+  [[nodiscard]] TreeNode* build_tree(const TreeDef& def, const std::shared_ptr<Blackboard>& bb,
+                                     const std::string& path, Build& b) const;
+  [[nodiscard]] TreeNode* build_node(const XMLElement* e, const TreeDef& def,
+                                     const std::shared_ptr<Blackboard>& bb,
+                                     const std::string& parent_path, Build& b) const;
+  [[nodiscard]] TreeNode* build_subtree(const XMLElement* e, const TreeDef& def,
+                                        const std::shared_ptr<Blackboard>& bb,
+                                        const std::string& parent_path, Build& b) const;
+  void bind_ports(const XMLElement* e, const TreeDef& def, const NodeManifest& m,
+                  const std::string& id, const std::shared_ptr<Blackboard>& bb,
+                  NodeConfig* config) const;
+  [[nodiscard]] const Rule* find_rule(const std::string& id, const std::string& name,
+                                      const std::string& path) const;
+};
+
+namespace {
+[[noreturn]] void error_at(const std::string& file, const XMLElement* e, const std::string& msg) {
+  throw LoadError(file, e != nullptr ? e->GetLineNum() : 0, msg);
+}
+
+/// Gives `entry` the type of `port` (or checks it matches); parses a pending string literal.
+void type_entry(BlackboardEntry* entry, const PortInfo& port, const std::string& node_id,
+                const std::string& file, const XMLElement* e) {
+  const std::type_index kVoid = typeid(void);
+  const std::type_index kString = typeid(std::string);
+  if (entry->type == kVoid) {
+    if (entry->has_value) {
+      // A literal given to a SubTree port: parse it now into the port's type.
+      const std::string* text = entry->value.get_if<std::string>();
+      const std::string literal = text != nullptr ? *text : std::string();
+      if (port.type != kString) {
+        if (!port.parse) {
+          error_at(file, e,
+                   "blackboard entry '" + entry->key + "' was given the literal '" + literal +
+                       "', but port '" + port.name + "' of '" + node_id + "' has type " +
+                       port.type_name + ", which has no string conversion");
+        }
+        AnyValue v;
+        if (!port.parse(literal, &v)) {
+          error_at(file, e,
+                   "cannot parse '" + literal + "' (blackboard entry '" + entry->key + "') as " +
+                       port.type_name + " for port '" + port.name + "' of '" + node_id + "'");
+        }
+        entry->value = std::move(v);
+      }
+    } else if (port.make_empty) {
+      entry->value = port.make_empty();
+    }
+    entry->type = port.type;
+    entry->type_name = port.type_name;
+    return;
+  }
+  if (entry->type == port.type) return;
+  if (entry->type == kString && port.direction == PortDirection::kInput && port.parse) return;
+  error_at(file, e,
+           "blackboard type mismatch: entry '" + entry->key + "' has type " + entry->type_name +
+               ", but port '" + port.name + "' of '" + node_id + "' is " + port.type_name);
+}
+}  // namespace
+
+const Rule* Factory::Impl::find_rule(const std::string& id, const std::string& name,
+                                     const std::string& path) const {
+  for (const Rule& r : rules) {
+    if (glob_match(r.pattern, id) || glob_match(r.pattern, name) || glob_match(r.pattern, path)) {
+      return &r;
+    }
+  }
+  return nullptr;
+}
+
+void Factory::Impl::bind_ports(const XMLElement* e, const TreeDef& def, const NodeManifest& m,
+                               const std::string& id, const std::shared_ptr<Blackboard>& bb,
+                               NodeConfig* config) const {
+  const bool explicit_form = explicit_category(e->Name()).has_value();
+  // Every attribute must be a declared port (or name / ID).
+  for (const XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
+    const std::string_view an = a->Name();
+    if (an == "name" || (explicit_form && an == "ID")) continue;
+    if (is_script_attribute(an)) {
+      error_at(def.file, e,
+               "scripting attribute '" + std::string(an) + "' of '" + id + "' is not supported");
+    }
+    const bool declared = std::any_of(m.ports.begin(), m.ports.end(),
+                                      [&](const PortInfo& p) { return p.name == an; });
+    if (!declared) {
+      std::vector<std::string> names;
+      for (const PortInfo& p : m.ports)
+        names.push_back(p.name);
+      error_at(def.file, e,
+               "unknown port '" + std::string(an) + "' of node '" + id + "' (declared: " +
+                   (names.empty() ? std::string("none") : join(names, ", ")) + ")");
+    }
+  }
+  for (const PortInfo& p : m.ports) {
+    PortBinding b;
+    b.info = p;
+    const char* value = e->Attribute(p.name.c_str());
+    if (value == nullptr) {
+      if (p.required) {
+        error_at(def.file, e, "missing required port '" + p.name + "' of node '" + id + "'");
+      }
+      if (p.default_value) {
+        b.literal = *p.default_value;
+        b.from_default = true;
+        b.text = p.default_text;
+      }
+      config->ports.push_back(std::move(b));
+      continue;
+    }
+    b.text = value;
+    if (auto key = reference_key(b.text, p.name)) {
+      if (!valid_key(*key)) {
+        error_at(def.file, e,
+                 "malformed blackboard reference '" + b.text + "' for port '" + p.name + "'");
+      }
+      b.key = *key;
+      b.entry = bb->get_or_create_entry(b.key);
+      type_entry(b.entry, p, id, def.file, e);
+    } else if (p.direction != PortDirection::kInput) {
+      error_at(def.file, e,
+               std::string(to_string(p.direction)) + " port '" + p.name + "' of node '" + id +
+                   "' must be a blackboard reference like {key}, got '" + b.text + "'");
+    } else if (!p.parse) {
+      error_at(def.file, e,
+               "port '" + p.name + "' of node '" + id + "' has type " + p.type_name +
+                   ", which cannot be written as a literal; use a {key} reference");
+    } else if (!p.parse(b.text, &b.literal)) {
+      error_at(def.file, e,
+               "cannot parse '" + b.text + "' as " + p.type_name + " for port '" + p.name +
+                   "' of node '" + id + "'");
+    }
+    config->ports.push_back(std::move(b));
+  }
+}
+
+TreeNode* Factory::Impl::build_tree(const TreeDef& def, const std::shared_ptr<Blackboard>& bb,
+                                    const std::string& path, Build& b) const {
+  return build_node(def.element->FirstChildElement(), def, bb, path, b);
+}
+
+TreeNode* Factory::Impl::build_subtree(const XMLElement* e, const TreeDef& def,
+                                       const std::shared_ptr<Blackboard>& bb,
+                                       const std::string& parent_path, Build& b) const {
+  const char* sid = e->Attribute("ID");
+  if (sid == nullptr) error_at(def.file, e, "<SubTree> needs an ID attribute");
+  const auto it = trees.find(sid);
+  if (it == trees.end()) error_at(def.file, e, "unknown subtree ID '" + std::string(sid) + "'");
+  if (std::find(b.stack.begin(), b.stack.end(), sid) != b.stack.end()) {
+    error_at(def.file, e, "recursive subtree: " + join(b.stack, " -> ") + " -> " + sid);
+  }
+  if (const int n = count_children(e); n != 0) {
+    error_at(def.file, e,
+             "<SubTree ID=\"" + std::string(sid) + "\"> must have no children, has " +
+                 std::to_string(n));
+  }
+  auto scope = Blackboard::create(bb);
+  for (const XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
+    const std::string an = a->Name();
+    const std::string av = a->Value();
+    if (an == "ID" || an == "name") continue;
+    if (an == "_autoremap") {
+      const auto on = StringConverter<bool>::parse(av);
+      if (!on) error_at(def.file, e, "cannot parse '" + av + "' as bool for _autoremap");
+      scope->set_autoremap(*on);
+      continue;
+    }
+    if (!an.empty() && an.front() == '_') {
+      error_at(def.file, e, "unsupported attribute '" + an + "' of <SubTree>");
+    }
+    if (auto key = reference_key(av, an)) {
+      if (!valid_key(*key)) {
+        error_at(def.file, e, "malformed blackboard reference '" + av + "' for port '" + an + "'");
+      }
+      scope->add_remap(an, *key);
+    } else {
+      BlackboardEntry* entry = scope->get_or_create_entry(an);
+      entry->value = AnyValue::make<std::string>(av);
+      entry->has_value = true;
+    }
+  }
+  const char* name_attr = e->Attribute("name");
+  const std::string name = name_attr != nullptr ? name_attr : sid;
+  NodeConfig config;
+  config.blackboard = scope;
+  config.uid = b.next_uid++;
+  config.registration_id = "SubTree";
+  config.path = parent_path + "/" + name;
+  config.tree_id = def.id;
+  config.file = def.file;
+  config.line = e->GetLineNum();
+  config.context = b.parts.context.get();
+  auto node = std::make_unique<SubTreeNode>(name, config);
+  node->set_subtree_id(sid);
+  SubTreeNode* raw = node.get();
+  b.parts.owned.push_back(std::move(node));
+  b.parts.scopes.push_back(scope);
+  b.stack.emplace_back(sid);
+  raw->set_child(build_tree(it->second, scope, config.path, b));
+  b.stack.pop_back();
+  return raw;
+}
+
+TreeNode* Factory::Impl::build_node(const XMLElement* e, const TreeDef& def,
+                                    const std::shared_ptr<Blackboard>& bb,
+                                    const std::string& parent_path, Build& b) const {
+  const std::string tag = e->Name();
+  if (tag == "SubTree") return build_subtree(e, def, bb, parent_path, b);
+  std::string id = tag;
+  const auto explicit_cat = explicit_category(tag);
+  if (explicit_cat) {
+    const char* idattr = e->Attribute("ID");
+    if (idattr == nullptr) error_at(def.file, e, "<" + tag + "> needs an ID attribute");
+    id = idattr;
+  }
+  const auto reg_it = registry.find(id);
+  if (reg_it == registry.end() || reg_it->second.manifest.category == NodeCategory::kSubTree) {
+    error_at(def.file, e, "unknown node ID '" + id + "'");
+  }
+  const Registration& reg = reg_it->second;
+  const NodeManifest& m = reg.manifest;
+  if (explicit_cat && *explicit_cat != m.category) {
+    error_at(def.file, e,
+             "node '" + id + "' is registered as " + std::string(to_string(m.category)) + ", not " +
+                 tag);
+  }
+  const int n = count_children(e);
+  switch (m.category) {
+    case NodeCategory::kAction:
+    case NodeCategory::kCondition:
+      if (n != 0) {
+        error_at(def.file, e,
+                 "leaf node '" + id + "' must have no children, has " + std::to_string(n));
+      }
+      break;
+    case NodeCategory::kDecorator:
+      if (n != 1) {
+        error_at(def.file, e,
+                 "decorator '" + id + "' must have exactly 1 child, has " + std::to_string(n));
+      }
+      break;
+    case NodeCategory::kControl:
+      if (n == 0) error_at(def.file, e, "control node '" + id + "' must have at least 1 child");
+      break;
+    case NodeCategory::kSubTree:
+      break;
+  }
+  const char* name_attr = e->Attribute("name");
+  const std::string name = name_attr != nullptr ? name_attr : id;
+
+  NodeConfig config;
+  config.blackboard = bb;
+  config.uid = b.next_uid++;
+  config.registration_id = id;
+  config.path = parent_path + "/" + name;
+  config.tree_id = def.id;
+  config.file = def.file;
+  config.line = e->GetLineNum();
+  config.context = b.parts.context.get();
+  config.outcomes = m.outcomes;
+  bind_ports(e, def, m, id, bb, &config);
+
+  const NodeBuilder* builder = &reg.builder;
+  if (const Rule* r = find_rule(id, name, config.path)) {
+    if (r->replacement_id.empty()) {
+      builder = &r->builder;
+    } else {
+      const auto rep = registry.find(r->replacement_id);
+      if (rep == registry.end()) {
+        error_at(def.file, e,
+                 "substitution rule '" + r->pattern + "' names unknown node ID '" +
+                     r->replacement_id + "'");
+      }
+      builder = &rep->second.builder;
+      config.outcomes = rep->second.manifest.outcomes;
+    }
+  }
+  std::unique_ptr<TreeNode> node = (*builder)(name, config);
+  if (!node) error_at(def.file, e, "the builder of '" + id + "' returned no node");
+  TreeNode* raw = node.get();
+  b.parts.owned.push_back(std::move(node));
+
+  if (n > 0) {
+    auto* control = dynamic_cast<ControlNode*>(raw);
+    auto* decorator = dynamic_cast<DecoratorNode*>(raw);
+    if (control == nullptr && decorator == nullptr) {
+      error_at(def.file, e, "node '" + id + "' was built as a leaf but has children");
+    }
+    for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+      TreeNode* child = build_node(c, def, bb, config.path, b);
+      if (control != nullptr) {
+        control->add_child(child);
+      } else {
+        decorator->set_child(child);
+      }
+    }
+  }
+  return raw;
+}
+
+// --- Factory ---------------------------------------------------------------------------------
+
+Factory::Factory() : impl_(std::make_unique<Impl>()) {
+  register_node_type<SequenceNode>("Sequence");
+  register_node_type<ReactiveSequenceNode>("ReactiveSequence");
+  register_node_type<SequenceWithMemoryNode>("SequenceWithMemory");
+  register_node_type<FallbackNode>("Fallback");
+  register_node_type<ReactiveFallbackNode>("ReactiveFallback");
+  register_node_type<ParallelNode>("Parallel");
+  register_node_type<InverterNode>("Inverter");
+  register_node_type<RetryUntilSuccessfulNode>("RetryUntilSuccessful");
+  register_node_type<RepeatNode>("Repeat");
+  register_node_type<TimeoutNode>("Timeout");
+  register_node_type<DelayNode>("Delay");
+  register_node_type<ForceSuccessNode>("ForceSuccess");
+  register_node_type<ForceFailureNode>("ForceFailure");
+  register_node_type<RunOnceNode>("RunOnce");
+  NodeManifest ok{"AlwaysSuccess", NodeCategory::kAction, {}, "returns Success", {true, false}};
+  register_builder(std::move(ok), [](const std::string& name, const NodeConfig& config) {
+    return std::unique_ptr<TreeNode>(std::make_unique<AlwaysSuccessNode>(name, config));
+  });
+  NodeManifest ko{"AlwaysFailure", NodeCategory::kAction, {}, "returns Failure", {false, true}};
+  register_builder(std::move(ko), [](const std::string& name, const NodeConfig& config) {
+    return std::unique_ptr<TreeNode>(std::make_unique<AlwaysFailureNode>(name, config));
+  });
+  NodeManifest sub{"SubTree", NodeCategory::kSubTree, {}, "instance of a BehaviorTree", {}};
+  register_builder(std::move(sub), nullptr);
+}
+
+Factory::Factory(Factory&&) noexcept = default;
+Factory& Factory::operator=(Factory&&) noexcept = default;
+Factory::~Factory() = default;
+
+void Factory::register_builder(NodeManifest manifest, NodeBuilder builder) {
+  const std::string id = manifest.registration_id;
+  if (id.empty()) throw std::logic_error("bt::Factory: empty node ID");
+  if (explicit_category(id) || id == "root" || id == "BehaviorTree" || id == "TreeNodesModel") {
+    throw std::logic_error("bt::Factory: reserved node ID '" + id + "'");
+  }
+  if (impl_->registry.count(id) > 0) {
+    throw std::logic_error("bt::Factory: node ID '" + id + "' is already registered");
+  }
+  std::set<std::string> seen;
+  for (const PortInfo& p : manifest.ports) {
+    if (p.name.empty() || p.name == "name" || p.name == "ID" || p.name.front() == '_' ||
+        !seen.insert(p.name).second) {
+      throw std::logic_error("bt::Factory: node '" + id + "' declares invalid or duplicate port '" +
+                             p.name + "'");
+    }
+  }
+  impl_->registry.emplace(id, Registration{std::move(manifest), std::move(builder)});
+}
+
+void Factory::register_simple_action(const std::string& id, SimpleTickFunctor tick,
+                                     PortsList ports) {
+  NodeManifest m{id, NodeCategory::kAction, std::move(ports), {}, {}};
+  register_builder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
+    return std::unique_ptr<TreeNode>(std::make_unique<SimpleActionNode>(name, config, tick));
+  });
+}
+
+void Factory::register_simple_condition(const std::string& id, SimpleTickFunctor tick,
+                                        PortsList ports) {
+  NodeManifest m{id, NodeCategory::kCondition, std::move(ports), {}, {}};
+  register_builder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
+    return std::unique_ptr<TreeNode>(std::make_unique<SimpleConditionNode>(name, config, tick));
+  });
+}
+
+const NodeManifest* Factory::manifest(std::string_view id) const {
+  const auto it = impl_->registry.find(id);
+  return it == impl_->registry.end() ? nullptr : &it->second.manifest;
+}
+
+std::vector<std::string> Factory::registered_ids() const {
+  std::vector<std::string> out;
+  for (const auto& [id, r] : impl_->registry)
+    out.push_back(id);
+  return out;
+}
+
+void Factory::register_behavior_tree_from_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw LoadError(file.string(), 0, "cannot open the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  register_behavior_tree_from_text(ss.str(), file.string());
+}
+
+void Factory::register_behavior_tree_from_text(std::string_view xml, const std::string& name) {
+  auto doc = std::make_unique<XMLDocument>();
+  if (doc->Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    throw LoadError(name, doc->ErrorLineNum(),
+                    std::string("malformed XML: ") + XMLDocument::ErrorIDToName(doc->ErrorID()));
+  }
+  const XMLElement* root = doc->RootElement();
+  if (root == nullptr) throw LoadError(name, 1, "empty document: expected <root>");
+  if (std::string_view(root->Name()) != "root") {
+    error_at(name, root,
+             "expected <root> as the document element, got <" + std::string(root->Name()) + ">");
+  }
+  if (const char* fmt = root->Attribute("BTCPP_format");
+      fmt != nullptr && std::string_view(fmt) != "4") {
+    error_at(name, root,
+             "unsupported BTCPP_format \"" + std::string(fmt) + "\" (only \"4\" is supported)");
+  }
+  std::vector<TreeDef> defs;
+  std::vector<std::filesystem::path> includes;
+  for (const XMLElement* c = root->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    const std::string_view tag = c->Name();
+    if (tag == "TreeNodesModel") continue;  // Groot2's node palette: not needed to build
+    if (tag == "include") {
+      const char* path = c->Attribute("path");
+      if (path == nullptr) error_at(name, c, "<include> needs a path attribute");
+      std::filesystem::path p(path);
+      if (p.is_relative()) p = std::filesystem::path(name).parent_path() / p;
+      includes.push_back(p);
+      continue;
+    }
+    if (tag != "BehaviorTree") {
+      error_at(name, c, "unexpected element <" + std::string(tag) + "> in <root>");
+    }
+    const char* id = c->Attribute("ID");
+    if (id == nullptr || *id == '\0') error_at(name, c, "<BehaviorTree> needs an ID attribute");
+    for (const TreeDef& d : defs) {
+      if (d.id == id) {
+        error_at(name, c,
+                 "BehaviorTree '" + std::string(id) + "' is defined twice (first at line " +
+                     std::to_string(d.element->GetLineNum()) + ")");
+      }
+    }
+    if (const auto it = impl_->trees.find(id); it != impl_->trees.end()) {
+      error_at(name, c,
+               "BehaviorTree '" + std::string(id) + "' is already registered from " +
+                   it->second.file + ":" + std::to_string(it->second.element->GetLineNum()));
+    }
+    if (const int n = count_children(c); n != 1) {
+      error_at(name, c,
+               "<BehaviorTree ID=\"" + std::string(id) + "\"> must have exactly 1 child, has " +
+                   std::to_string(n));
+    }
+    defs.push_back(TreeDef{id, name, c});
+  }
+  for (const auto& p : includes)
+    register_behavior_tree_from_file(p);
+  const char* main = root->Attribute("main_tree_to_execute");
+  if (main != nullptr) {
+    const bool here =
+        std::any_of(defs.begin(), defs.end(), [&](const TreeDef& d) { return d.id == main; });
+    if (!here && impl_->trees.count(main) == 0) {
+      error_at(name, root,
+               "main_tree_to_execute \"" + std::string(main) + "\" names no BehaviorTree");
+    }
+  }
+  for (const TreeDef& d : defs)
+    impl_->trees.emplace(d.id, d);
+  // The main tree is per document (as BT.CPP's createTreeFromText): the named one, else the
+  // document's only tree, else none (create_main_tree then needs exactly one tree overall).
+  if (main != nullptr) {
+    main_tree_ = main;
+  } else {
+    main_tree_ = defs.size() == 1 ? defs.front().id : std::string();
+  }
+  impl_->last_file = name;
+  impl_->docs.push_back(std::move(doc));
+}
+
+std::vector<std::string> Factory::registered_behavior_trees() const {
+  std::vector<std::string> out;
+  for (const auto& [id, d] : impl_->trees)
+    out.push_back(id);
+  return out;
+}
+
+Tree Factory::create_tree(const std::string& tree_id, std::shared_ptr<Blackboard> parent) const {
+  const auto it = impl_->trees.find(tree_id);
+  if (it == impl_->trees.end()) {
+    throw LoadError(impl_->last_file, 0,
+                    "no BehaviorTree '" + tree_id +
+                        "' registered (have: " + join(registered_behavior_trees(), ", ") + ")");
+  }
+  Impl::Build b;
+  b.parts.id = tree_id;
+  b.parts.context = std::make_unique<TreeContext>();
+  b.parts.context->clock = impl_->clock;
+  auto scope = Blackboard::create(std::move(parent));
+  b.parts.scopes.push_back(scope);
+  b.stack.push_back(tree_id);
+  b.parts.root = impl_->build_tree(it->second, scope, tree_id, b);
+  return Tree(std::move(b.parts));
+}
+
+Tree Factory::create_main_tree(std::shared_ptr<Blackboard> parent) const {
+  if (!main_tree_.empty()) return create_tree(main_tree_, std::move(parent));
+  if (impl_->trees.size() == 1) return create_tree(impl_->trees.begin()->first, std::move(parent));
+  throw LoadError(impl_->last_file, 0,
+                  "missing main tree: set main_tree_to_execute in <root> (trees: " +
+                      join(registered_behavior_trees(), ", ") + ")");
+}
+
+Tree Factory::create_tree_from_file(const std::filesystem::path& file,
+                                    std::shared_ptr<Blackboard> parent) {
+  register_behavior_tree_from_file(file);
+  return create_main_tree(std::move(parent));
+}
+
+Tree Factory::create_tree_from_text(std::string_view xml, std::shared_ptr<Blackboard> parent,
+                                    const std::string& name) {
+  register_behavior_tree_from_text(xml, name);
+  return create_main_tree(std::move(parent));
+}
+
+void Factory::add_substitution_rule(std::string pattern, std::string replacement_id) {
+  impl_->rules.push_back(Rule{std::move(pattern), std::move(replacement_id), nullptr});
+}
+
+void Factory::add_substitution_rule(std::string pattern, NodeBuilder builder) {
+  impl_->rules.push_back(Rule{std::move(pattern), {}, std::move(builder)});
+}
+
+void Factory::clear_substitution_rules() {
+  impl_->rules.clear();
+}
+
+void Factory::set_clock(Clock clock) {
+  impl_->clock = std::move(clock);
+}
+
+}  // namespace msh::autonomy::bt

@@ -1,0 +1,103 @@
+#pragma once
+#include <functional>
+#include <string>
+
+#include "autonomy/bt/tree_node.hpp"
+
+namespace msh::autonomy::bt {
+
+/// Base of action leaves.
+class ActionNodeBase : public TreeNode {
+ public:
+  using TreeNode::TreeNode;
+  [[nodiscard]] NodeCategory category() const override { return NodeCategory::kAction; }
+};
+
+/// A synchronous action: tick() returns Success or Failure (or Skipped), never Running.
+class SyncActionNode : public ActionNodeBase {
+ public:
+  using ActionNodeBase::ActionNodeBase;
+
+ protected:
+  /// The action's work; must not return Running or Idle (RuntimeError).
+  virtual NodeStatus on_tick() = 0;
+
+ private:
+  NodeStatus tick() final;
+};
+
+/// A stateful (asynchronous-by-polling) action, as BT.CPP's StatefulActionNode: on_start()
+/// on the first tick, on_running() on later ticks while Running, on_halted() when halted.
+class StatefulActionNode : public ActionNodeBase {
+ public:
+  using ActionNodeBase::ActionNodeBase;
+
+ protected:
+  /// First tick: start the work; Running to continue, or Success/Failure at once.
+  virtual NodeStatus on_start() = 0;
+  /// Later ticks while Running.
+  virtual NodeStatus on_running() = 0;
+  /// The action was halted while Running (e.g. a reactive parent's condition flipped).
+  virtual void on_halted() = 0;
+
+ private:
+  NodeStatus tick() final;
+  void halt() final;
+};
+
+/// A condition leaf: tick() returns Success or Failure, never Running.
+class ConditionNode : public TreeNode {
+ public:
+  using TreeNode::TreeNode;
+  [[nodiscard]] NodeCategory category() const override { return NodeCategory::kCondition; }
+
+ protected:
+  /// The check; must not return Running or Idle (RuntimeError).
+  virtual NodeStatus on_tick() = 0;
+
+ private:
+  NodeStatus tick() final;
+};
+
+/// Function type of simple (lambda) actions and conditions; gets the node for port access.
+using SimpleTickFunctor = std::function<NodeStatus(TreeNode&)>;
+
+/// A synchronous action running a functor (Factory::register_simple_action).
+class SimpleActionNode final : public SyncActionNode {
+ public:
+  SimpleActionNode(const std::string& name, const NodeConfig& config, SimpleTickFunctor f);
+
+ private:
+  NodeStatus on_tick() override;
+  SimpleTickFunctor functor_;
+};
+
+/// A condition running a functor (Factory::register_simple_condition).
+class SimpleConditionNode final : public ConditionNode {
+ public:
+  SimpleConditionNode(const std::string& name, const NodeConfig& config, SimpleTickFunctor f);
+
+ private:
+  NodeStatus on_tick() override;
+  SimpleTickFunctor functor_;
+};
+
+/// <AlwaysSuccess/>.
+class AlwaysSuccessNode final : public SyncActionNode {
+ public:
+  using SyncActionNode::SyncActionNode;
+
+ private:
+  NodeStatus on_tick() override { return NodeStatus::kSuccess; }
+};
+
+/// <AlwaysFailure/>.
+class AlwaysFailureNode final : public SyncActionNode {
+ public:
+  using SyncActionNode::SyncActionNode;
+
+ private:
+  NodeStatus on_tick() override { return NodeStatus::kFailure; }
+};
+
+}  // namespace msh::autonomy::bt

@@ -1,0 +1,84 @@
+#include "autonomy/bt/tree_node.hpp"
+
+#include <utility>
+
+namespace msh::autonomy::bt {
+
+std::string_view to_string(NodeCategory c) {
+  switch (c) {
+    case NodeCategory::kAction:
+      return "Action";
+    case NodeCategory::kCondition:
+      return "Condition";
+    case NodeCategory::kControl:
+      return "Control";
+    case NodeCategory::kDecorator:
+      return "Decorator";
+    case NodeCategory::kSubTree:
+      return "SubTree";
+  }
+  return "?";
+}
+
+TreeNode::TreeNode(std::string name, NodeConfig config)
+    : name_(std::move(name)), config_(std::move(config)) {}
+
+NodeStatus TreeNode::execute_tick() {
+  // A skip mark applies when the node would start (BT.CPP: _skipIf is checked only on Idle
+  // nodes); the node keeps its Idle status and the parent sees Skipped.
+  if (skip_next_ && status_ == NodeStatus::kIdle) {
+    skip_next_ = false;
+    if (config_.context != nullptr && !config_.context->observers.empty()) {
+      const StatusChange change{config_.uid,          name_,
+                                config_.path,         NodeStatus::kIdle,
+                                NodeStatus::kSkipped, config_.context->now()};
+      for (const auto& [id, obs] : config_.context->observers)
+        obs(change);
+    }
+    return NodeStatus::kSkipped;
+  }
+  const NodeStatus s = tick();
+  if (s == NodeStatus::kIdle) fail("tick() returned IDLE");
+  if (s != NodeStatus::kSkipped) set_status(s);
+  return s;
+}
+
+void TreeNode::halt_node() {
+  if (status_ == NodeStatus::kRunning) halt();
+  reset_status();
+}
+
+void TreeNode::set_status(NodeStatus s) {
+  if (s == status_) return;
+  const NodeStatus prev = status_;
+  status_ = s;
+  if (config_.context != nullptr && !config_.context->observers.empty()) {
+    const StatusChange change{config_.uid, name_, config_.path, prev, s, config_.context->now()};
+    for (const auto& [id, obs] : config_.context->observers)
+      obs(change);
+  }
+}
+
+const PortBinding* TreeNode::port(std::string_view name) const {
+  for (const PortBinding& b : config_.ports) {
+    if (b.info.name == name) return &b;
+  }
+  return nullptr;
+}
+
+void TreeNode::fail(const std::string& what) const {
+  throw RuntimeError(config_.path + " (" + config_.file + ":" + std::to_string(config_.line) +
+                     "): " + what);
+}
+
+void TreeNode::throw_unknown_port(std::string_view name) const {
+  fail("node type '" + config_.registration_id + "' declares no port '" + std::string(name) + "'");
+}
+
+void TreeNode::throw_type_mismatch(std::string_view name, const std::string& type) const {
+  const PortBinding* b = port(name);
+  fail("port '" + std::string(name) + "' holds " + (b ? b->info.type_name : std::string("?")) +
+       ", read as " + type);
+}
+
+}  // namespace msh::autonomy::bt
