@@ -1,0 +1,109 @@
+#include "montecarlo/campaign.hpp"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
+
+#include "montecarlo/campaign_writer.hpp"
+#include "msh/version.hpp"
+#include "reports/csv.hpp"
+
+namespace msh::montecarlo {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> dispersed_names(const CampaignSpec& spec) {
+  // plan_trial of any index yields the same names in the same order.
+  std::vector<std::string> names;
+  for (const auto& [k, v] : plan_trial(spec, 0).dispersed)
+    names.push_back(k);
+  return names;
+}
+
+CampaignRun run_campaign(const CampaignSpec& spec, const TrialFn& trial,
+                         const CampaignOptions& options) {
+  if (options.shard_count < 1 || options.shard < 0 || options.shard >= options.shard_count) {
+    throw std::invalid_argument("shard " + std::to_string(options.shard) + "/" +
+                                std::to_string(options.shard_count) + " is not a valid shard");
+  }
+  fs::create_directories(options.out);
+  CampaignWriter writer(options.out, dispersed_names(spec), options.resume);
+  // Keep a copy of the spec as run, for --resume, `msh merge` and `msh replay DIR --trial K`;
+  // its scenario path is made absolute so the copy loads from the campaign directory.
+  {
+    YAML::Node copy = YAML::LoadFile(spec.file);
+    copy["scenario"] = spec.scenario;
+    YAML::Emitter emit;
+    emit << copy;
+    reports::atomic_write_file(options.out / "campaign.yaml", std::string(emit.c_str()) + "\n");
+  }
+  const auto indices =
+      shard_indices(spec.trials, options.shard, options.shard_count, writer.done());
+  CampaignRun run;
+  run.planned = shard_indices(spec.trials, options.shard, options.shard_count, {}).size();
+  RunOptions ro;
+  ro.threads = options.threads;
+  ro.progress = options.progress;
+  ro.cancel = options.cancel;
+  run.stats = run_trials(
+      spec, indices, trial, [&](scenarios::TrialRecord&& r) { writer.write(r); }, ro);
+  writer.close();
+  run.finished = writer.done().size() + run.stats.ran;
+  const int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  write_summary(options.out, spec, threads, run.stats.wall_s);
+  return run;
+}
+
+void write_summary(const fs::path& dir, const CampaignSpec& spec, int threads, double wall_s) {
+  const reports::CsvReader trials = reports::CsvReader::from_file(dir / "trials.csv");
+  nlohmann::ordered_json j;
+  j["campaign"] = spec.name;
+  j["description"] = spec.description;
+  j["seed"] = spec.seed;
+  j["trials_planned"] = spec.trials;
+  j["trials_finished"] = trials.rows();
+  std::map<std::string, int> outcomes;
+  for (const char* o :
+       {"completed", "landed_early", "emergency_landed", "crash", "hung", "error"}) {
+    outcomes[o] = 0;
+  }
+  long transitions = 0;
+  long incorrect = 0;
+  int faults = 0;
+  int detected = 0;
+  int false_alarms = 0;
+  double sim_time = 0.0;
+  for (std::size_t i = 0; i < trials.rows(); ++i) {
+    ++outcomes[trials.get(i, "outcome")];
+    transitions += trials.get_int(i, "transitions").value_or(0);
+    incorrect += trials.get_int(i, "incorrect_transitions").value_or(0);
+    false_alarms += static_cast<int>(trials.get_int(i, "false_alarms").value_or(0));
+    if (const auto d = trials.get_int(i, "detected")) {
+      ++faults;
+      detected += static_cast<int>(*d);
+    }
+    sim_time += trials.get_double(i, "sim_time_s").value_or(0.0);
+  }
+  nlohmann::ordered_json oj;
+  for (const auto& [k, v] : outcomes)
+    oj[k] = v;
+  j["outcomes"] = oj;
+  j["transitions"] = transitions;
+  j["incorrect_transitions"] = incorrect;
+  j["faults_injected"] = faults;
+  j["faults_detected"] = detected;
+  j["false_alarms"] = false_alarms;
+  j["simulated_time_s"] = sim_time;
+  // Measurements (differ between runs):
+  j["threads"] = threads;
+  j["wall_time_s"] = wall_s;
+  j["msh_version"] = msh::kVersion;
+  reports::atomic_write_file(dir / "summary.json", j.dump(2) + "\n");
+}
+
+}  // namespace msh::montecarlo

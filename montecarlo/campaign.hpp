@@ -1,0 +1,42 @@
+#pragma once
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include "montecarlo/campaign_spec.hpp"
+#include "montecarlo/runner.hpp"
+
+namespace msh::montecarlo {
+
+/// Options of `msh campaign`.
+struct CampaignOptions {
+  std::filesystem::path out;
+  int threads = 0;  // 0: all cores
+  int shard = 0;    // run trials with index % shard_count == shard
+  int shard_count = 1;
+  bool resume = false;
+  bool progress = true;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// Result of a campaign run.
+struct CampaignRun {
+  RunStats stats;
+  std::uint64_t finished = 0;  // trials in trials.csv after the run
+  std::uint64_t planned = 0;   // trials of this shard
+};
+
+/// Runs a campaign into options.out: copies the spec, runs the not-yet-finished trials of this
+/// shard, and writes summary.json. The report is rendered by the caller (reports module).
+CampaignRun run_campaign(const CampaignSpec& spec, const TrialFn& trial,
+                         const CampaignOptions& options);
+
+/// Names of the disp.* columns the campaign produces, in column order.
+std::vector<std::string> dispersed_names(const CampaignSpec& spec);
+
+/// Writes summary.json from the directory's trials.csv / timing.csv (so a merged directory
+/// gets the same summary as one run, but for the measured times).
+void write_summary(const std::filesystem::path& dir, const CampaignSpec& spec, int threads,
+                   double wall_s);
+
+}  // namespace msh::montecarlo

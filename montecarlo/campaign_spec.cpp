@@ -1,0 +1,211 @@
+#include "montecarlo/campaign_spec.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/rng.hpp"
+#include "scenarios/yaml_checker.hpp"
+
+namespace msh::montecarlo {
+namespace {
+
+namespace fs = std::filesystem;
+using scenarios::YamlChecker;
+
+InjectionStates parse_states(const YamlChecker& yc, const YAML::Node& n, const std::string& what) {
+  if (!n || !n.IsMap() || n.size() == 0) {
+    yc.fail(n, what + ": expected a map of state name -> max delay after entry [s]");
+  }
+  InjectionStates s;
+  for (const auto& kv : n) {
+    s.names.push_back(kv.first.Scalar());
+    const double d = yc.as<double>(kv.second, what + "." + kv.first.Scalar());
+    if (!(d > 0.0) || d > 1e5) yc.fail(kv.second, what + ": max delay must be in (0, 1e5] s");
+    s.max_delay_s.push_back(d);
+  }
+  return s;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// Fixed draw order, independent of the YAML's key order, so a campaign file's layout never
+// changes its trials. Stream ids within the dispersion RNG are fixed per parameter.
+enum DispersionStream : std::uint64_t {
+  kTerrainSeed = 1,
+  kWaypoints,
+  kMissionLength,
+  kWind,
+  kCapacity,
+  kInitialSoc,
+  kNoise,
+  kEvent,
+  kFault,
+};
+
+engine::Rng stream(const CampaignSpec& spec, std::uint64_t index, DispersionStream s) {
+  const std::uint64_t base = engine::derive_seed(
+      spec.seed, index, static_cast<std::uint64_t>(engine::Stream::kDispersion));
+  return engine::Rng(engine::derive_seed(base, 0, s));
+}
+
+}  // namespace
+
+CampaignSpec load_campaign_spec(const std::string& path) {
+  const YAML::Node root = YamlChecker::load_file(path);
+  const YamlChecker yc(path);
+  yc.require_map(root, "campaign",
+                 {"name", "description", "scenario", "seed", "trials", "dispersions", "enumerate"});
+  CampaignSpec c;
+  c.file = path;
+  c.name = yc.need<std::string>(root, "name");
+  c.description = yc.get<std::string>(root, "description", "");
+  const std::string rel = yc.need<std::string>(root, "scenario");
+  const fs::path sp =
+      fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(path).parent_path() / rel;
+  if (!fs::exists(sp)) yc.fail(root["scenario"], "scenario: file '" + sp.string() + "' not found");
+  c.scenario = fs::weakly_canonical(sp).string();
+  c.seed = yc.get<std::uint64_t>(root, "seed", 1);
+  if (root["trials"]) {
+    const double t = yc.number_in(root, "trials", 0, 1, 1e7);
+    if (t != std::floor(t)) yc.fail(root["trials"], "trials: expected an integer");
+    c.trials = static_cast<std::uint64_t>(t);
+  }
+
+  if (const YAML::Node d = root["dispersions"]) {
+    yc.require_map(d, "dispersions",
+                   {"event", "fault", "waypoints", "mission_length_m", "wind_mps",
+                    "battery_capacity_scale", "initial_soc", "sensor_noise_scale", "terrain_seed"});
+    auto dist = [&](const char* key, std::optional<Distribution>* out) {
+      if (d[key]) *out = Distribution::parse(yc, d[key], std::string("dispersions.") + key);
+    };
+    dist("waypoints", &c.waypoints);
+    dist("mission_length_m", &c.mission_length_m);
+    dist("wind_mps", &c.wind_mps);
+    dist("battery_capacity_scale", &c.battery_capacity_scale);
+    dist("initial_soc", &c.initial_soc);
+    dist("sensor_noise_scale", &c.sensor_noise_scale);
+    dist("terrain_seed", &c.terrain_seed);
+    if (const YAML::Node e = d["event"]) {
+      yc.require_map(e, "dispersions.event", {"names", "weights", "states"});
+      EventDispersion ed;
+      ed.events = Choice::parse(yc, e["names"], e["weights"], "dispersions.event.names");
+      ed.states = parse_states(yc, e["states"], "dispersions.event.states");
+      c.event = ed;
+    }
+    if (const YAML::Node f = d["fault"]) {
+      yc.require_map(f, "dispersions.fault", {"kinds", "onset_s", "probability"});
+      FaultDispersion fd;
+      if (!f["kinds"] || !f["kinds"].IsSequence() || f["kinds"].size() == 0) {
+        yc.fail(f, "dispersions.fault.kinds: expected a non-empty list");
+      }
+      for (const auto& k : f["kinds"]) {
+        yc.require_map(k, "fault kind",
+                       {"component", "type", "index_count", "magnitude", "weight"});
+        FaultKind fk;
+        fk.component = yc.need<std::string>(k, "component");
+        fk.type = yc.need<std::string>(k, "type");
+        fk.index_count = static_cast<int>(yc.number_in(k, "index_count", 1, 1, 64));
+        if (k["magnitude"]) fk.magnitude = Distribution::parse(yc, k["magnitude"], "magnitude");
+        fk.weight = yc.number_in(k, "weight", 1.0, 0.0, 1e9);
+        fd.kinds.push_back(fk);
+      }
+      if (!f["onset_s"]) yc.fail(f, "dispersions.fault: missing required key 'onset_s'");
+      fd.onset_s = Distribution::parse(yc, f["onset_s"], "dispersions.fault.onset_s");
+      fd.probability = yc.number_in(f, "probability", 1.0, 0.0, 1.0);
+      c.fault = fd;
+    }
+  }
+  if (const YAML::Node e = root["enumerate"]) {
+    yc.require_map(e, "enumerate", {"events", "states", "repeats"});
+    Enumeration en;
+    const Choice names = Choice::parse(yc, e["events"], YAML::Node(), "enumerate.events");
+    en.events = names.names;
+    en.states = parse_states(yc, e["states"], "enumerate.states");
+    en.repeats = static_cast<int>(yc.number_in(e, "repeats", 1, 1, 10000));
+    const std::uint64_t n =
+        en.events.size() * en.states.names.size() * static_cast<std::uint64_t>(en.repeats);
+    if (c.trials != 0 && c.trials != n) {
+      yc.fail(root["trials"], "trials: " + std::to_string(c.trials) +
+                                  " does not match enumerate (" + std::to_string(n) +
+                                  " = events x states x repeats); omit it");
+    }
+    c.trials = n;
+    if (c.event) yc.fail(e, "enumerate and dispersions.event cannot both be given");
+    c.enumerate = en;
+  }
+  if (c.trials == 0) yc.fail(root, "missing required key 'trials'");
+  return c;
+}
+
+TrialPlan plan_trial(const CampaignSpec& spec, std::uint64_t index) {
+  TrialPlan p;
+  p.index = index;
+  p.seed = engine::derive_seed(spec.seed, index, 0);
+  auto disperse = [&](const std::optional<Distribution>& d, DispersionStream s, const char* name,
+                      auto setter) {
+    if (!d) return;
+    engine::Rng rng = stream(spec, index, s);
+    const double v = d->draw(rng);
+    setter(v);
+    p.dispersed.emplace_back(name, fmt(v));
+  };
+  auto& o = p.overrides;
+  disperse(spec.terrain_seed, kTerrainSeed, "terrain_seed",
+           [&](double v) { o.terrain_seed = static_cast<std::uint64_t>(v); });
+  disperse(spec.waypoints, kWaypoints, "waypoints",
+           [&](double v) { o.waypoints = static_cast<int>(std::lround(v)); });
+  disperse(spec.mission_length_m, kMissionLength, "mission_length_m",
+           [&](double v) { o.mission_length_m = v; });
+  disperse(spec.wind_mps, kWind, "wind_mps", [&](double v) { o.wind_mps = v; });
+  disperse(spec.battery_capacity_scale, kCapacity, "battery_capacity_scale",
+           [&](double v) { o.battery_capacity_scale = v; });
+  disperse(spec.initial_soc, kInitialSoc, "initial_soc", [&](double v) { o.initial_soc = v; });
+  disperse(spec.sensor_noise_scale, kNoise, "sensor_noise_scale",
+           [&](double v) { o.sensor_noise_scale = v; });
+
+  auto inject = [&](const std::string& event, const InjectionStates& states, std::size_t si,
+                    engine::Rng& rng) {
+    scenarios::EventInjection e;
+    e.event = event;
+    e.trigger = scenarios::EventInjection::Trigger::kOnState;
+    e.state = states.names[si];
+    e.delay_s = rng.uniform(0.0, states.max_delay_s[si]);
+    o.events.push_back(e);
+  };
+  if (spec.event) {
+    engine::Rng rng = stream(spec, index, kEvent);
+    const std::string& ev = spec.event->events.draw(rng);
+    const std::size_t si = rng.uniform_index(spec.event->states.names.size());
+    inject(ev, spec.event->states, si, rng);
+  }
+  if (spec.enumerate) {
+    const auto& en = *spec.enumerate;
+    const std::uint64_t cell = index % (en.events.size() * en.states.names.size());
+    engine::Rng rng = stream(spec, index, kEvent);
+    inject(en.events[cell / en.states.names.size()], en.states, cell % en.states.names.size(), rng);
+  }
+  if (spec.fault) {
+    engine::Rng rng = stream(spec, index, kFault);
+    if (rng.bernoulli(spec.fault->probability)) {
+      std::vector<double> w;
+      for (const auto& k : spec.fault->kinds)
+        w.push_back(k.weight);
+      const FaultKind& k = spec.fault->kinds[rng.choose_weighted(w)];
+      scenarios::FaultInjection f;
+      f.component = k.component;
+      f.type = k.type;
+      f.index = static_cast<int>(rng.uniform_index(static_cast<std::uint64_t>(k.index_count)));
+      f.magnitude = k.magnitude.draw(rng);
+      f.onset_s = spec.fault->onset_s.draw(rng);
+      o.faults.push_back(f);
+    }
+  }
+  return p;
+}
+
+}  // namespace msh::montecarlo

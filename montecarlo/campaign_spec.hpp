@@ -1,0 +1,83 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "montecarlo/distribution.hpp"
+#include "scenarios/scenario_spec.hpp"
+
+namespace msh::montecarlo {
+
+/// States an event may be injected in, each with the largest delay after entering it [s]
+/// (the delay is drawn uniformly in [0, max)).
+struct InjectionStates {
+  std::vector<std::string> names;
+  std::vector<double> max_delay_s;
+};
+
+/// Random autonomy-level events (the paper's first campaign).
+struct EventDispersion {
+  Choice events;
+  InjectionStates states;
+};
+
+/// One kind of physical fault a campaign may inject.
+struct FaultKind {
+  std::string component;  // rotor | battery | estimator | lrf | camera
+  std::string type;
+  int index_count = 1;  // index drawn uniformly in [0, index_count)
+  Distribution magnitude = Distribution::constant(1.0);
+  double weight = 1.0;
+};
+
+/// Random physical faults (the paper's second campaign).
+struct FaultDispersion {
+  std::vector<FaultKind> kinds;
+  Distribution onset_s;
+  double probability = 1.0;  // chance a trial gets a fault at all
+};
+
+/// Deterministic enumeration: each event in each state `repeats` times.
+struct Enumeration {
+  std::vector<std::string> events;
+  InjectionStates states;
+  int repeats = 1;
+};
+
+/// A Monte Carlo campaign: a base scenario, dispersions, trial count and seed.
+struct CampaignSpec {
+  std::string file;
+  std::string name;
+  std::string description;
+  std::string scenario;  // resolved path of the base scenario
+  std::uint64_t seed = 1;
+  std::uint64_t trials = 0;
+  std::optional<EventDispersion> event;
+  std::optional<FaultDispersion> fault;
+  std::optional<Enumeration> enumerate;
+  std::optional<Distribution> waypoints;
+  std::optional<Distribution> mission_length_m;
+  std::optional<Distribution> wind_mps;
+  std::optional<Distribution> battery_capacity_scale;
+  std::optional<Distribution> initial_soc;
+  std::optional<Distribution> sensor_noise_scale;
+  std::optional<Distribution> terrain_seed;
+};
+
+/// What one trial runs with: its index, seed and the dispersed overrides.
+struct TrialPlan {
+  std::uint64_t index = 0;
+  std::uint64_t seed = 0;  // the trial's own seed; its components derive their streams from it
+  scenarios::TrialOverrides overrides;
+  std::vector<std::pair<std::string, std::string>> dispersed;  // for the disp.* columns
+};
+
+/// Loads a campaign file; throws YamlError with file:line:col.
+CampaignSpec load_campaign_spec(const std::string& path);
+
+/// The plan of trial `index`: a pure function of (spec, index), whatever thread runs it.
+TrialPlan plan_trial(const CampaignSpec& spec, std::uint64_t index);
+
+}  // namespace msh::montecarlo

@@ -1,0 +1,255 @@
+#include "montecarlo/campaign_writer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "reports/csv.hpp"
+
+namespace msh::montecarlo {
+namespace {
+
+namespace fs = std::filesystem;
+using reports::CsvCell;
+using reports::CsvReader;
+using reports::CsvWriter;
+
+CsvCell num(double v) {
+  return std::isnan(v) ? CsvCell{} : CsvCell{v};
+}
+CsvCell text(const std::string& s) {
+  return s.empty() ? CsvCell{} : CsvCell{s};
+}
+CsvCell u64(std::uint64_t v) {
+  return CsvCell{v};
+}
+CsvCell i64(std::int64_t v) {
+  return CsvCell{v};
+}
+
+// Keeps only the rows of `file` whose trial column is in `done`, atomically.
+void filter_rows(const fs::path& file, const std::string& trial_column,
+                 const std::set<std::uint64_t>& done) {
+  if (!fs::exists(file) || fs::file_size(file) == 0) return;
+  // Cut a torn last line before parsing (an interrupted append).
+  {
+    CsvWriter w = CsvWriter::open_append(file, CsvReader::from_file(file).header());
+    w.close();
+  }
+  const CsvReader r = CsvReader::from_file(file);
+  std::vector<std::vector<CsvCell>> keep;
+  for (std::size_t i = 0; i < r.rows(); ++i) {
+    const auto t = r.get_int(i, trial_column);
+    if (!t || done.count(static_cast<std::uint64_t>(*t)) == 0) continue;
+    std::vector<CsvCell> row;
+    for (std::size_t c = 0; c < r.header().size(); ++c)
+      row.emplace_back(r.cell(i, c));
+    keep.push_back(std::move(row));
+  }
+  CsvWriter::write_atomic(file, r.header(), keep);
+}
+
+}  // namespace
+
+const std::vector<std::string> kEventsHeader = {"trial", "time_s", "source",
+                                                "name",  "state",  "detail"};
+const std::vector<std::string> kTransitionsHeader = {"trial", "time_s", "from",
+                                                     "to",    "event",  "correct"};
+const std::vector<std::string> kTimingHeader = {"index", "wall_time_s", "real_time_factor"};
+const std::vector<std::string> kSeriesHeader = {"time_s", "x",   "y",   "z",       "est_x", "est_y",
+                                                "est_z",  "agl", "soc", "voltage", "state"};
+
+std::vector<std::string> trials_header(const std::vector<std::string>& dispersed_names) {
+  std::vector<std::string> h = {"index",
+                                "seed",
+                                "outcome",
+                                "final_state",
+                                "injected_event",
+                                "injected_state",
+                                "injected_time_s",
+                                "fault_kind",
+                                "fault_onset_s",
+                                "fault_magnitude",
+                                "detected",
+                                "detection_latency_s",
+                                "false_alarms",
+                                "transitions",
+                                "incorrect_transitions",
+                                "waypoints",
+                                "planned_distance_m",
+                                "distance_flown_m",
+                                "mission_completion",
+                                "energy_used_wh",
+                                "landing_x",
+                                "landing_y",
+                                "landing_verdict",
+                                "sim_time_s",
+                                "digest",
+                                "error"};
+  for (const auto& d : dispersed_names)
+    h.push_back("disp." + d);
+  return h;
+}
+
+CampaignWriter::CampaignWriter(const fs::path& dir, const std::vector<std::string>& dispersed_names,
+                               bool resume)
+    : dir_(dir), dispersed_names_(dispersed_names) {
+  const fs::path trials = dir / "trials.csv";
+  if (!resume && fs::exists(trials)) {
+    throw std::runtime_error(dir.string() +
+                             ": already holds a campaign (trials.csv); use --resume to continue "
+                             "it or choose another --out");
+  }
+  fs::create_directories(dir / "series");
+  trials_ =
+      std::make_unique<CsvWriter>(CsvWriter::open_append(trials, trials_header(dispersed_names)));
+  if (resume) {
+    const CsvReader r = CsvReader::from_file(trials);
+    for (std::size_t i = 0; i < r.rows(); ++i) {
+      const auto idx = r.get_int(i, "index");
+      if (!idx) throw std::runtime_error(r.where(i) + ": empty trial index");
+      done_.push_back(static_cast<std::uint64_t>(*idx));
+    }
+    std::sort(done_.begin(), done_.end());
+    const std::set<std::uint64_t> done(done_.begin(), done_.end());
+    filter_rows(dir / "events.csv", "trial", done);
+    filter_rows(dir / "transitions.csv", "trial", done);
+    filter_rows(dir / "timing.csv", "index", done);
+  }
+  events_ = std::make_unique<CsvWriter>(CsvWriter::open_append(dir / "events.csv", kEventsHeader));
+  transitions_ = std::make_unique<CsvWriter>(
+      CsvWriter::open_append(dir / "transitions.csv", kTransitionsHeader));
+  timing_ = std::make_unique<CsvWriter>(CsvWriter::open_append(dir / "timing.csv", kTimingHeader));
+}
+
+CampaignWriter::~CampaignWriter() {
+  try {
+    close();
+  } catch (...) {  // NOLINT(bugprone-empty-catch): destructors must not throw
+  }
+}
+
+void CampaignWriter::close() {
+  for (auto* w : {trials_.get(), events_.get(), transitions_.get(), timing_.get()}) {
+    if (w != nullptr) w->close();
+  }
+}
+
+void CampaignWriter::write(const scenarios::TrialRecord& r) {
+  // 1. series, atomically
+  std::vector<std::vector<CsvCell>> series;
+  series.reserve(r.series.size());
+  for (const auto& s : r.series) {
+    series.push_back({num(s.time_s), num(s.x), num(s.y), num(s.z), num(s.est_x), num(s.est_y),
+                      num(s.est_z), num(s.agl), num(s.soc), num(s.voltage), text(s.state)});
+  }
+  CsvWriter::write_atomic(dir_ / "series" / (std::to_string(r.index) + ".csv"), kSeriesHeader,
+                          series);
+  // 2. events, transitions, timing
+  for (const auto& e : r.events) {
+    events_->write_row(
+        {u64(r.index), num(e.time_s), text(e.source), text(e.name), text(e.state), text(e.detail)});
+  }
+  for (const auto& t : r.transition_rows) {
+    transitions_->write_row({u64(r.index), num(t.time_s), text(t.from), text(t.to), text(t.event),
+                             i64(t.correct ? 1 : 0)});
+  }
+  timing_->write_row({u64(r.index), num(r.wall_time_s),
+                      num(r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : std::nan(""))});
+  // 3. the trial row: the commit point
+  std::vector<CsvCell> row = {u64(r.index),
+                              u64(r.seed),
+                              text(scenarios::outcome_name(r.outcome)),
+                              text(r.final_state),
+                              text(r.injected_event),
+                              text(r.injected_state),
+                              num(r.injected_time_s),
+                              text(r.fault_kind),
+                              num(r.fault_onset_s),
+                              num(r.fault_magnitude),
+                              r.detected < 0 ? CsvCell{} : i64(r.detected),
+                              num(r.detection_latency_s),
+                              i64(r.false_alarms),
+                              i64(r.transitions),
+                              i64(r.incorrect_transitions),
+                              i64(r.waypoints),
+                              num(r.planned_distance_m),
+                              num(r.distance_flown_m),
+                              num(r.mission_completion),
+                              num(r.energy_used_wh),
+                              num(r.landing_x),
+                              num(r.landing_y),
+                              text(r.landing_verdict),
+                              num(r.sim_time_s),
+                              text(r.digest),
+                              text(r.error)};
+  for (const auto& name : dispersed_names_) {
+    CsvCell cell;
+    for (const auto& [k, v] : r.dispersed) {
+      if (k == name) cell = text(v);
+    }
+    row.push_back(cell);
+  }
+  trials_->write_row(row);
+}
+
+void merge_campaign_dirs(const std::vector<fs::path>& shards, const fs::path& out) {
+  if (shards.empty()) throw std::runtime_error("merge: no shard directories given");
+  struct FileRows {
+    std::vector<std::string> header;
+    std::multimap<std::uint64_t, std::vector<CsvCell>> rows;  // stable for equal keys
+  };
+  std::map<std::string, FileRows> files;
+  const std::vector<std::pair<std::string, std::string>> kinds = {{"trials.csv", "index"},
+                                                                  {"events.csv", "trial"},
+                                                                  {"transitions.csv", "trial"},
+                                                                  {"timing.csv", "index"}};
+  std::set<std::uint64_t> seen;
+  for (const auto& dir : shards) {
+    if (!fs::exists(dir / "trials.csv")) {
+      throw std::runtime_error(dir.string() + ": not a campaign directory (no trials.csv)");
+    }
+    for (const auto& [file, key] : kinds) {
+      const fs::path p = dir / file;
+      if (!fs::exists(p)) throw std::runtime_error(p.string() + ": missing");
+      const CsvReader r = CsvReader::from_file(p);
+      FileRows& fr = files[file];
+      if (fr.header.empty()) {
+        fr.header = r.header();
+      } else if (fr.header != r.header()) {
+        throw std::runtime_error(p.string() + ": header differs from the other shards'");
+      }
+      for (std::size_t i = 0; i < r.rows(); ++i) {
+        const auto k = r.get_int(i, key);
+        if (!k) throw std::runtime_error(r.where(i) + ": empty " + key);
+        const auto t = static_cast<std::uint64_t>(*k);
+        if (file == "trials.csv" && !seen.insert(t).second) {
+          throw std::runtime_error(r.where(i) + ": trial " + std::to_string(t) +
+                                   " appears in more than one shard");
+        }
+        std::vector<CsvCell> row;
+        for (std::size_t c = 0; c < r.header().size(); ++c) {
+          row.emplace_back(r.cell(i, c).empty() ? CsvCell{} : CsvCell{r.cell(i, c)});
+        }
+        fr.rows.emplace(t, std::move(row));
+      }
+    }
+    fs::create_directories(out / "series");
+    for (const auto& e : fs::directory_iterator(dir / "series")) {
+      fs::copy_file(e.path(), out / "series" / e.path().filename(),
+                    fs::copy_options::overwrite_existing);
+    }
+  }
+  for (const auto& [file, fr] : files) {
+    std::vector<std::vector<CsvCell>> rows;
+    rows.reserve(fr.rows.size());
+    for (const auto& [k, row] : fr.rows)
+      rows.push_back(row);
+    CsvWriter::write_atomic(out / file, fr.header, rows);
+  }
+}
+
+}  // namespace msh::montecarlo

@@ -1,0 +1,54 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "engine/rng.hpp"
+
+namespace msh::scenarios {
+class YamlChecker;
+}
+
+namespace msh::montecarlo {
+
+/// A scalar distribution a campaign disperses a parameter with, drawn from our own RNG.
+///
+/// YAML forms: `{constant: v}`, `{uniform: [lo, hi]}`, `{uniform_int: [lo, hi]}` (inclusive),
+/// `{normal: [mean, sigma]}`, `{exponential: rate}`; any of them may add `clamp: [lo, hi]`.
+/// A bare number is a constant.
+class Distribution {
+ public:
+  enum class Kind { kConstant, kUniform, kUniformInt, kNormal, kExponential };
+
+  Distribution() = default;
+  static Distribution constant(double v);
+  /// Parses one of the YAML forms, with file:line:col errors.
+  static Distribution parse(const scenarios::YamlChecker& yc, const YAML::Node& node,
+                            const std::string& what);
+
+  /// One draw (uses the RNG even for constants? no: a constant draws nothing).
+  [[nodiscard]] double draw(engine::Rng& rng) const;
+  [[nodiscard]] bool is_integer() const { return kind_ == Kind::kUniformInt; }
+  [[nodiscard]] Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_ = Kind::kConstant;
+  double a_ = 0.0;
+  double b_ = 0.0;
+  double clamp_lo_ = -1e300;
+  double clamp_hi_ = 1e300;
+};
+
+/// A categorical choice among names with optional weights.
+struct Choice {
+  std::vector<std::string> names;
+  std::vector<double> weights;  // same size as names
+  [[nodiscard]] const std::string& draw(engine::Rng& rng) const {
+    return names[rng.choose_weighted(weights)];
+  }
+  static Choice parse(const scenarios::YamlChecker& yc, const YAML::Node& names,
+                      const YAML::Node& weights, const std::string& what);
+};
+
+}  // namespace msh::montecarlo

@@ -1,0 +1,144 @@
+#include "montecarlo/runner.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace msh::montecarlo {
+namespace {
+
+using Clock = std::chrono::steady_clock;  // measuring our own speed only, never behaviour
+
+scenarios::TrialRecord error_record(const TrialPlan& plan, const std::string& message) {
+  scenarios::TrialRecord r;
+  r.index = plan.index;
+  r.seed = plan.seed;
+  r.outcome = scenarios::Outcome::kError;
+  r.error = message;
+  r.dispersed = plan.dispersed;
+  return r;
+}
+
+// Progress on stderr: one rewritten line on a TTY, a plain line every 5 s otherwise.
+class Progress {
+ public:
+  Progress(bool enabled, std::uint64_t total)
+      : enabled_(enabled), tty_(isatty(STDERR_FILENO) != 0), total_(total), start_(Clock::now()) {}
+  void update(const scenarios::TrialRecord& r, std::uint64_t done) {
+    ++counts_[scenarios::outcome_name(r.outcome)];
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    if (!tty_ && done != total_ && now - last_ < std::chrono::seconds(5)) return;
+    last_ = now;
+    const double el = std::chrono::duration<double>(now - start_).count();
+    const double rate = el > 0 ? static_cast<double>(done) / el : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
+    std::string counts;
+    for (const auto& [k, v] : counts_)
+      counts += " " + k + "=" + std::to_string(v);
+    std::fprintf(stderr, "%s[%llu/%llu] %.1f trials/s ETA %.0fs%s%s", tty_ ? "\r" : "",
+                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
+                 rate, eta, counts.c_str(), tty_ ? "   " : "\n");
+    if (tty_ && done == total_) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  bool tty_;
+  std::uint64_t total_;
+  Clock::time_point start_;
+  Clock::time_point last_{};
+  std::map<std::string, int> counts_;
+};
+
+}  // namespace
+
+std::vector<std::uint64_t> shard_indices(std::uint64_t trials, int shard, int shard_count,
+                                         const std::vector<std::uint64_t>& done) {
+  std::vector<std::uint64_t> out;
+  for (std::uint64_t i = static_cast<std::uint64_t>(shard); i < trials;
+       i += static_cast<std::uint64_t>(shard_count)) {
+    if (!std::binary_search(done.begin(), done.end(), i)) out.push_back(i);
+  }
+  return out;
+}
+
+RunStats run_trials(const CampaignSpec& spec, const std::vector<std::uint64_t>& indices,
+                    const TrialFn& trial, const RecordSink& sink, const RunOptions& options) {
+  const auto start = Clock::now();
+  int threads = options.threads > 0
+                    ? options.threads
+                    : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  threads = std::max(
+      1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(1, indices.size()))));
+
+  std::mutex mu;
+  std::condition_variable cv;
+  std::map<std::size_t, scenarios::TrialRecord> ready;  // position in `indices` -> record
+  std::atomic<std::size_t> next{0};
+  int running = threads;  // guarded by mu
+  auto cancelled = [&] { return options.cancel != nullptr && options.cancel->load(); };
+
+  auto worker = [&] {
+    for (;;) {
+      if (cancelled()) break;
+      const std::size_t pos = next.fetch_add(1);
+      if (pos >= indices.size()) break;
+      const TrialPlan plan = plan_trial(spec, indices[pos]);
+      scenarios::TrialRecord rec;
+      const auto t0 = Clock::now();
+      try {
+        rec = trial(plan);
+      } catch (const std::exception& e) {
+        rec = error_record(plan, e.what());
+      } catch (...) {
+        rec = error_record(plan, "unknown exception");
+      }
+      rec.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      {
+        std::lock_guard lock(mu);
+        ready.emplace(pos, std::move(rec));
+      }
+      cv.notify_one();
+    }
+    {
+      std::lock_guard lock(mu);
+      --running;
+    }
+    cv.notify_one();
+  };
+
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(threads));
+  for (int i = 0; i < threads; ++i)
+    pool.emplace_back(worker);
+
+  RunStats stats;
+  Progress progress(options.progress, indices.size());
+  std::size_t emit = 0;
+  for (;;) {
+    std::unique_lock lock(mu);
+    cv.wait(lock, [&] { return ready.count(emit) != 0 || running == 0; });
+    if (ready.count(emit) == 0) break;  // all workers done and nothing more in order
+    auto node = ready.extract(emit);
+    lock.unlock();
+    progress.update(node.mapped(), emit + 1);
+    sink(std::move(node.mapped()));
+    ++stats.ran;
+    ++emit;
+  }
+  for (auto& t : pool)
+    t.join();
+  stats.interrupted = emit < indices.size();
+  stats.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return stats;
+}
+
+}  // namespace msh::montecarlo

@@ -1,0 +1,159 @@
+#include "montecarlo/campaign_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "scenarios/yaml_checker.hpp"
+
+namespace msh::montecarlo {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kTiny = std::string(MSH_SOURCE_DIR) + "/tests/data/campaigns/tiny.yaml";
+
+TEST(CampaignSpec, LoadsTinyCampaign) {
+  const CampaignSpec c = load_campaign_spec(kTiny);
+  EXPECT_EQ(c.name, "tiny");
+  EXPECT_EQ(c.trials, 24U);
+  EXPECT_EQ(c.seed, 77U);
+  ASSERT_TRUE(c.event);
+  EXPECT_EQ(c.event->events.names.size(), 3U);
+  EXPECT_EQ(c.event->states.names,
+            (std::vector<std::string>{"Init", "Takeoff", "Mission", "Land"}));
+  ASSERT_TRUE(c.fault);
+  EXPECT_EQ(c.fault->kinds.size(), 2U);
+  EXPECT_TRUE(c.waypoints && c.waypoints->is_integer());
+}
+
+TEST(CampaignSpec, PlanIsAPureFunctionOfIndex) {
+  const CampaignSpec c = load_campaign_spec(kTiny);
+  for (std::uint64_t i = 0; i < 24; ++i) {
+    const TrialPlan a = plan_trial(c, i);
+    const TrialPlan b = plan_trial(c, i);
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.dispersed, b.dispersed);
+    ASSERT_EQ(a.overrides.events.size(), 1U);
+    EXPECT_EQ(a.overrides.events[0].event, b.overrides.events[0].event);
+    EXPECT_EQ(a.overrides.events[0].delay_s, b.overrides.events[0].delay_s);
+  }
+  EXPECT_NE(plan_trial(c, 0).seed, plan_trial(c, 1).seed);
+}
+
+TEST(CampaignSpec, DispersionsFollowTheirDistributions) {
+  CampaignSpec c = load_campaign_spec(kTiny);
+  c.trials = 4000;
+  std::map<std::string, int> events;
+  std::map<std::string, int> states;
+  double wind_sum = 0.0;
+  int wp_min = 100;
+  int wp_max = 0;
+  for (std::uint64_t i = 0; i < c.trials; ++i) {
+    const TrialPlan p = plan_trial(c, i);
+    ++events[p.overrides.events.at(0).event];
+    const auto& e = p.overrides.events.at(0);
+    ++states[e.state];
+    if (e.state == "Init") {
+      EXPECT_LT(e.delay_s, 0.5);
+    }
+    wind_sum += *p.overrides.wind_mps;
+    wp_min = std::min(wp_min, *p.overrides.waypoints);
+    wp_max = std::max(wp_max, *p.overrides.waypoints);
+    EXPECT_GE(*p.overrides.initial_soc, 0.8);
+    EXPECT_LE(*p.overrides.initial_soc, 1.0);
+    ASSERT_EQ(p.overrides.faults.size(), 1U);
+    const auto& f = p.overrides.faults[0];
+    EXPECT_GE(f.onset_s, 30.0);
+    EXPECT_LT(f.onset_s, 300.0);
+    if (f.component == "rotor") {
+      EXPECT_LT(f.index, 6);
+    }
+  }
+  EXPECT_EQ(wp_min, 5);
+  EXPECT_EQ(wp_max, 15);
+  EXPECT_NEAR(wind_sum / 4000.0, 2.5, 0.1);
+  // weights 1:1:2
+  EXPECT_NEAR(events["StateEstimatorFailure"] / 4000.0, 0.5, 0.03);
+  EXPECT_NEAR(events["BatteryLow"] / 4000.0, 0.25, 0.03);
+  for (const char* s : {"Init", "Takeoff", "Mission", "Land"})
+    EXPECT_NEAR(states[s], 1000, 100);
+}
+
+TEST(CampaignSpec, EnumerationCoversEveryEventInEveryState) {
+  const fs::path dir = fs::temp_directory_path() / "msh_enum_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "x: 1\n";
+  std::ofstream(dir / "c.yaml") << "name: e\nscenario: s.yaml\nenumerate:\n"
+                                   "  events: [A, B, C]\n  states: {Init: 1, Land: 2}\n"
+                                   "  repeats: 3\n";
+  const CampaignSpec c = load_campaign_spec((dir / "c.yaml").string());
+  EXPECT_EQ(c.trials, 18U);
+  std::map<std::pair<std::string, std::string>, int> cells;
+  for (std::uint64_t i = 0; i < c.trials; ++i) {
+    const TrialPlan p = plan_trial(c, i);
+    const auto& e = p.overrides.events.at(0);
+    ++cells[{e.event, e.state}];
+  }
+  EXPECT_EQ(cells.size(), 6U);
+  for (const auto& [k, v] : cells)
+    EXPECT_EQ(v, 3) << k.first << "/" << k.second;
+}
+
+struct BadCase {
+  const char* yaml;
+  const char* expected;  // substring of the error
+};
+
+class BadCampaign : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadCampaign, GivesAClearError) {
+  const fs::path dir = fs::temp_directory_path() / "msh_bad_campaign";
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "x: 1\n";
+  const fs::path file = dir / "c.yaml";
+  std::ofstream(file) << GetParam().yaml;
+  try {
+    load_campaign_spec(file.string());
+    FAIL() << "expected an error for:\n" << GetParam().yaml;
+  } catch (const scenarios::YamlError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find(GetParam().expected), std::string::npos) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadCampaign,
+    ::testing::Values(
+        BadCase{"name: x\nscenario: s.yaml\ntrials: 3\nbogus: 1\n",
+                ":4:1: campaign: unknown key 'bogus'"},
+        BadCase{"name: x\nscenario: missing.yaml\ntrials: 3\n", "scenario: file"},
+        BadCase{"name: x\nscenario: s.yaml\n", "missing required key 'trials'"},
+        BadCase{"name: x\nscenario: s.yaml\ntrials: -4\n", "trials: -4 is outside"},
+        BadCase{"name: x\nscenario: s.yaml\ntrials: 2.5\n", "trials: expected an integer"},
+        BadCase{
+            "name: x\nscenario: s.yaml\ntrials: 3\ndispersions:\n  wind_mps: {uniform: [5, 1]}\n",
+            "need lo <= hi"},
+        BadCase{"name: x\nscenario: s.yaml\ntrials: 3\ndispersions:\n  wind_mps: {gauss: [5, 1]}\n",
+                "unknown key 'gauss'"},
+        BadCase{
+            "name: x\nscenario: s.yaml\ntrials: 3\ndispersions:\n  wind_mps: {normal: [1, abc]}\n",
+            "cannot read 'abc' as a number"},
+        BadCase{"name: x\nscenario: s.yaml\ntrials: 3\ndispersions:\n  event:\n    names: [A]\n"
+                "    states: {Init: -1}\n",
+                "max delay must be in"},
+        BadCase{"name: x\nscenario: s.yaml\ntrials: 3\ndispersions:\n  event:\n    names: [A, B]\n"
+                "    weights: [1]\n    states: {Init: 1}\n",
+                "one weight per name"},
+        BadCase{"name: x\nscenario: s.yaml\ntrials: 5\nenumerate:\n  events: [A]\n  states: {Init: "
+                "1}\n",
+                "does not match enumerate"},
+        BadCase{"name: x\nscenario: s.yaml\ntrials: [3\n", "c.yaml:"},
+        BadCase{"name: x\nscenario: s.yaml\ntrials: 3\ndispersions:\n  fault:\n    kinds: []\n"
+                "    onset_s: 3\n",
+                "non-empty list"}));
+
+}  // namespace
+}  // namespace msh::montecarlo
