@@ -1,0 +1,70 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "hardware/mavlink/frame.hpp"
+
+namespace msh::mavlink {
+
+/// What the parser saw. Every byte fed ends up in exactly one of: a good frame, a frame it
+/// skipped whole (unknown id, rejected signature), garbage_bytes (including the magic byte of
+/// every rejected candidate frame), or pending (an incomplete frame waiting for more bytes).
+struct ParserStats {
+  std::uint64_t bytes = 0;            // bytes fed
+  std::uint64_t frames = 0;           // good frames delivered
+  std::uint64_t frames_v1 = 0;        // of which MAVLink 1
+  std::uint64_t signed_frames = 0;    // of which signed (signature skipped, not verified)
+  std::uint64_t bad_crc = 0;          // candidate frames whose checksum did not match
+  std::uint64_t bad_length = 0;       // v2 length 0, or v1 length != the message's base length
+  std::uint64_t bad_header = 0;       // v2 incompat_flags with unknown bits
+  std::uint64_t unknown_message = 0;  // well-formed v2 frames of a message id this codec lacks
+  std::uint64_t signed_rejected = 0;  // signed frames dropped (ParserOptions::accept_signed off)
+  std::uint64_t garbage_bytes = 0;    // bytes outside any frame, and resync bytes
+};
+
+/// Parser settings.
+struct ParserOptions {
+  bool accept_v1 = true;      // parse MAVLink 1 (0xFE) frames too
+  bool accept_signed = true;  // deliver signed frames (signature skipped) or drop them
+};
+
+/// Byte-stream MAVLink parser that survives garbage, truncated and corrupted frames.
+///
+/// A candidate frame starts at a magic byte. When its header is implausible (unknown
+/// incompat bits, bad length) or its checksum fails, only that magic byte is dropped and the
+/// search resumes at the next byte, so a real frame hidden inside a corrupted or truncated
+/// one is still found. A well-formed v2 frame of an unknown message id cannot be checked (its
+/// CRC_EXTRA is unknown); it is skipped whole. Frames longer than the known definition (a
+/// newer dialect's extensions) are accepted and the extra bytes ignored.
+class Parser {
+ public:
+  /// Called for every good frame.
+  using FrameSink = std::function<void(const Frame&)>;
+
+  /// A parser with the given options.
+  explicit Parser(ParserOptions options = {});
+
+  /// Feeds bytes; calls `sink` for each complete good frame, in stream order.
+  void feed(std::span<const std::uint8_t> bytes, const FrameSink& sink);
+
+  /// Counters since construction.
+  [[nodiscard]] const ParserStats& stats() const { return stats_; }
+  /// Bytes held back as the start of an incomplete frame.
+  [[nodiscard]] std::size_t pending_bytes() const { return buffer_.size(); }
+
+ private:
+  enum class Step : std::uint8_t { kNeedMore, kConsumed };
+  Step try_frame(std::size_t start, std::size_t* consumed, const FrameSink& sink);
+  Step try_v2(std::size_t start, std::size_t* consumed, const FrameSink& sink);
+  Step try_v1(std::size_t start, std::size_t* consumed, const FrameSink& sink);
+
+  ParserOptions options_;
+  ParserStats stats_;
+  std::vector<std::uint8_t> buffer_;
+  Frame frame_;
+};
+
+}  // namespace msh::mavlink

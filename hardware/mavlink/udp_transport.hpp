@@ -1,0 +1,48 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "hardware/mavlink/transport.hpp"
+
+namespace msh::mavlink {
+
+/// Where a UDP link binds and where it sends.
+struct UdpConfig {
+  std::string bind_host = "127.0.0.1";  // numeric IPv4 or "localhost"; loopback by default
+  std::uint16_t bind_port = 0;          // 0: an ephemeral port (see UdpTransport::local_port)
+  std::string remote_host;              // empty: answer the last peer heard from
+  std::uint16_t remote_port = 0;
+};
+
+/// MAVLink over UDP (POSIX socket, non-blocking, IPv4). One frame or more per datagram.
+class UdpTransport final : public Transport {
+ public:
+  /// Opens and binds the socket; throws TransportError with the address on failure.
+  explicit UdpTransport(const UdpConfig& config);
+  ~UdpTransport() override;
+  UdpTransport(const UdpTransport&) = delete;
+  UdpTransport& operator=(const UdpTransport&) = delete;
+  UdpTransport(UdpTransport&&) = delete;
+  UdpTransport& operator=(UdpTransport&&) = delete;
+
+  bool write(std::span<const std::uint8_t> bytes) override;
+  std::size_t read(std::span<std::uint8_t> buffer) override;
+  [[nodiscard]] std::string describe() const override;
+
+  /// The bound local port (useful after binding port 0).
+  [[nodiscard]] std::uint16_t local_port() const { return local_port_; }
+  /// True once there is somewhere to send (a fixed remote, or a peer has been heard).
+  [[nodiscard]] bool has_peer() const { return has_peer_; }
+
+ private:
+  UdpConfig config_;
+  int fd_ = -1;
+  std::uint16_t local_port_ = 0;
+  bool has_peer_ = false;
+  bool fixed_peer_ = false;
+  std::uint32_t peer_addr_ = 0;  // network byte order
+  std::uint16_t peer_port_ = 0;  // network byte order
+};
+
+}  // namespace msh::mavlink
