@@ -9,7 +9,10 @@ namespace msh::terrain {
 
 Heightmap::Heightmap(int cols, int rows, double resolution, Eigen::Vector2d origin,
                      std::vector<float> heights)
-    : cols_(cols), rows_(rows), resolution_(resolution), origin_(origin),
+    : cols_(cols),
+      rows_(rows),
+      resolution_(resolution),
+      origin_(origin),
       heights_(std::move(heights)) {
   if (cols < 2 || rows < 2) throw std::invalid_argument("Heightmap: need at least 2x2 cells");
   if (!(resolution > 0.0) || !std::isfinite(resolution)) {

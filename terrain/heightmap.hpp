@@ -20,7 +20,7 @@ class Heightmap {
 
   [[nodiscard]] int cols() const { return cols_; }
   [[nodiscard]] int rows() const { return rows_; }
-  [[nodiscard]] double resolution() const { return resolution_; }  // [m]
+  [[nodiscard]] double resolution() const { return resolution_; }          // [m]
   [[nodiscard]] const Eigen::Vector2d& origin() const { return origin_; }  // [m]
   [[nodiscard]] const std::vector<float>& data() const { return heights_; }
   [[nodiscard]] float cell(int c, int r) const {

@@ -1,0 +1,154 @@
+#include "terrain/hazard_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+namespace msh::terrain {
+namespace {
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+bool positive(double v) {
+  return std::isfinite(v) && v > 0.0;
+}
+}  // namespace
+
+HazardMap::HazardMap(const Terrain& terrain, const HazardLimits& limits)
+    : HazardMap(terrain.heightmap, terrain.rocks, limits) {}
+
+HazardMap::HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks,
+                     const HazardLimits& limits)
+    : heightmap_(heightmap), rocks_(rocks.begin(), rocks.end()), limits_(limits) {
+  if (!positive(limits.max_slope_deg) || !positive(limits.max_roughness) ||
+      !(std::isfinite(limits.clearance) && limits.clearance >= 0.0) ||
+      !positive(limits.footprint_radius)) {
+    throw std::invalid_argument(
+        "HazardMap: limits must be finite, max_slope_deg/max_roughness/footprint_radius > 0, "
+        "clearance >= 0");
+  }
+  if (heightmap_.cols() < 2) throw std::invalid_argument("HazardMap: empty heightmap");
+  index_rocks();
+  const int cols = heightmap_.cols();
+  const int rows = heightmap_.rows();
+  cells_.resize(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const Eigen::Vector2d xy = heightmap_.cell_center(c, r);
+      cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+             static_cast<std::size_t>(c)] = assess(xy.x(), xy.y());
+    }
+  }
+}
+
+void HazardMap::index_rocks() {
+  bucket_size_ = std::max(2.0 * limits_.footprint_radius, 4.0 * heightmap_.resolution());
+  const Eigen::Vector2d ext = heightmap_.max_xy() - heightmap_.min_xy();
+  bucket_cols_ = static_cast<int>(ext.x() / bucket_size_) + 1;
+  bucket_rows_ = static_cast<int>(ext.y() / bucket_size_) + 1;
+  buckets_.assign(static_cast<std::size_t>(bucket_cols_) * static_cast<std::size_t>(bucket_rows_),
+                  {});
+  for (std::size_t i = 0; i < rocks_.size(); ++i) {
+    const Rock& rk = rocks_[i];
+    if (!(rk.height > limits_.clearance)) continue;
+    max_rock_radius_ = std::max(max_rock_radius_, 0.5 * rk.diameter);
+    const Eigen::Vector2d rel = (rk.center - heightmap_.min_xy()) / bucket_size_;
+    const int bc = std::clamp(static_cast<int>(std::floor(rel.x())), 0, bucket_cols_ - 1);
+    const int br = std::clamp(static_cast<int>(std::floor(rel.y())), 0, bucket_rows_ - 1);
+    buckets_[static_cast<std::size_t>(br) * static_cast<std::size_t>(bucket_cols_) +
+             static_cast<std::size_t>(bc)]
+        .push_back(static_cast<std::uint32_t>(i));
+  }
+}
+
+HazardAssessment HazardMap::assess(double x, double y) const {
+  HazardAssessment a;
+  const Heightmap& hm = heightmap_;
+  const double res = hm.resolution();
+  const double radius = std::max(limits_.footprint_radius, res);
+  const Eigen::Vector2d lo = hm.min_xy();
+  const Eigen::Vector2d hi = hm.max_xy();
+  if (!std::isfinite(x) || !std::isfinite(y) || x - radius < lo.x() - 1e-9 ||
+      x + radius > hi.x() + 1e-9 || y - radius < lo.y() - 1e-9 || y + radius > hi.y() + 1e-9) {
+    a.flags = kHazardOutside;
+    return a;
+  }
+  // Least-squares plane z = p0 + p1 dx + p2 dy over the cells in the disc; heights relative to
+  // the first cell to keep precision at large absolute elevations.
+  const int c0 = std::max(0, static_cast<int>(std::ceil((x - radius - lo.x()) / res)));
+  const int c1 = std::min(hm.cols() - 1, static_cast<int>(std::floor((x + radius - lo.x()) / res)));
+  const int r0 = std::max(0, static_cast<int>(std::ceil((y - radius - lo.y()) / res)));
+  const int r1 = std::min(hm.rows() - 1, static_cast<int>(std::floor((y + radius - lo.y()) / res)));
+  const double r2 = radius * radius;
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atz = Eigen::Vector3d::Zero();
+  double zref = 0.0;
+  bool have_ref = false;
+  int n = 0;
+  for (int r = r0; r <= r1; ++r) {
+    const double dy = lo.y() + r * res - y;
+    for (int c = c0; c <= c1; ++c) {
+      const double dx = lo.x() + c * res - x;
+      if (dx * dx + dy * dy > r2) continue;
+      if (!have_ref) {
+        zref = hm.cell(c, r);
+        have_ref = true;
+      }
+      const double z = hm.cell(c, r) - zref;
+      const Eigen::Vector3d row(1.0, dx, dy);
+      ata += row * row.transpose();
+      atz += row * z;
+      ++n;
+    }
+  }
+  if (n < 3) {
+    a.flags = kHazardOutside;
+    return a;
+  }
+  const Eigen::Vector3d p = ata.ldlt().solve(atz);
+  a.slope_deg = std::atan(std::hypot(p.y(), p.z())) * kRadToDeg;
+  for (int r = r0; r <= r1; ++r) {
+    const double dy = lo.y() + r * res - y;
+    for (int c = c0; c <= c1; ++c) {
+      const double dx = lo.x() + c * res - x;
+      if (dx * dx + dy * dy > r2) continue;
+      const double dev = std::abs(hm.cell(c, r) - zref - (p.x() + p.y() * dx + p.z() * dy));
+      a.roughness = std::max(a.roughness, dev);
+    }
+  }
+  // Rocks above the clearance whose disc touches the footprint.
+  const double reach = limits_.footprint_radius + max_rock_radius_;
+  const int b0 = std::max(0, static_cast<int>(std::floor((x - reach - lo.x()) / bucket_size_)));
+  const int b1 =
+      std::min(bucket_cols_ - 1, static_cast<int>(std::floor((x + reach - lo.x()) / bucket_size_)));
+  const int q0 = std::max(0, static_cast<int>(std::floor((y - reach - lo.y()) / bucket_size_)));
+  const int q1 =
+      std::min(bucket_rows_ - 1, static_cast<int>(std::floor((y + reach - lo.y()) / bucket_size_)));
+  for (int br = q0; br <= q1; ++br) {
+    for (int bc = b0; bc <= b1; ++bc) {
+      for (std::uint32_t i :
+           buckets_[static_cast<std::size_t>(br) * static_cast<std::size_t>(bucket_cols_) +
+                    static_cast<std::size_t>(bc)]) {
+        const Rock& rk = rocks_[i];
+        const double touch = limits_.footprint_radius + 0.5 * rk.diameter;
+        if ((rk.center - Eigen::Vector2d(x, y)).squaredNorm() < touch * touch) {
+          a.max_rock_height = std::max(a.max_rock_height, rk.height);
+        }
+      }
+    }
+  }
+  if (a.slope_deg > limits_.max_slope_deg) a.flags |= kHazardSlope;
+  if (a.roughness > limits_.max_roughness) a.flags |= kHazardRoughness;
+  if (a.max_rock_height > limits_.clearance) a.flags |= kHazardRock;
+  return a;
+}
+
+double HazardMap::safe_fraction() const {
+  const auto n = std::count_if(cells_.begin(), cells_.end(),
+                               [](const HazardAssessment& a) { return a.safe(); });
+  return static_cast<double>(n) / static_cast<double>(cells_.size());
+}
+
+}  // namespace msh::terrain
