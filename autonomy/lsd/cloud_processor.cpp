@@ -120,13 +120,20 @@ PlaneFit CloudProcessor::fit_plane(std::span<const HeightSample> points) const {
   if (!ransac.computeModel()) {
     return fit;
   }
-  Eigen::VectorXf coeffs;
-  ransac.getModelCoefficients(coeffs);
+  Eigen::VectorXf raw;
+  ransac.getModelCoefficients(raw);
   pcl::Indices inliers;
   ransac.getInliers(inliers);
-  if (coeffs.size() != 4) {
+  if (raw.size() != 4 || inliers.size() < 3) {
     return fit;
   }
+  // Least-squares refinement on the inliers, then the inliers of the refined plane.
+  Eigen::VectorXf coeffs;
+  model->optimizeModelCoefficients(inliers, raw, coeffs);
+  if (coeffs.size() != 4) {
+    coeffs = raw;
+  }
+  model->selectWithinDistance(coeffs, fit.threshold, inliers);
   Eigen::Vector3d nrm(coeffs[0], coeffs[1], coeffs[2]);
   double d_local = coeffs[3];
   const double len = nrm.norm();

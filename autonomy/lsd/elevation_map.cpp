@@ -5,9 +5,11 @@
 
 namespace msh::autonomy::lsd {
 
-void ElevationCell::add(double z, double w) {
+void ElevationCell::add(double z, double w, double ox, double oy) {
   // Weighted incremental mean and sum of squares (West 1979).
   const double new_sum_w = sum_w + w;
+  dx = static_cast<float>(dx + (ox - dx) * w / new_sum_w);
+  dy = static_cast<float>(dy + (oy - dy) * w / new_sum_w);
   const double delta = z - mean;
   const double r = delta * w / new_sum_w;
   mean += r;
@@ -127,7 +129,11 @@ void ElevationMap::insert(std::span<const HeightSample> samples) {
       if (!locate(l, s.p_W.x(), s.p_W.y(), &c, &r)) {
         continue;
       }
-      layers_[static_cast<std::size_t>(l)][index(c, r)].add(s.p_W.z(), w);
+      const Eigen::Vector2d o = origin(l);
+      const double res = resolution(l);
+      layers_[static_cast<std::size_t>(l)][index(c, r)].add(s.p_W.z(), w,
+                                                            s.p_W.x() - (o.x() + (c + 0.5) * res),
+                                                            s.p_W.y() - (o.y() + (r + 0.5) * res));
     }
   }
 }
@@ -153,6 +159,13 @@ void ElevationMap::fuse(std::vector<FusedCell>* out) const {
         // A coarse cell says little about where inside it the height is: its spread counts.
         f.variance = e.variance_of_mean() + (l > 0 ? spread : 0.0);
         f.level = l;
+        // The mean was measured at the source cell's centroid.
+        const double res = resolution(l);
+        const Eigen::Vector2d o = origin(l);
+        const Eigen::Vector2d o0 = origin(0);
+        const double r0 = resolution(0);
+        f.dx = (o.x() + (((c + off) >> l) + 0.5) * res + e.dx) - (o0.x() + (c + 0.5) * r0);
+        f.dy = (o.y() + (((r + off) >> l) + 0.5) * res + e.dy) - (o0.y() + (r + 0.5) * r0);
         break;
       }
     }

@@ -21,10 +21,12 @@ struct ElevationCell {
   double sum_w = 0.0;  // sum of 1/sigma^2 of the fused points [1/m^2]
   double mean = 0.0;   // weighted mean height [m]
   double m2 = 0.0;     // sum of w * (z - mean)^2 [-]
+  float dx = 0.0F;     // weighted mean x of the points relative to the cell centre [m]
+  float dy = 0.0F;     // weighted mean y of the points relative to the cell centre [m]
   int count = 0;       // fused points [-]
 
-  /// Fuses one height z [m] with weight w = 1/sigma^2 [1/m^2].
-  void add(double z, double w);
+  /// Fuses one height z [m] at (ox, oy) from the cell centre [m] with weight w = 1/sigma^2.
+  void add(double z, double w, double ox = 0.0, double oy = 0.0);
   /// Variance of the mean height [m^2] (the Kalman posterior of a constant height).
   [[nodiscard]] double variance_of_mean() const { return sum_w > 0.0 ? 1.0 / sum_w : 0.0; }
   /// Spread of the terrain inside the cell with the expected measurement-noise part removed
@@ -38,6 +40,8 @@ struct FusedCell {
   double mean = 0.0;           // [m]
   double variance = 0.0;       // uncertainty of the height of this cell [m^2]
   double intrinsic_std = 0.0;  // terrain spread inside the (source) cell [m]
+  double dx = 0.0;             // where the mean was measured, from this cell's centre [m]
+  double dy = 0.0;             // [m]
   int level = -1;              // layer the value came from, -1 = unobserved
 };
 

@@ -87,8 +87,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
     for (std::size_t c = 0; c < un; ++c) {
       const FusedCell& f = fused_[r * un + c];
       if (f.level >= 0) {
-        const double x = static_cast<double>(c);
-        const double y = static_cast<double>(r);
+        // Cell units, at the centroid of the points behind the mean.
+        const double x = static_cast<double>(c) + f.dx / res;
+        const double y = static_cast<double>(r) + f.dy / res;
         const double z = f.mean - z_ref;
         row[kN] += 1.0;
         row[kX] += x;
@@ -162,15 +163,19 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       HazardCell& h = out->data[i];
       h.coverage = static_cast<float>(cnt / window_cells);
       h.slope = static_cast<float>(std::atan(std::hypot(ga, gb) * tan_unit));
-      h.roughness = static_cast<float>(std::sqrt(std::max(0.0, rss) / cnt + s[kSpread] / cnt));
+      // Roughness of the terrain: the residual less what the cell-mean noise explains, plus the
+      // spread inside the cells.
+      h.roughness = static_cast<float>(
+          std::sqrt(std::max(0.0, (rss - s[kVar]) / cnt) + std::max(0.0, s[kSpread]) / cnt));
       h.sigma = static_cast<float>(std::sqrt(std::max(0.0, s[kVar]) / cnt));
       h.plane_z = static_cast<float>(z0 + z_ref);
       h.observed = h.coverage >= static_cast<float>(params_.min_coverage);
       const FusedCell& f = fused_[i];
       if (f.level >= 0) {
         const double z = f.mean - z_ref;
-        top_[i] = static_cast<float>(std::max(0.0, z + 2.0 * f.intrinsic_std - z0));
-        bottom_[i] = static_cast<float>(std::max(0.0, z0 - (z - 2.0 * f.intrinsic_std)));
+        const double at = z0 + ga * (f.dx / res) + gb * (f.dy / res);
+        top_[i] = static_cast<float>(std::max(0.0, z + 2.0 * f.intrinsic_std - at));
+        bottom_[i] = static_cast<float>(std::max(0.0, at - (z - 2.0 * f.intrinsic_std)));
       }
     }
   }

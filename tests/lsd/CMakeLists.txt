@@ -1,0 +1,5 @@
+# Landing Site Detection: unit tests on synthetic clouds (planes, tilted planes, box rocks).
+msh_test(lsd_test
+  SOURCES elevation_map_test.cpp hazard_segmenter_test.cpp cloud_processor_test.cpp
+          landing_site_manager_test.cpp lsd_params_test.cpp
+  LIBS msh_autonomy)

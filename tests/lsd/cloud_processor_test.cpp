@@ -1,0 +1,105 @@
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "autonomy/lsd/cloud_processor.hpp"
+#include "lsd_test_support.hpp"
+
+namespace msh::autonomy::lsd {
+namespace {
+
+TEST(CloudProcessor, DownsamplesTransformsAndAssignsRangeSigma) {
+  LsdParams p;
+  CloudProcessor cp(p);
+  test::FrameSpec spec;
+  spec.p_WC = Eigen::Vector3d(100.0, -50.0, 12.0);
+  spec.min_xy = Eigen::Vector2d(95.0, -55.0);
+  spec.max_xy = Eigen::Vector2d(105.0, -45.0);
+  spec.spacing = 0.03;  // denser than the 0.1 m leaf
+  spec.k = 0.0005F;
+  spec.add_noise = false;
+  const DepthFrame f = test::make_frame([](double, double) { return 2.0; }, spec);
+  std::vector<HeightSample> out;
+  cp.process(f, &out);
+  ASSERT_FALSE(out.empty());
+  EXPECT_LT(out.size(), f.points_C.size() / 4);  // 0.03 m grid into 0.1 m voxels
+  for (const HeightSample& s : out) {
+    EXPECT_NEAR(s.p_W.z(), 2.0, 1e-3);  // the plane, in the world frame
+    EXPECT_GE(s.p_W.x(), 94.9F);
+    EXPECT_LE(s.p_W.x(), 105.1F);
+    const double range = (s.p_W.cast<double>() - spec.p_WC).norm();
+    EXPECT_NEAR(s.sigma, std::max(p.min_point_sigma, 0.0005 * range * range), 2e-3);
+  }
+}
+
+TEST(CloudProcessor, DropsFarNoisyAndInvalidPoints) {
+  LsdParams p;
+  p.max_range = 20.0;
+  CloudProcessor cp(p);
+  DepthFrame f;
+  f.range_sigma_per_m = 0.001F;  // sigma 0.3 m at 17.3 m
+  f.points_C = {Eigen::Vector3f(0, 0, 5), Eigen::Vector3f(0, 0, 18), Eigen::Vector3f(0, 0, 25),
+                Eigen::Vector3f(0, 0, -5), Eigen::Vector3f(std::nanf(""), 0, 5)};
+  std::vector<HeightSample> out;
+  cp.process(f, &out);
+  ASSERT_EQ(out.size(), 1U);  // 18 m is too noisy, 25 m too far, -5 behind, NaN invalid
+  EXPECT_NEAR(out[0].p_W.z(), 5.0F, 1e-5);
+}
+
+std::vector<HeightSample> plane_with_outliers() {
+  test::TestRng rng(7);
+  std::vector<HeightSample> pts;
+  const double g = std::tan(4.0 * M_PI / 180.0);
+  for (int i = 0; i < 400; ++i) {
+    const double x = 300.0 + 2.0 * rng.uniform();
+    const double y = -20.0 + 2.0 * rng.uniform();
+    double z = 10.0 + g * x + 0.005 * rng.normal();
+    if (i % 5 == 0) {
+      z += 0.3 + rng.uniform();  // 20 % outliers above
+    }
+    pts.push_back(
+        {Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)),
+         0.01F});
+  }
+  return pts;
+}
+
+TEST(CloudProcessor, RansacFindsThePlaneUnderOutliers) {
+  LsdParams p;
+  CloudProcessor cp(p);
+  const auto pts = plane_with_outliers();
+  const PlaneFit fit = cp.fit_plane(pts);
+  ASSERT_TRUE(fit.ok);
+  EXPECT_NEAR(fit.slope, 4.0 * M_PI / 180.0, 0.01);
+  EXPECT_NEAR(fit.inlier_fraction, 0.8, 0.02);
+  EXPECT_NEAR(fit.rock_points, 80, 5);
+  // Plane through (300, -20, 10 + g * 300).
+  const Eigen::Vector3d q(300.0, -20.0, 10.0 + std::tan(4.0 * M_PI / 180.0) * 300.0);
+  EXPECT_NEAR(fit.coefficients.head<3>().dot(q) + fit.coefficients[3], 0.0, 0.01);
+}
+
+TEST(CloudProcessor, RansacIsDeterministicForAFixedSeed) {
+  LsdParams p;
+  const auto pts = plane_with_outliers();
+  CloudProcessor a(p);
+  CloudProcessor b(p);
+  const PlaneFit f1 = a.fit_plane(pts);
+  const PlaneFit f2 = a.fit_plane(pts);  // same object again: the sampler restarts from the seed
+  const PlaneFit f3 = b.fit_plane(pts);
+  ASSERT_TRUE(f1.ok);
+  EXPECT_EQ(std::memcmp(f1.coefficients.data(), f2.coefficients.data(), sizeof(double) * 4), 0);
+  EXPECT_EQ(std::memcmp(f1.coefficients.data(), f3.coefficients.data(), sizeof(double) * 4), 0);
+  EXPECT_EQ(f1.inlier_fraction, f3.inlier_fraction);
+  // Another seed is just as good a plane (and is honoured: the fits are not required to differ,
+  // but both must be valid).
+  p.ransac_seed = 987654321U;
+  CloudProcessor c(p);
+  const PlaneFit f4 = c.fit_plane(pts);
+  ASSERT_TRUE(f4.ok);
+  EXPECT_NEAR(f4.slope, f1.slope, 0.01);
+}
+
+}  // namespace
+}  // namespace msh::autonomy::lsd

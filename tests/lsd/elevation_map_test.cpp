@@ -1,0 +1,85 @@
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "autonomy/lsd/elevation_map.hpp"
+
+namespace msh::autonomy::lsd {
+namespace {
+
+TEST(ElevationCell, InverseVarianceFusionMatchesClosedForm) {
+  // z = 1 (sigma 0.1) and z = 2 (sigma 0.2): mean = (100 * 1 + 25 * 2) / 125 = 1.2,
+  // variance of the mean = 1 / 125 = 0.008.
+  ElevationCell c;
+  c.add(1.0, 100.0);
+  c.add(2.0, 25.0);
+  EXPECT_NEAR(c.mean, 1.2, 1e-12);
+  EXPECT_NEAR(c.variance_of_mean(), 0.008, 1e-12);
+  // m2 = 100 * 0.2^2 + 25 * 0.8^2 = 20; intrinsic = (20 - 1) / 125.
+  EXPECT_NEAR(c.m2, 20.0, 1e-9);
+  EXPECT_NEAR(c.intrinsic_variance(), 19.0 / 125.0, 1e-9);
+  EXPECT_EQ(c.count, 2);
+}
+
+TEST(ElevationCell, PureNoiseHasNoIntrinsicSpread) {
+  ElevationCell c;
+  c.add(0.0, 1.0);
+  c.add(0.5, 1.0);  // m2 = 0.125 < count - 1
+  EXPECT_EQ(c.intrinsic_variance(), 0.0);
+}
+
+TEST(ElevationMap, PointsGoToTheLayersTheirSigmaAllows) {
+  LsdParams p;  // 0.2 m fine cells, 3 layers, level_sigma_ratio 0.5
+  ElevationMap map(p);
+  map.follow(Eigen::Vector2d(0.0, 0.0));
+  const std::vector<HeightSample> s = {
+      {Eigen::Vector3f(0.05F, 0.05F, 1.0F), 0.05F},  // fine enough for layer 0
+      {Eigen::Vector3f(2.05F, 2.05F, 3.0F), 0.15F},  // layers 1, 2 only
+  };
+  map.insert(s);
+  int c = 0;
+  int r = 0;
+  ASSERT_TRUE(map.locate(0, 0.05, 0.05, &c, &r));
+  EXPECT_EQ(map.cell(0, c, r).count, 1);
+  EXPECT_NEAR(map.cell(0, c, r).mean, 1.0, 1e-6);
+  ASSERT_TRUE(map.locate(0, 2.05, 2.05, &c, &r));
+  EXPECT_EQ(map.cell(0, c, r).count, 0);
+  ASSERT_TRUE(map.locate(1, 2.05, 2.05, &c, &r));
+  EXPECT_EQ(map.cell(1, c, r).count, 1);
+
+  // The fused fine layer fills the unobserved fine cell from layer 1.
+  std::vector<FusedCell> fused;
+  map.fuse(&fused);
+  ASSERT_TRUE(map.locate(0, 2.05, 2.05, &c, &r));
+  const FusedCell& f = fused[static_cast<std::size_t>(r * map.cells() + c)];
+  EXPECT_EQ(f.level, 1);
+  EXPECT_NEAR(f.mean, 3.0, 1e-6);
+}
+
+TEST(ElevationMap, RecentringKeepsCellsAtTheirWorldPosition) {
+  LsdParams p;
+  ElevationMap map(p);
+  map.follow(Eigen::Vector2d(0.0, 0.0));
+  const std::vector<HeightSample> s = {{Eigen::Vector3f(5.1F, -3.1F, 7.0F), 0.02F}};
+  map.insert(s);
+  EXPECT_FALSE(map.follow(Eigen::Vector2d(1.0, 0.0)));  // within recentre_distance
+  EXPECT_TRUE(map.follow(Eigen::Vector2d(6.0, 1.0)));
+  EXPECT_NEAR(map.centre().x(), 6.4, 1e-9);  // snapped to the 0.8 m coarsest grid
+  EXPECT_NEAR(map.centre().y(), 0.8, 1e-9);
+  for (int l = 0; l < map.levels(); ++l) {
+    int c = 0;
+    int r = 0;
+    ASSERT_TRUE(map.locate(l, 5.1, -3.1, &c, &r));
+    EXPECT_EQ(map.cell(l, c, r).count, 1) << "layer " << l;
+    EXPECT_NEAR(map.cell(l, c, r).mean, 7.0, 1e-6);
+  }
+  // Flying far away drops it.
+  EXPECT_TRUE(map.follow(Eigen::Vector2d(200.0, 0.0)));
+  int c = 0;
+  int r = 0;
+  EXPECT_FALSE(map.locate(0, 5.1, -3.1, &c, &r));
+}
+
+}  // namespace
+}  // namespace msh::autonomy::lsd
