@@ -61,8 +61,10 @@
 // 0 GLOBAL and 5 GLOBAL_INT: alt AMSL, minus the home altitude; 2 MISSION: DO_/CONDITION_
 // items only; 1 LOCAL_NED: params 5,6,7 are north, east, down [m]; 10 GLOBAL_TERRAIN_ALT and
 // others: error. plannedHomePosition [lat, lon, alt AMSL] is the home; cruiseSpeed /
-// hoverSpeed give the default speed (hoverSpeed for multirotors, vehicleType 2/13/14,
-// else cruiseSpeed).
+// hoverSpeed give the default speed (hoverSpeed for rotorcraft, vehicleType 2/3/4/13/14/15,
+// else cruiseSpeed). Unknown top-level keys, non-empty geoFence / rallyPoints and
+// autoContinue false are warnings (MissionPlan::warnings); the plan's altitudes are always
+// relative to home, so the QGC import uses WGS-84 for lat/lon.
 #include <stdexcept>
 #include <string>
 #include <string_view>

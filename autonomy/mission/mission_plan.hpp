@@ -152,9 +152,9 @@ struct MissionPlan {
 
 /// The points of a landing-site search pattern centred at `center` (xy), at z = task
 /// altitude, in flight order:
-///  - lawnmower (boustrophedon): rows parallel to x (east), `spacing` apart, the first and last
-///    half a spacing inside the disc of `radius`, each row clipped to the disc, alternate rows
-///    reversed;
+///  - lawnmower (boustrophedon): rows parallel to x (east), `spacing` apart, symmetric about
+///    the centre and none closer than spacing/2 to the rim (one row through the centre if
+///    2 radius < spacing), each row clipped to the disc, alternate rows reversed;
 ///  - spiral: Archimedean spiral r = spacing * theta / (2 pi) from the centre outwards to
 ///    `radius`, sampled every ~spacing of arc length (at least 8 points per turn).
 /// Throws std::invalid_argument for non-positive radius/spacing.

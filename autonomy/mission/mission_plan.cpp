@@ -1,0 +1,218 @@
+#include "autonomy/mission/mission_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace msh::autonomy {
+
+namespace {
+
+template <typename T>
+bool compare(Condition::Op op, const T& a, const T& b) {
+  switch (op) {
+    case Condition::Op::kEq:
+      return a == b;
+    case Condition::Op::kNe:
+      return a != b;
+    case Condition::Op::kLt:
+      return a < b;
+    case Condition::Op::kLe:
+      return a <= b;
+    case Condition::Op::kGt:
+      return a > b;
+    case Condition::Op::kGe:
+      return a >= b;
+  }
+  return false;
+}
+
+bool is_number(const ConditionValue& v) {
+  return std::holds_alternative<std::int64_t>(v) || std::holds_alternative<double>(v);
+}
+
+double as_double(const ConditionValue& v) {
+  return std::holds_alternative<double>(v) ? std::get<double>(v)
+                                           : static_cast<double>(std::get<std::int64_t>(v));
+}
+
+}  // namespace
+
+bool Condition::holds(const ConditionValue* actual) const {
+  if (actual == nullptr) return false;
+  if (is_number(*actual) && is_number(value)) {
+    if (std::holds_alternative<std::int64_t>(*actual) &&
+        std::holds_alternative<std::int64_t>(value)) {
+      return compare(op, std::get<std::int64_t>(*actual), std::get<std::int64_t>(value));
+    }
+    return compare(op, as_double(*actual), as_double(value));
+  }
+  if (actual->index() != value.index()) return false;
+  if (op != Op::kEq && op != Op::kNe) return false;
+  const bool equal = *actual == value;
+  return op == Op::kEq ? equal : !equal;
+}
+
+const char* Condition::op_name(Op op) {
+  switch (op) {
+    case Op::kEq:
+      return "==";
+    case Op::kNe:
+      return "!=";
+    case Op::kLt:
+      return "<";
+    case Op::kLe:
+      return "<=";
+    case Op::kGt:
+      return ">";
+    case Op::kGe:
+      return ">=";
+  }
+  return "?";
+}
+
+bool Condition::parse_op(std::string_view text, Op* op) {
+  static constexpr std::pair<const char*, Op> kOps[] = {{"==", Op::kEq}, {"!=", Op::kNe},
+                                                        {"<", Op::kLt},  {"<=", Op::kLe},
+                                                        {">", Op::kGt},  {">=", Op::kGe}};
+  for (const auto& [name, o] : kOps) {
+    if (text == name) {
+      *op = o;
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* waypoint_kind_name(WaypointKind kind) {
+  switch (kind) {
+    case WaypointKind::kTakeoff:
+      return "takeoff";
+    case WaypointKind::kWaypoint:
+      return "waypoint";
+    case WaypointKind::kLand:
+      return "land";
+    case WaypointKind::kReturnToLaunch:
+      return "rtl";
+  }
+  return "?";
+}
+
+std::vector<Eigen::Vector3d> search_pattern(const LandingSiteSearchTask& task,
+                                            const Eigen::Vector3d& center) {
+  const double r = task.radius_m;
+  const double s = task.spacing_m;
+  if (!(r > 0.0) || !(s > 0.0) || !std::isfinite(r) || !std::isfinite(s)) {
+    throw std::invalid_argument("search pattern: radius and spacing must be > 0");
+  }
+  std::vector<Eigen::Vector3d> pts;
+  const double z = task.altitude_m;
+  if (task.pattern == SearchPattern::kLawnmower) {
+    // Rows symmetric about the centre, `s` apart, none closer than s/2 to the rim.
+    const int rows = 2.0 * r < s ? 1 : static_cast<int>(std::floor((2.0 * r - s) / s + 1e-9)) + 1;
+    const double y0 = -0.5 * s * (rows - 1);
+    for (int k = 0; k < rows; ++k) {
+      const double y = y0 + s * k;
+      const double hw = std::sqrt(std::max(0.0, r * r - y * y));
+      const double xa = (k % 2 == 0) ? -hw : hw;
+      pts.emplace_back(center.x() + xa, center.y() + y, z);
+      pts.emplace_back(center.x() - xa, center.y() + y, z);
+    }
+    return pts;
+  }
+  // Archimedean spiral r = b * theta, b = s / (2 pi): successive turns are s apart.
+  const double b = s / (2.0 * std::numbers::pi);
+  double theta = 0.0;
+  pts.emplace_back(center.x(), center.y(), z);
+  while (b * theta < r) {
+    const double rho = b * theta;
+    const double dtheta = std::min(2.0 * std::numbers::pi / 8.0, s / std::sqrt(rho * rho + b * b));
+    theta += dtheta;
+    const double rr = std::min(b * theta, r);
+    pts.emplace_back(center.x() + rr * std::cos(theta), center.y() + rr * std::sin(theta), z);
+  }
+  return pts;
+}
+
+double polyline_length(const std::vector<Eigen::Vector3d>& points) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i)
+    len += (points[i] - points[i - 1]).norm();
+  return len;
+}
+
+MissionStats MissionPlan::statistics(const StatsOptions& options,
+                                     const Eigen::Vector3d& start) const {
+  MissionStats st;
+  Eigen::Vector3d pos = start;
+  const auto fly = [&](const Eigen::Vector3d& to, double speed, LegStats* leg) {
+    const Eigen::Vector3d d = to - pos;
+    const double h = std::hypot(d.x(), d.y());
+    const double len = d.norm();
+    st.horizontal_m += h;
+    st.vertical_m += std::abs(d.z());
+    leg->length_m += len;
+    leg->duration_s += speed > 0.0 ? len / speed : 0.0;
+    pos = to;
+  };
+  const auto vertical = [&](double z, double rate, LegStats* leg) {
+    const double dz = std::abs(z - pos.z());
+    st.vertical_m += dz;
+    leg->length_m += dz;
+    leg->duration_s += rate > 0.0 ? dz / rate : 0.0;
+    pos.z() = z;
+  };
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    const Waypoint& wp = waypoints[i];
+    LegStats leg;
+    leg.waypoint = i;
+    const double speed = wp.speed_mps > 0.0 ? wp.speed_mps : default_speed_mps;
+    switch (wp.kind) {
+      case WaypointKind::kTakeoff:
+        vertical(wp.p_W.z(), options.climb_rate_mps, &leg);
+        break;
+      case WaypointKind::kWaypoint:
+        fly(wp.p_W, speed, &leg);
+        break;
+      case WaypointKind::kLand:
+        fly({wp.p_W.x(), wp.p_W.y(), pos.z()}, speed, &leg);
+        vertical(0.0, options.descent_rate_mps, &leg);
+        break;
+      case WaypointKind::kReturnToLaunch:
+        fly({0.0, 0.0, pos.z()}, speed, &leg);
+        vertical(0.0, options.descent_rate_mps, &leg);
+        break;
+    }
+    double hover = 0.0;
+    for (const Task& t : wp.tasks) {
+      if (t.condition && !options.include_conditional_tasks) continue;
+      if (const auto* sci = std::get_if<ScienceTask>(&t.payload)) {
+        hover += sci->duration_s;
+      } else if (const auto* srch = std::get_if<LandingSiteSearchTask>(&t.payload)) {
+        const Eigen::Vector3d back = pos;
+        std::vector<Eigen::Vector3d> path{pos};
+        const auto pattern = search_pattern(*srch, pos);
+        path.insert(path.end(), pattern.begin(), pattern.end());
+        path.push_back(back);
+        for (std::size_t k = 1; k < path.size(); ++k) {
+          const Eigen::Vector3d d = path[k] - path[k - 1];
+          st.horizontal_m += std::hypot(d.x(), d.y());
+          st.vertical_m += std::abs(d.z());
+        }
+        const double len = polyline_length(path);
+        leg.length_m += len;
+        leg.duration_s += len / speed;
+      }
+    }
+    st.flight_time_s += leg.duration_s;
+    leg.duration_s += hover;
+    st.task_time_s += hover;
+    st.path_length_m += leg.length_m;
+    st.legs.push_back(leg);
+  }
+  st.duration_s = st.flight_time_s + st.task_time_s;
+  return st;
+}
+
+}  // namespace msh::autonomy

@@ -1,0 +1,3 @@
+version: 1
+waypoints:
+  - {x: 1, y: 2}

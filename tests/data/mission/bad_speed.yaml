@@ -1,0 +1,6 @@
+version: 1
+waypoints:
+  - x: 1
+    y: 2
+    z: 3
+    speed: -1
