@@ -1,0 +1,3 @@
+msh_test(vehicle_tests
+  SOURCES vehicle_params_test.cpp
+  LIBS msh_vehicle yaml-cpp)

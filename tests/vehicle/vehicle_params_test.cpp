@@ -1,0 +1,77 @@
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "vehicle/vehicle_params.hpp"
+
+namespace msh::vehicle {
+namespace {
+
+std::string write_tmp(const std::string& name, const std::string& text) {
+  const std::string path = std::string(MSH_BINARY_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(VehicleParams, PresetsLoadAndValidate) {
+  const auto ing = load_vehicle_params(preset_path(MSH_SOURCE_DIR, "ingenuity"));
+  EXPECT_EQ(ing.name, "ingenuity");
+  EXPECT_EQ(ing.configuration, VehicleParams::Configuration::kCoaxial);
+  EXPECT_DOUBLE_EQ(ing.mass, 1.8);
+  EXPECT_DOUBLE_EQ(ing.rotor.radius * 2.0, 1.21);
+  EXPECT_EQ(ing.rotors.size(), 2U);
+  const auto hex = load_vehicle_params(preset_path(MSH_SOURCE_DIR, "msh_hexacopter"));
+  EXPECT_EQ(hex.rotors.size(), 6U);
+  EXPECT_EQ(hex.battery.cells_series, 12);
+}
+
+TEST(VehicleParams, UnknownKeyNamesFileLineColumn) {
+  const auto path = write_tmp("veh_unknown.yaml", "name: x\nrotor:\n  radius: 0.5\n  radiuss: 1\n");
+  try {
+    (void)load_vehicle_params(path);
+    FAIL() << "expected ParamError";
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":4:3: unknown key 'rotor.radiuss'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(VehicleParams, BadValuesAreErrorsWithPlace) {
+  const auto path = write_tmp("veh_bad.yaml", "mass: heavy\n");
+  try {
+    (void)load_vehicle_params(path);
+    FAIL();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find(":1:7: 'mass' must be a finite number"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW((void)load_vehicle_params(write_tmp("veh_syntax.yaml", "mass: [1,\n")), ParamError);
+  EXPECT_THROW((void)load_vehicle_params("/nonexistent/file.yaml"), ParamError);
+  EXPECT_THROW((void)load_vehicle_params(write_tmp("veh_cfg.yaml", "configuration: tri\n")),
+               ParamError);
+}
+
+TEST(VehicleParams, OverridesMergeAndValidate) {
+  auto p = load_vehicle_params(preset_path(MSH_SOURCE_DIR, "msh_hexacopter"));
+  const double radius = p.rotor.radius;
+  apply_vehicle_overrides(&p, YAML::Load("mass: 28.0\nbattery: {cells_parallel: 6}\n"),
+                          "scenario.yaml");
+  EXPECT_DOUBLE_EQ(p.mass, 28.0);
+  EXPECT_EQ(p.battery.cells_parallel, 6);
+  EXPECT_EQ(p.battery.cells_series, 12);  // untouched
+  EXPECT_DOUBLE_EQ(p.rotor.radius, radius);
+  EXPECT_THROW(apply_vehicle_overrides(&p, YAML::Load("mass: -1"), "s.yaml"), ParamError);
+  try {
+    apply_vehicle_overrides(&p, YAML::Load("battery:\n  cels: 3\n"), "s.yaml");
+    FAIL();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:2:3: unknown key 'battery.cels'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace msh::vehicle

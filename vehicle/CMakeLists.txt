@@ -1,0 +1,14 @@
+# msh_vehicle: ODE multirotor on Mars, rotor power, battery, PX4-like flight controller,
+# estimator model, LRF and camera models, faults as data. ODE stays private (pimpl).
+find_package(PkgConfig REQUIRED)
+# Debian's libode-dev is built in double precision (ode.pc: precision=dDOUBLE); we define it
+# explicitly so our dReal is the library's.
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(yaml-cpp REQUIRED)
+msh_library(msh_vehicle vehicle
+  SOURCES mars_atmosphere.cpp wind_model.cpp vehicle_params.cpp rotor_model.cpp motor_array.cpp battery.cpp
+          fault_table.cpp estimator_model.cpp range_finder.cpp depth_camera.cpp
+          land_detector.cpp flight_controller.cpp ode_terrain.cpp vehicle_sim.cpp
+  DEPS msh_engine msh_terrain Eigen3::Eigen
+  PRIVATE_DEPS PkgConfig::ODE yaml-cpp)
+target_compile_definitions(msh_vehicle PRIVATE dDOUBLE)

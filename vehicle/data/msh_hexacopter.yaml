@@ -1,0 +1,125 @@
+# Mars Science Helicopter class hexacopter.
+# Source: Johnson, Withrow-Maser, Young et al. 2020, "Mars Science Helicopter Conceptual
+# Design", NASA/TM-2020-220485 (hexacopter, ~20-31 kg, 2-5 kg payload, rotor radius ~0.64 m,
+# high-solidity rotors near tip Mach 0.7-0.8 in hover). This preset is a 25 kg class vehicle.
+#
+# Hover power at Jezero (site_elevation -2569 m -> NASA Glenn fit rho = 0.01874 kg/m^3):
+#   W = 25 kg * 3.721 m/s^2 = 93.0 N; T = W / 6 = 15.50 N per rotor; A = pi 0.64^2 = 1.287 m^2
+#   Omega = sqrt(T / (C_T rho A R^2)) = sqrt(15.50 / (0.0235 * 0.01874 * 1.287 * 0.4096))
+#         = 258.4 rad/s (tip speed 165 m/s, Mach ~0.68 at 242 K)
+#   induced: kappa T^1.5 / sqrt(2 rho A) = 1.15 * 61.03 / sqrt(2 * 0.01874 * 1.287) = 319.7 W
+#   profile: sigma C_d0 / 8 rho A (Omega R)^3 = 0.2 * 0.05 / 8 * 0.01874 * 1.287 * 165.4^3
+#          = 136.4 W
+#   six rotors: 6 * 456.1 = 2736.5 W aerodynamic; / 0.80 motor*ESC = 3420.6 W; + 50 W avionics
+#   => ~3471 W electrical (tests/vehicle checks the simulated hover against this).
+name: msh_hexacopter
+configuration: multirotor
+mass: 25.0
+inertia: [4.5, 4.5, 8.5]        # [kg m^2] estimate: six 0.9 kg rotor/motor pods at 1.4 m + body
+drag_area: 0.4                  # [m^2] estimate
+avionics_power: 50.0            # [W] estimate (Johnson 2020 budget order of magnitude)
+site_elevation: -2569.0
+rotors:                         # 1.4 m from the centre, 60 deg apart: 0.12 m tip clearance
+  - {position: [1.2124, 0.7000, 0.20], spin: 1}
+  - {position: [0.0000, 1.4000, 0.20], spin: -1}
+  - {position: [-1.2124, 0.7000, 0.20], spin: 1}
+  - {position: [-1.2124, -0.7000, 0.20], spin: -1}
+  - {position: [0.0000, -1.4000, 0.20], spin: 1}
+  - {position: [1.2124, -0.7000, 0.20], spin: -1}
+rotor:
+  radius: 0.64
+  solidity: 0.2                 # high-solidity rotor (Johnson 2020): C_T / sigma = 0.118
+  thrust_coefficient: 0.0235
+  profile_drag_coefficient: 0.05
+  induced_power_factor: 1.15
+  motor_time_constant: 0.1
+  min_speed: 0.0
+  idle_speed: 80.0
+  max_speed: 320.0              # tip 205 m/s, Mach ~0.84 [rad/s]
+  motor_esc_efficiency: 0.80
+battery:
+  # 12s8p of Sony US18650VTC6-class cells (3.0 Ah), generic Tremblay-Dessaint Li-ion curve
+  # shape scaled to 3.0 Ah (see ingenuity.yaml). ~1.04 kWh, ~4.5 kg of cells.
+  capacity_ah: 3.0
+  full_voltage: 4.19
+  exp_voltage: 3.889
+  exp_capacity_ah: 0.147
+  nominal_voltage: 3.6
+  nominal_capacity_ah: 2.713
+  nominal_current: 1.304
+  resistance: 0.018
+  filter_time_constant: 30.0
+  cutoff_voltage: 2.5
+  cells_series: 12
+  cells_parallel: 8
+  initial_soc: 1.0
+controller:
+  pos_p_xy: 0.95
+  pos_p_z: 1.0
+  vel_p_xy: 1.8
+  vel_i_xy: 0.4
+  vel_d_xy: 0.2
+  vel_p_z: 4.0
+  vel_i_z: 2.0
+  max_vel_xy: 10.0
+  max_vel_up: 2.0
+  max_vel_down: 1.5
+  max_tilt: 0.35
+  att_p: 4.0
+  att_p_yaw: 2.0
+  max_rate_xy: 1.5
+  max_rate_yaw: 0.6
+  rate_p: 10.0
+  rate_i: 2.0
+  rate_d: 0.0
+  rate_p_yaw: 4.0
+  rate_i_yaw: 0.5
+  land_speed: 0.7
+  takeoff_altitude: 2.5
+  takeoff_speed: 1.0
+estimator:
+  update_rate: 30.0
+  drift_per_sqrt_m: 0.02
+  vertical_drift_ratio: 0.5
+  velocity_noise: 0.01
+  fix_interval: 0.0
+  fix_sigma: 0.3
+  initial_sigma: 0.05
+  confidence_sigma: 5.0
+lrf:
+  min_range: 0.2
+  max_range: 100.0
+  noise_sigma: 0.05
+  noise_per_m: 0.001
+  dropout_probability: 0.01
+  position: [0.0, 0.0, -0.2]
+  tilt: 0.0
+camera:
+  width: 64
+  height: 48
+  fx: 55.4
+  fy: 55.4
+  cx: 31.5
+  cy: 23.5
+  tilt: 0.785398163397448
+  position: [0.4, 0.0, -0.1]
+  max_range: 60.0
+  range_sigma_per_m: 0.002
+  hole_probability: 0.05
+gear:
+  feet:
+    - [0.6, 0.6, -0.5]
+    - [-0.6, 0.6, -0.5]
+    - [-0.6, -0.6, -0.5]
+    - [0.6, -0.6, -0.5]
+  foot_radius: 0.05
+  body_size: [0.8, 0.8, 0.4]
+  friction: 0.8
+  max_impact_speed: 1.5
+  max_horizontal_speed: 1.0
+  max_touchdown_tilt: 0.35
+  tipover_tilt: 0.8
+wind:
+  mean: [0.0, 0.0, 0.0]
+  gust_sigma: 0.0
+  gust_time_constant: 2.0

@@ -1,0 +1,496 @@
+#include "vehicle/flight_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "vehicle/mars_atmosphere.hpp"
+
+namespace msh::vehicle {
+namespace {
+
+double yaw_of(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d r = q.toRotationMatrix();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+// PX4 COM_DISARM_PRFLT default: disarm if armed on the ground without taking off [s].
+constexpr double kDisarmPreflight = 10.0;
+
+}  // namespace
+
+const char* mode_name(FlightMode m) {
+  switch (m) {
+    case FlightMode::kUnknown:
+      return "UNKNOWN";
+    case FlightMode::kManual:
+      return "MANUAL";
+    case FlightMode::kPosition:
+      return "POSCTL";
+    case FlightMode::kOffboard:
+      return "OFFBOARD";
+    case FlightMode::kAutoTakeoff:
+      return "AUTO.TAKEOFF";
+    case FlightMode::kAutoLand:
+      return "AUTO.LAND";
+    case FlightMode::kAutoLoiter:
+      return "AUTO.LOITER";
+  }
+  return "?";
+}
+
+const char* landed_name(LandedState s) {
+  switch (s) {
+    case LandedState::kUnknown:
+      return "UNKNOWN";
+    case LandedState::kOnGround:
+      return "ON_GROUND";
+    case LandedState::kTakingOff:
+      return "TAKEOFF";
+    case LandedState::kInAir:
+      return "IN_AIR";
+    case LandedState::kLanding:
+      return "LANDING";
+  }
+  return "?";
+}
+
+FlightController::FlightController(const VehicleParams& params, double nominal_density)
+    : params_(params),
+      c_(params.controller),
+      rotor_(params.rotor),
+      land_(params.controller),
+      rotor_count_(static_cast<int>(params.rotors.size())),
+      hover_thrust_(params.mass * kMarsGravity) {
+  // Reaction torque per unit thrust near hover, for yaw allocation (a real FC gets this from
+  // its mixer geometry file; here it follows from the rotor model).
+  const double w_h = rotor_.speed_for_thrust(hover_thrust_ / rotor_count_, nominal_density);
+  torque_per_thrust_ = rotor_.torque(w_h, nominal_density) / rotor_.thrust(w_h, nominal_density);
+  if (params.configuration == VehicleParams::Configuration::kCoaxial) {
+    Eigen::Matrix2d m;
+    m << 1.0, 1.0, -torque_per_thrust_ * params.rotors[0].spin,
+        -torque_per_thrust_ * params.rotors[1].spin;
+    coax_inv_ = m.inverse();
+  } else {
+    Eigen::MatrixXd b(4, rotor_count_);
+    for (int i = 0; i < rotor_count_; ++i) {
+      const auto& r = params.rotors[static_cast<std::size_t>(i)];
+      b(0, i) = 1.0;
+      b(1, i) = r.position_B.y();
+      b(2, i) = -r.position_B.x();
+      b(3, i) = -torque_per_thrust_ * r.spin;
+    }
+    const Eigen::MatrixXd pinv = b.transpose() * (b * b.transpose()).inverse();
+    mixer_.topRows(rotor_count_) = pinv;
+  }
+}
+
+void FlightController::event(std::string name, std::string detail) {
+  events_.push_back(FcEvent{now_, std::move(name), std::move(detail)});
+}
+
+std::vector<FcEvent> FlightController::take_events() {
+  std::vector<FcEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+bool FlightController::reject(const std::string& why) {
+  last_rejection_ = why;
+  event("rejected", why);
+  return false;
+}
+
+void FlightController::set_mode(FlightMode mode, const std::string& why) {
+  const StateEstimate& e = in_.estimate;
+  switch (mode) {
+    case FlightMode::kPosition:
+    case FlightMode::kAutoLoiter:
+    case FlightMode::kAutoLand:
+      hold_p_W_ = e.p_W;
+      hold_yaw_ = yaw_of(e.q_WB);
+      break;
+    case FlightMode::kAutoTakeoff:
+      hold_p_W_ = e.p_W + Eigen::Vector3d(0.0, 0.0, c_.takeoff_altitude);
+      hold_yaw_ = yaw_of(e.q_WB);
+      break;
+    default:
+      break;
+  }
+  if (mode != mode_) event("mode", std::string(mode_name(mode)) + (why.empty() ? "" : " " + why));
+  mode_ = mode;
+}
+
+bool FlightController::offboard_stream_ok() const {
+  const double max_gap = 1.0 / c_.offboard_min_rate;
+  return setpoints_received_ >= 2 && (now_ - last_sp_time_).seconds() <= max_gap &&
+         (last_sp_time_ - prev_sp_time_).seconds() <= max_gap;
+}
+
+bool FlightController::request_mode(FlightMode mode) {
+  if (crashed_) return reject("crashed");
+  switch (mode) {
+    case FlightMode::kOffboard:
+      if (!offboard_stream_ok())
+        return reject("OFFBOARD: no setpoint stream above the minimum rate");
+      if (!in_.estimate.valid) return reject("OFFBOARD: no valid position estimate");
+      break;
+    case FlightMode::kPosition:
+    case FlightMode::kAutoLoiter:
+    case FlightMode::kAutoTakeoff:
+      if (!in_.estimate.valid) return reject(std::string(mode_name(mode)) + ": no valid estimate");
+      break;
+    case FlightMode::kAutoLand:
+      break;
+    default:
+      return reject(std::string(mode_name(mode)) + ": mode not available");
+  }
+  status_.failsafe = false;
+  status_.offboard_signal_lost = false;
+  set_mode(mode, "requested");
+  return true;
+}
+
+bool FlightController::arm() {
+  if (crashed_) return reject("arm: crashed");
+  if (armed_) return true;
+  const StateEstimate& e = in_.estimate;
+  if (!e.valid) return reject("arm: no valid position estimate");
+  if (e.confidence < c_.arm_min_confidence) return reject("arm: estimate confidence too low");
+  if (!in_.battery.valid || in_.battery.state_of_charge < c_.arm_min_soc) {
+    return reject("arm: battery too low");
+  }
+  if (!land_.landed()) return reject("arm: not landed");
+  if (mode_ == FlightMode::kAutoLand || mode_ == FlightMode::kManual ||
+      mode_ == FlightMode::kUnknown) {
+    return reject(std::string("arm: not in mode ") + mode_name(mode_));
+  }
+  if (mode_ == FlightMode::kOffboard && !offboard_stream_ok()) {
+    return reject("arm: OFFBOARD without setpoint stream");
+  }
+  armed_ = true;
+  landed_since_ = now_;
+  was_landed_ = true;
+  reset_integrators();
+  if (mode_ == FlightMode::kPosition || mode_ == FlightMode::kAutoLoiter) {
+    hold_p_W_ = e.p_W;
+    hold_yaw_ = yaw_of(e.q_WB);
+  } else if (mode_ == FlightMode::kAutoTakeoff) {
+    set_mode(FlightMode::kAutoTakeoff, "");
+  }
+  event("armed", "");
+  return true;
+}
+
+bool FlightController::disarm() {
+  if (!armed_) return true;
+  if (!land_.landed()) return reject("disarm: in air");
+  armed_ = false;
+  event("disarmed", "requested");
+  return true;
+}
+
+bool FlightController::send_setpoint(const Setpoint& setpoint) {
+  if (crashed_) return false;
+  offboard_sp_ = setpoint;
+  prev_sp_time_ = last_sp_time_;
+  last_sp_time_ = now_;
+  ++setpoints_received_;
+  return true;
+}
+
+void FlightController::notify_crash() {
+  if (crashed_) return;
+  crashed_ = true;
+  armed_ = false;
+  event("crash", "");
+  idle(false);
+}
+
+LandedState FlightController::landed_state() const {
+  if (!armed_ || land_.landed()) return LandedState::kOnGround;
+  if (mode_ == FlightMode::kAutoTakeoff) return LandedState::kTakingOff;
+  if (mode_ == FlightMode::kAutoLand) return LandedState::kLanding;
+  return LandedState::kInAir;
+}
+
+void FlightController::reset_integrators() {
+  vel_int_.setZero();
+  rate_int_.setZero();
+}
+
+void FlightController::idle(bool spinning) {
+  const double w = spinning ? params_.rotor.idle_speed : 0.0;
+  for (int i = 0; i < rotor_count_; ++i)
+    commands_[static_cast<std::size_t>(i)] = w;
+  cyclic_B_.setZero();
+  status_.thrust_sp = 0.0;
+  status_.thrust_fraction = 0.0;
+  status_.torque_sp_B.setZero();
+}
+
+void FlightController::mode_logic() {
+  const bool in_air = armed_ && !land_.landed();
+  // OFFBOARD loss (COM_OF_LOSS_T), then COM_OBL_RC_ACT-like: hold, and land if it lasts.
+  if (mode_ == FlightMode::kOffboard &&
+      (now_ - last_sp_time_).seconds() > c_.offboard_loss_timeout) {
+    status_.offboard_signal_lost = true;
+    status_.failsafe = true;
+    offboard_lost_at_ = now_;
+    event("failsafe", "offboard_loss");
+    set_mode(FlightMode::kPosition, "failsafe");
+  }
+  if (status_.offboard_signal_lost && mode_ == FlightMode::kPosition && in_air &&
+      (now_ - offboard_lost_at_).seconds() >= c_.offboard_loss_land_delay) {
+    event("failsafe", "offboard_loss_land");
+    set_mode(FlightMode::kAutoLand, "failsafe");
+  }
+  if (in_air && !in_.estimate.valid && mode_ != FlightMode::kAutoLand) {
+    status_.failsafe = true;
+    event("failsafe", "estimate_invalid");
+    set_mode(FlightMode::kAutoLand, "failsafe");
+  }
+  if (in_air && in_.battery.valid && in_.battery.state_of_charge < c_.battery_critical_soc &&
+      mode_ != FlightMode::kAutoLand) {
+    status_.failsafe = true;
+    event("failsafe", "battery_critical");
+    set_mode(FlightMode::kAutoLand, "failsafe");
+  }
+  if (mode_ == FlightMode::kAutoTakeoff && armed_ &&
+      std::fabs(in_.estimate.p_W.z() - hold_p_W_.z()) < 0.2) {
+    set_mode(FlightMode::kAutoLoiter, "takeoff_complete");
+  }
+}
+
+void FlightController::update(const FcInputs& inputs) {
+  in_ = inputs;
+  now_ = inputs.now;
+  const double dt = started_ ? (now_ - last_update_).seconds() : 0.0;
+  started_ = true;
+  last_update_ = now_;
+  if (crashed_) {
+    idle(false);
+    return;
+  }
+  mode_logic();
+  land_.update(dt, armed_, in_.estimate.v_W, in_.estimate.omega_B, status_.thrust_fraction);
+
+  const bool landed = land_.landed();
+  if (armed_ && landed && !was_landed_) {
+    event("landed", "");
+    landed_since_ = now_;
+  }
+  if (armed_ && !landed && was_landed_) event("takeoff", "");
+  if (armed_ && landed) {
+    const double on_ground = (now_ - landed_since_).seconds();
+    if (on_ground >= c_.disarm_land_delay && had_flown_) {
+      armed_ = false;
+      event("disarmed", "auto_disarm_land");
+    } else if (on_ground >= kDisarmPreflight && !had_flown_) {
+      armed_ = false;
+      event("disarmed", "auto_disarm_preflight");
+    }
+  }
+  if (armed_ && !landed) had_flown_ = true;
+  if (!armed_) had_flown_ = false;
+  was_landed_ = landed;
+
+  if (!armed_) {
+    idle(false);
+    reset_integrators();
+    return;
+  }
+  control(dt);
+}
+
+void FlightController::control(double dt) {
+  const StateEstimate& e = in_.estimate;
+  const Eigen::Vector3d& p = e.p_W;
+  const Eigen::Vector3d& v = e.v_W;
+
+  // 1. Setpoints of this mode: which axes are position-controlled, and feed-forwards.
+  Eigen::Vector3d p_sp = hold_p_W_;
+  Eigen::Vector3d v_ff = Eigen::Vector3d::Zero();
+  bool pos_xy = true;
+  bool pos_z = true;
+  double yaw_sp = hold_yaw_;
+  double max_up = c_.max_vel_up;
+  switch (mode_) {
+    case FlightMode::kOffboard:
+      yaw_sp = offboard_sp_.yaw;
+      switch (offboard_sp_.type) {
+        case Setpoint::Type::kPosition:
+          p_sp = offboard_sp_.p_W;
+          break;
+        case Setpoint::Type::kVelocity:
+          pos_xy = pos_z = false;
+          v_ff = offboard_sp_.v_W;
+          break;
+        case Setpoint::Type::kPositionXyVelocityZ:
+          p_sp = offboard_sp_.p_W;
+          pos_z = false;
+          v_ff.z() = offboard_sp_.v_W.z();
+          break;
+      }
+      break;
+    case FlightMode::kAutoLand:
+      pos_z = false;
+      v_ff.z() = -c_.land_speed;
+      break;
+    case FlightMode::kAutoTakeoff:
+      max_up = c_.takeoff_speed;
+      break;
+    default:
+      break;
+  }
+
+  // 2. On the ground: idle until the setpoint asks to climb (PX4's takeoff handling); in
+  //    AUTO.LAND, cut to idle as soon as the land detector says maybe-landed.
+  if (land_.landed() || (mode_ == FlightMode::kAutoLand && land_.maybe_landed())) {
+    const bool climb = mode_ != FlightMode::kAutoLand &&
+                       ((pos_z && p_sp.z() > p.z() + 0.3) || (!pos_z && v_ff.z() > 0.2));
+    if (!climb) {
+      idle(true);
+      reset_integrators();
+      prev_v_ = v;
+      prev_omega_ = e.omega_B;
+      return;
+    }
+  }
+
+  // 3. Position P -> velocity setpoint, limited (MPC_XY_VEL_MAX, MPC_Z_VEL_MAX_UP/DN).
+  Eigen::Vector3d v_sp = v_ff;
+  if (pos_xy) v_sp.head<2>() += c_.pos_p_xy * (p_sp.head<2>() - p.head<2>());
+  if (pos_z) v_sp.z() += c_.pos_p_z * (p_sp.z() - p.z());
+  const double vxy = v_sp.head<2>().norm();
+  if (vxy > c_.max_vel_xy) v_sp.head<2>() *= c_.max_vel_xy / vxy;
+  v_sp.z() = std::clamp(v_sp.z(), -c_.max_vel_down, max_up);
+
+  // 4. Velocity PID -> acceleration setpoint; integrator clamped (anti-windup).
+  const Eigen::Vector3d ev = v_sp - v;
+  const Eigen::Vector3d dv =
+      dt > 0.0 ? Eigen::Vector3d((v - prev_v_) / dt) : Eigen::Vector3d::Zero();
+  prev_v_ = v;
+  Eigen::Vector3d a_sp;
+  a_sp.head<2>() = c_.vel_p_xy * ev.head<2>() + vel_int_.head<2>() - c_.vel_d_xy * dv.head<2>();
+  a_sp.z() = c_.vel_p_z * ev.z() + vel_int_.z() - c_.vel_d_z * dv.z();
+  vel_int_.head<2>() += c_.vel_i_xy * ev.head<2>() * dt;
+  vel_int_.z() += c_.vel_i_z * ev.z() * dt;
+  const double int_xy = vel_int_.head<2>().norm();
+  if (int_xy > 2.0) vel_int_.head<2>() *= 2.0 / int_xy;
+  vel_int_.z() = std::clamp(vel_int_.z(), -kMarsGravity, kMarsGravity);
+
+  // 5. Thrust vector with the tilt limit (MPC_TILTMAX_AIR); vertical has priority.
+  Eigen::Vector3d f_W = params_.mass * (a_sp + Eigen::Vector3d(0.0, 0.0, kMarsGravity));
+  f_W.z() = std::max(f_W.z(), 0.1 * hover_thrust_);
+  const double fxy = f_W.head<2>().norm();
+  const double fxy_max = f_W.z() * std::tan(c_.max_tilt);
+  if (fxy > fxy_max) f_W.head<2>() *= fxy_max / fxy;
+
+  // 6. Attitude setpoint from the thrust direction and the yaw setpoint.
+  const Eigen::Vector3d b3 = f_W.normalized();
+  const Eigen::Vector3d heading(std::cos(yaw_sp), std::sin(yaw_sp), 0.0);
+  Eigen::Vector3d b2 = b3.cross(heading);
+  if (b2.norm() < 1e-6) b2 = Eigen::Vector3d::UnitY();
+  b2.normalize();
+  Eigen::Matrix3d r_sp;
+  r_sp.col(0) = b2.cross(b3);
+  r_sp.col(1) = b2;
+  r_sp.col(2) = b3;
+  const Eigen::Quaterniond q_sp(r_sp);
+  const Eigen::Matrix3d r = e.q_WB.toRotationMatrix();
+  const double thrust = std::max(0.0, f_W.dot(r.col(2)));
+
+  // 7. Attitude P on the quaternion error -> body rate setpoint (MC_*_P, MC_*RATE_MAX).
+  Eigen::Quaterniond qe = e.q_WB.conjugate() * q_sp;
+  if (qe.w() < 0.0) qe.coeffs() = -qe.coeffs();
+  Eigen::Vector3d rate_sp(2.0 * c_.att_p * qe.x(), 2.0 * c_.att_p * qe.y(),
+                          2.0 * c_.att_p_yaw * qe.z());
+  const double rxy = rate_sp.head<2>().norm();
+  if (rxy > c_.max_rate_xy) rate_sp.head<2>() *= c_.max_rate_xy / rxy;
+  rate_sp.z() = std::clamp(rate_sp.z(), -c_.max_rate_yaw, c_.max_rate_yaw);
+
+  // 8. Rate PID -> angular acceleration -> torque (J alpha + omega x J omega).
+  const Eigen::Vector3d& w = e.omega_B;
+  const Eigen::Vector3d ew = rate_sp - w;
+  const Eigen::Vector3d dw =
+      dt > 0.0 ? Eigen::Vector3d((w - prev_omega_) / dt) : Eigen::Vector3d::Zero();
+  prev_omega_ = w;
+  Eigen::Vector3d alpha;
+  alpha.head<2>() = c_.rate_p * ew.head<2>() + rate_int_.head<2>() - c_.rate_d * dw.head<2>();
+  alpha.z() = c_.rate_p_yaw * ew.z() + rate_int_.z();
+  rate_int_.head<2>() += c_.rate_i * ew.head<2>() * dt;
+  rate_int_.z() += c_.rate_i_yaw * ew.z() * dt;
+  rate_int_ = rate_int_.cwiseMax(-2.0).cwiseMin(2.0);
+  const Eigen::Vector3d jw = params_.inertia.cwiseProduct(w);
+  const Eigen::Vector3d torque = params_.inertia.cwiseProduct(alpha) + w.cross(jw);
+
+  status_.p_sp_W = p_sp;
+  status_.v_sp_W = v_sp;
+  status_.a_sp_W = a_sp;
+  status_.rate_sp_B = rate_sp;
+  status_.torque_sp_B = torque;
+  status_.thrust_sp = thrust;
+  status_.thrust_fraction = thrust / hover_thrust_;
+  mix(thrust, torque, in_.air_density);
+}
+
+void FlightController::mix(double thrust, const Eigen::Vector3d& torque_B, double rho) {
+  const double t_max = rotor_.thrust(params_.rotor.max_speed, rho);
+  const double w_min = params_.rotor.min_speed;
+  std::array<double, 8> u = {};
+  if (params_.configuration == VehicleParams::Configuration::kCoaxial) {
+    const Eigen::Vector2d tu = coax_inv_ * Eigen::Vector2d(thrust, torque_B.z());
+    u[0] = std::clamp(tu[0], 0.0, t_max);
+    u[1] = std::clamp(tu[1], 0.0, t_max);
+    // Cyclic moment, limited in proportion to thrust (hub moment of a hingeless rotor).
+    Eigen::Vector2d m = torque_B.head<2>();
+    const double m_max = params_.max_cyclic_moment_per_thrust * thrust;
+    if (m.norm() > m_max) m *= m_max / m.norm();
+    cyclic_B_ = Eigen::Vector3d(m.x(), m.y(), 0.0);
+  } else {
+    // Allocation with PX4's priorities: roll/pitch fit first (scaled if they need more than
+    // the thrust range, then the collective is shifted), yaw gets what is left.
+    const int n = rotor_count_;
+    std::array<double, 8> u_rp = {};
+    std::array<double, 8> u_y = {};
+    double lo = 1e300, hi = -1e300;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      u[k] = mixer_(i, 0) * thrust;
+      u_rp[k] = mixer_(i, 1) * torque_B.x() + mixer_(i, 2) * torque_B.y();
+      u_y[k] = mixer_(i, 3) * torque_B.z();
+      lo = std::min(lo, u_rp[k]);
+      hi = std::max(hi, u_rp[k]);
+    }
+    const double range = hi - lo;
+    const double s_rp = range > t_max ? t_max / range : 1.0;
+    double top = -1e300, bottom = 1e300;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      u[k] += s_rp * u_rp[k];
+      top = std::max(top, u[k]);
+      bottom = std::min(bottom, u[k]);
+    }
+    const double shift = top > t_max ? t_max - top : (bottom < 0.0 ? -bottom : 0.0);
+    double s_y = 1.0;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      u[k] += shift;
+      if (u_y[k] > 1e-12) s_y = std::min(s_y, (t_max - u[k]) / u_y[k]);
+      if (u_y[k] < -1e-12) s_y = std::min(s_y, u[k] / -u_y[k]);
+    }
+    s_y = std::clamp(s_y, 0.0, 1.0);
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      u[k] = std::clamp(u[k] + s_y * u_y[k], 0.0, t_max);
+    }
+  }
+  for (int i = 0; i < rotor_count_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    commands_[k] = std::max(w_min, rotor_.speed_for_thrust(u[k], rho));
+  }
+}
+
+}  // namespace msh::vehicle

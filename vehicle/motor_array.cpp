@@ -1,0 +1,67 @@
+#include "vehicle/motor_array.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace msh::vehicle {
+
+MotorArray::MotorArray(const RotorAeroParams& params, int count, std::uint64_t seed)
+    : model_(params), count_(std::clamp(count, 0, kMaxRotors)), rng_(seed) {}
+
+void MotorArray::set_speeds(double omega) {
+  for (int i = 0; i < count_; ++i)
+    speed_[static_cast<std::size_t>(i)] = omega;
+}
+
+void MotorArray::step(std::span<const double> commanded, double dt, double rho,
+                      double max_speed_scale, const FaultTable& faults, engine::SimTime now) {
+  const auto& p = model_.params();
+  if (dt != cached_dt_) {
+    cached_dt_ = dt;
+    alpha_ = 1.0 - std::exp(-dt / p.motor_time_constant);  // exact first-order discretisation
+  }
+  const double top = p.max_speed * std::clamp(max_speed_scale, 0.0, 1.0);
+  const bool check_faults = !faults.empty();
+  out_.electrical_power = 0.0;
+  for (int i = 0; i < count_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    double cmd = i < static_cast<int>(commanded.size()) ? commanded[k] : 0.0;
+    cmd = std::clamp(cmd, 0.0, top);
+    double efficiency = 1.0;
+    bool stuck = false;
+    double jitter = 0.0;
+    if (check_faults) {
+      if (faults.active(FaultComponent::kRotor, FaultType::kOff, i, now)) cmd = 0.0;
+      if (const Fault* f = faults.active(FaultComponent::kRotor, FaultType::kDegraded, i, now)) {
+        efficiency = 1.0 - f->magnitude;
+      }
+      if (faults.active(FaultComponent::kRotor, FaultType::kStuck, i, now)) {
+        if (!stuck_latched_[k]) stuck_speed_[k] = speed_[k];
+        stuck_latched_[k] = true;
+        stuck = true;
+      } else {
+        stuck_latched_[k] = false;
+      }
+      if (const Fault* f = faults.active(FaultComponent::kRotor, FaultType::kNoisy, i, now)) {
+        jitter = f->magnitude * rng_.normal();
+      }
+    }
+    if (stuck) {
+      speed_[k] = stuck_speed_[k];
+    } else {
+      speed_[k] += alpha_ * (cmd - speed_[k]);
+      speed_[k] = std::max(0.0, speed_[k] * (1.0 + jitter));
+    }
+    const double w = speed_[k];
+    out_.speed[k] = w;
+    // A degraded rotor (damaged blade, weak motor) loses thrust and torque alike; it still
+    // absorbs its full aerodynamic power, so the loss costs energy as well as control.
+    out_.thrust[k] = efficiency * model_.thrust(w, rho);
+    const double aero = model_.aero_power(w, rho);
+    out_.aero_power[k] = aero;
+    out_.torque[k] = w > 1e-6 ? efficiency * aero / w : 0.0;
+    out_.electrical_power += model_.electrical_power(aero);
+  }
+}
+
+}  // namespace msh::vehicle

@@ -1,0 +1,49 @@
+#pragma once
+#include <array>
+#include <span>
+
+#include "engine/rng.hpp"
+#include "engine/sim_time.hpp"
+#include "vehicle/fault_table.hpp"
+#include "vehicle/rotor_model.hpp"
+
+namespace msh::vehicle {
+
+/// The vehicle's motors + rotors: first-order speed dynamics within limits, rotor faults, and
+/// the resulting thrust, reaction torque and power of each rotor.
+class MotorArray {
+ public:
+  static constexpr int kMaxRotors = 8;
+  /// Per-rotor outputs of the latest step.
+  struct Output {
+    std::array<double, kMaxRotors> speed = {};       // actual = ESC-measured [rad/s]
+    std::array<double, kMaxRotors> thrust = {};      // [N]
+    std::array<double, kMaxRotors> torque = {};      // shaft torque magnitude [N m]
+    std::array<double, kMaxRotors> aero_power = {};  // [W]
+    double electrical_power = 0.0;                   // all motors [W]
+  };
+
+  MotorArray(const RotorAeroParams& params, int count, std::uint64_t seed);
+  /// Advances the motors by dt [s] towards `commanded` [rad/s], at density rho [kg/m^3];
+  /// max_speed_scale (0..1) derates the top speed (low battery voltage).
+  void step(std::span<const double> commanded, double dt, double rho, double max_speed_scale,
+            const FaultTable& faults, engine::SimTime now);
+  [[nodiscard]] const Output& output() const { return out_; }
+  [[nodiscard]] int count() const { return count_; }
+  [[nodiscard]] const RotorModel& model() const { return model_; }
+  /// Sets every motor's speed instantly (initial conditions in tests).
+  void set_speeds(double omega);
+
+ private:
+  RotorModel model_;
+  int count_ = 0;
+  engine::Rng rng_;
+  std::array<double, kMaxRotors> speed_ = {};  // [rad/s]
+  std::array<double, kMaxRotors> stuck_speed_ = {};
+  std::array<bool, kMaxRotors> stuck_latched_ = {};
+  Output out_;
+  double cached_dt_ = -1.0;
+  double alpha_ = 0.0;  // 1 - exp(-dt / tau)
+};
+
+}  // namespace msh::vehicle

@@ -1,0 +1,44 @@
+#pragma once
+#include <array>
+
+#include "engine/rng.hpp"
+#include "terrain/ray_caster.hpp"
+#include "vehicle/fault_table.hpp"
+#include "vehicle/vehicle_params.hpp"
+#include "vehicle/vehicle_state.hpp"
+
+namespace msh::vehicle {
+
+/// One laser range finder reading.
+struct LrfReading {
+  engine::SimTime stamp;
+  double distance = 0.0;  // along the beam [m]
+  double agl = 0.0;       // height above ground implied by distance and estimated attitude [m]
+  bool valid = false;
+};
+
+/// Single-beam laser range finder (Lightware SF11/C-class: 0.2-100 m). The beam leaves the
+/// mount along body -z tilted by `tilt` towards body +x; range noise sigma = a + b * range;
+/// random dropouts; no return outside [min_range, max_range]. Produces a sample when called.
+class RangeFinder {
+ public:
+  RangeFinder(const LrfParams& params, std::uint64_t seed);
+  /// Casts the beam from the true pose through `caster`; agl uses the estimated attitude.
+  LrfReading sample(const TruthState& truth, const StateEstimate& estimate,
+                    const terrain::RayCaster& caster, const FaultTable& faults);
+  /// Beam direction, body frame (unit).
+  [[nodiscard]] const Eigen::Vector3d& beam_B() const { return beam_B_; }
+
+ private:
+  static constexpr std::size_t kHistory = 64;
+  LrfParams params_;
+  engine::Rng rng_;
+  Eigen::Vector3d beam_B_ = -Eigen::Vector3d::UnitZ();
+  LrfReading last_;
+  bool stuck_latched_ = false;
+  std::array<LrfReading, kHistory> history_ = {};
+  std::size_t head_ = 0;
+  std::size_t size_ = 0;
+};
+
+}  // namespace msh::vehicle

@@ -1,0 +1,197 @@
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace YAML {
+class Node;
+}
+
+namespace msh::vehicle {
+
+/// A bad vehicle parameter file or override: the message starts with "file:line:col: ".
+class ParamError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Where one rotor sits and which way it spins (body frame FLU, origin at the centre of mass).
+struct RotorPlacement {
+  Eigen::Vector3d position_B = Eigen::Vector3d::Zero();  // hub position [m]
+  int spin = 1;  // +1: spins counter-clockwise about body +z (reaction torque on body is -z)
+};
+
+/// Aerodynamics and motor of one rotor (all rotors of a vehicle share it).
+///
+/// Thrust T = C_T rho A (Omega R)^2; aerodynamic power from blade-element momentum theory
+/// (Leishman, Principles of Helicopter Aerodynamics, 2nd ed., 2006, eq. 2.127 / 3.x):
+/// P = kappa T^{3/2} / sqrt(2 rho A) + sigma C_d0 / 8 rho A (Omega R)^3; torque Q = P / Omega.
+struct RotorAeroParams {
+  double radius = 0.5;                     // R [m]
+  double solidity = 0.1;                   // sigma = blade area / disc area [-]
+  double thrust_coefficient = 0.01;        // C_T [-]
+  double profile_drag_coefficient = 0.03;  // C_d0 [-]
+  double induced_power_factor = 1.15;      // kappa [-]
+  double motor_time_constant = 0.05;       // first-order speed response [s]
+  double min_speed = 0.0;                  // [rad/s]
+  double idle_speed = 50.0;                // armed on the ground [rad/s]
+  double max_speed = 300.0;                // [rad/s]
+  double motor_esc_efficiency = 0.8;       // electrical -> shaft power [-]
+};
+
+/// Tremblay-Dessaint Li-ion cell parameters (Tremblay & Dessaint 2009) and pack layout.
+///
+/// The model constants E0, K, A, B are extracted from three points of the cell's datasheet
+/// discharge curve (Tremblay, Dessaint & Dekkiche 2007, "A generic battery model for the dynamic
+/// simulation of hybrid electric vehicles", IEEE VPPC): fully charged voltage, end of the
+/// exponential zone, end of the nominal zone.
+struct BatteryParams {
+  double capacity_ah = 2.1;            // Q, maximum cell capacity [Ah]
+  double full_voltage = 4.2;           // V_full [V]
+  double exp_voltage = 3.95;           // V_exp at the end of the exponential zone [V]
+  double exp_capacity_ah = 0.25;       // Q_exp [Ah]
+  double nominal_voltage = 3.6;        // V_nom at the end of the nominal zone [V]
+  double nominal_capacity_ah = 1.8;    // Q_nom [Ah]
+  double nominal_current = 2.0;        // discharge current of the datasheet curve [A]
+  double resistance = 0.02;            // R, cell internal resistance [ohm]
+  double filter_time_constant = 30.0;  // polarisation current filter i* [s]
+  double cutoff_voltage = 2.5;         // cell cut-off [V]
+  int cells_series = 6;
+  int cells_parallel = 1;
+  double initial_soc = 1.0;  // [0..1]
+};
+
+/// Gains and limits of the PX4-like cascade and its mode logic (PX4 parameter names in comments).
+struct ControllerParams {
+  double pos_p_xy = 0.95;                 // MPC_XY_P [1/s]
+  double pos_p_z = 1.0;                   // MPC_Z_P [1/s]
+  double vel_p_xy = 1.8;                  // MPC_XY_VEL_P_ACC [1/s]
+  double vel_i_xy = 0.4;                  // MPC_XY_VEL_I_ACC [1/s^2]
+  double vel_d_xy = 0.2;                  // MPC_XY_VEL_D_ACC [-]
+  double vel_p_z = 4.0;                   // MPC_Z_VEL_P_ACC [1/s]
+  double vel_i_z = 2.0;                   // MPC_Z_VEL_I_ACC [1/s^2]
+  double vel_d_z = 0.0;                   // MPC_Z_VEL_D_ACC [-]
+  double max_vel_xy = 5.0;                // MPC_XY_VEL_MAX [m/s]
+  double max_vel_up = 2.0;                // MPC_Z_VEL_MAX_UP [m/s]
+  double max_vel_down = 1.0;              // MPC_Z_VEL_MAX_DN [m/s]
+  double max_tilt = 0.52;                 // MPC_TILTMAX_AIR [rad]
+  double att_p = 6.0;                     // MC_ROLL_P / MC_PITCH_P [1/s]
+  double att_p_yaw = 2.8;                 // MC_YAW_P [1/s]
+  double max_rate_xy = 3.0;               // MC_ROLLRATE_MAX [rad/s]
+  double max_rate_yaw = 1.0;              // MC_YAWRATE_MAX [rad/s]
+  double rate_p = 20.0;                   // rate loop, angular-acceleration units [1/s]
+  double rate_i = 5.0;                    // [1/s^2]
+  double rate_d = 0.0;                    // [-]
+  double rate_p_yaw = 8.0;                // [1/s]
+  double rate_i_yaw = 1.0;                // [1/s^2]
+  double land_speed = 0.7;                // MPC_LAND_SPEED [m/s]
+  double takeoff_altitude = 2.5;          // MIS_TAKEOFF_ALT [m]
+  double takeoff_speed = 1.0;             // MPC_TKO_SPEED [m/s]
+  double offboard_loss_timeout = 1.0;     // COM_OF_LOSS_T [s]
+  double offboard_min_rate = 2.0;         // PX4 requires the setpoint stream at > 2 Hz [Hz]
+  double offboard_loss_land_delay = 5.0;  // hold this long after loss, then land [s]
+  double disarm_land_delay = 2.0;         // COM_DISARM_LAND [s]
+  double arm_min_soc = 0.15;              // refuse arming below this state of charge [-]
+  double arm_min_confidence = 0.5;        // refuse arming with a worse estimate [-]
+  double battery_critical_soc = 0.05;     // BAT_CRIT_THR: land below this state of charge [-]
+  double land_vz_max = 0.5;               // LNDMC_Z_VEL_MAX [m/s]
+  double land_vxy_max = 1.5;              // LNDMC_XY_VEL_MAX [m/s]
+  double land_low_thrust = 0.3;           // low thrust: below this fraction of hover thrust [-]
+  double land_trigger_time = 1.0;         // LNDMC_TRIG_TIME [s]
+};
+
+/// xVIO-like estimator error model.
+struct EstimatorParams {
+  double update_rate = 30.0;          // VIO output rate [Hz]
+  double drift_per_sqrt_m = 0.02;     // horizontal random-walk density [m / sqrt(m flown)]
+  double vertical_drift_ratio = 0.5;  // vertical drift relative to horizontal [-]
+  double velocity_noise = 0.01;       // white noise on the velocity estimate [m/s]
+  double fix_interval = 0.0;          // map-based localisation fix period, 0 = none [s]
+  double fix_sigma = 0.3;             // residual 1-sigma error after a fix [m]
+  double initial_sigma = 0.05;        // [m]
+  double confidence_sigma = 5.0;      // confidence = exp(-sigma / this) [m]
+};
+
+/// Laser range finder (Lightware SF11/C-class: 0.2-100 m, accuracy +-0.1 m per its datasheet).
+struct LrfParams {
+  double min_range = 0.2;                                // [m]
+  double max_range = 100.0;                              // [m]
+  double noise_sigma = 0.05;                             // constant part [m]
+  double noise_per_m = 0.001;                            // range-proportional part [-]
+  double dropout_probability = 0.01;                     // per sample [-]
+  Eigen::Vector3d position_B = Eigen::Vector3d::Zero();  // mount [m]
+  double tilt = 0.0;  // from straight down, towards body +x [rad]
+};
+
+/// Pinhole camera producing SfM depth points (OpenCV convention: x right, y down, z forward).
+struct CameraParams {
+  int width = 64;                   // depth image columns [px]
+  int height = 48;                  // depth image rows [px]
+  double fx = 50.0;                 // [px]
+  double fy = 50.0;                 // [px]
+  double cx = 31.5;                 // [px]
+  double cy = 23.5;                 // [px]
+  double tilt = 0.785398163397448;  // down from body +x (the paper's 45 deg Sentinel) [rad]
+  Eigen::Vector3d position_B = Eigen::Vector3d::Zero();  // mount [m]
+  double max_range = 60.0;                               // SfM depth limit [m]
+  double range_sigma_per_m = 0.002;                      // depth sigma = k * range^2 [1/m]
+  double hole_probability = 0.05;                        // pixel without depth [-]
+};
+
+/// Landing gear, body collision shape and crash limits.
+struct GearParams {
+  std::vector<Eigen::Vector3d> feet_B;                         // foot contact spheres [m]
+  double foot_radius = 0.03;                                   // [m]
+  Eigen::Vector3d body_size = Eigen::Vector3d(0.4, 0.4, 0.2);  // collision box [m]
+  double friction = 0.8;                                       // Coulomb mu, regolith-like [-]
+  double max_impact_speed = 1.5;      // vertical touchdown speed limit [m/s]
+  double max_horizontal_speed = 1.0;  // at touchdown [m/s]
+  double max_touchdown_tilt = 0.35;   // [rad]
+  double tipover_tilt = 0.8;          // tilt in contact counted as tipped over [rad]
+};
+
+/// Wind at the site: mean plus first-order Gauss-Markov gusts per axis.
+struct WindParams {
+  Eigen::Vector3d mean_W = Eigen::Vector3d::Zero();  // [m/s]
+  double gust_sigma = 0.0;                           // [m/s]
+  double gust_time_constant = 2.0;                   // [s]
+};
+
+/// Everything about one vehicle type (a preset, possibly with scenario overrides merged in).
+struct VehicleParams {
+  std::string name = "unnamed";
+  enum class Configuration { kMultirotor, kCoaxial };
+  Configuration configuration = Configuration::kMultirotor;
+  double mass = 1.0;                                         // [kg]
+  Eigen::Vector3d inertia = Eigen::Vector3d(0.1, 0.1, 0.2);  // principal moments, body [kg m^2]
+  double drag_area = 0.1;                                    // C_d * A_ref of the body [m^2]
+  double avionics_power = 20.0;                              // constant electrical load [W]
+  double max_cyclic_moment_per_thrust = 0.05;                // coaxial: cyclic moment limit / T [m]
+  double cyclic_time_constant = 0.03;                        // coaxial: cyclic moment lag [s]
+  double site_elevation = -2569.0;                           // above the MOLA areoid (Jezero) [m]
+  std::vector<RotorPlacement> rotors;
+  RotorAeroParams rotor;
+  BatteryParams battery;
+  ControllerParams controller;
+  EstimatorParams estimator;
+  LrfParams lrf;
+  CameraParams camera;
+  GearParams gear;
+  WindParams wind;
+
+  /// Throws ParamError (naming `source`) when a value is out of range.
+  void validate(const std::string& source) const;
+};
+
+/// Loads a preset file (e.g. vehicle/data/ingenuity.yaml). Unknown keys are errors.
+VehicleParams load_vehicle_params(const std::string& path);
+/// Applies a YAML map of overrides (same schema, any subset) on top of params; `source` names
+/// the file the node came from in error messages. Lists (rotors, feet) are replaced whole.
+void apply_vehicle_overrides(VehicleParams* params, const YAML::Node& overrides,
+                             const std::string& source);
+/// Path of a preset shipped in vehicle/data ("ingenuity", "msh_hexacopter").
+std::string preset_path(const std::string& source_dir, const std::string& preset);
+
+}  // namespace msh::vehicle

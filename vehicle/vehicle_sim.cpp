@@ -1,0 +1,341 @@
+#include "vehicle/vehicle_sim.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include <ode/ode.h>
+
+#include "engine/rng.hpp"
+#include "vehicle/mars_atmosphere.hpp"
+#include "vehicle/ode_terrain.hpp"
+
+namespace msh::vehicle {
+namespace {
+
+using engine::Stream;
+
+// ODE: dInitODE2 once per process, dAllocateODEDataForThread on every thread that uses ODE
+// (DESIGN.md). Thread data is released by ODE when the thread exits.
+void ensure_ode_for_this_thread() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+  thread_local const bool allocated = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  (void)allocated;
+}
+
+std::uint64_t seed_of(const VehicleSimConfig& c, Stream s) {
+  return engine::derive_seed(c.campaign_seed, c.trial_index, static_cast<std::uint64_t>(s));
+}
+
+enum GeomKind : int { kFoot = 0, kBody = 1, kRotor = 2, kGround = 3 };
+
+// Contact softness: ERP 0.2 and CFM 1e-5 give a stiff but stable regolith contact at
+// 400-1000 Hz for 2-30 kg bodies (ODE manual, "Soft constraint and constraint force mixing").
+constexpr double kContactErp = 0.2;
+constexpr double kContactCfm = 1e-5;
+constexpr int kMaxContacts = 8;
+
+double tilt_of(const Eigen::Quaterniond& q) {
+  return std::acos(std::clamp((q * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+}
+
+}  // namespace
+
+struct VehicleSim::Ode {
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contacts = nullptr;
+  dBodyID body = nullptr;
+  dGeomID ground_plane = nullptr;
+  std::unique_ptr<OdeTerrain::Geom> terrain_geom;
+  std::vector<dGeomID> vehicle_geoms;
+
+  ~Ode() {
+    terrain_geom.reset();
+    if (contacts) dJointGroupDestroy(contacts);
+    if (space) dSpaceDestroy(space);  // destroys the geoms still in it
+    if (world) dWorldDestroy(world);
+  }
+};
+
+VehicleSim::VehicleSim(const VehicleSimConfig& config)
+    : params_(config.params),
+      faults_(config.faults),
+      motors_(config.params.rotor, static_cast<int>(config.params.rotors.size()),
+              seed_of(config, Stream::kVehicle)),
+      battery_(config.params.battery, seed_of(config, Stream::kBattery)),
+      estimator_(config.params.estimator, seed_of(config, Stream::kEstimator)),
+      lrf_(config.params.lrf, seed_of(config, Stream::kLrf)),
+      camera_(config.params.camera, seed_of(config, Stream::kCamera)),
+      wind_(config.params.wind, seed_of(config, Stream::kWind)),
+      terrain_(config.terrain),
+      ground_z_(config.ground_z) {
+  params_.validate(params_.name);
+  ensure_ode_for_this_thread();
+  ode_ = std::make_unique<Ode>();
+  Ode& o = *ode_;
+  o.world = dWorldCreate();
+  dWorldSetGravity(o.world, 0.0, 0.0, -kMarsGravity);
+  dWorldSetAutoDisableFlag(o.world, 0);
+  o.space = dSimpleSpaceCreate(nullptr);  // insertion-ordered: deterministic pair order
+  o.contacts = dJointGroupCreate(0);
+  o.body = dBodyCreate(o.world);
+  dMass m;
+  dMassSetZero(&m);
+  dMassSetParameters(&m, params_.mass, 0, 0, 0, params_.inertia.x(), params_.inertia.y(),
+                     params_.inertia.z(), 0, 0, 0);
+  dBodySetMass(o.body, &m);
+
+  // Collision shapes: feet (spheres), the body box, and a thin disc per rotor.
+  const auto& g = params_.gear;
+  auto attach = [&](dGeomID geom, const Eigen::Vector3d& offset, GeomKind kind) {
+    dGeomSetBody(geom, o.body);
+    dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
+    dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::intptr_t>(kind)));
+    o.vehicle_geoms.push_back(geom);
+  };
+  double lowest_foot = 0.0;
+  for (const auto& f : g.feet_B) {
+    attach(dCreateSphere(o.space, g.foot_radius), f, kFoot);
+    lowest_foot = std::min(lowest_foot, f.z() - g.foot_radius);
+    bounding_radius_ = std::max(bounding_radius_, f.norm() + g.foot_radius);
+  }
+  attach(dCreateBox(o.space, g.body_size.x(), g.body_size.y(), g.body_size.z()),
+         Eigen::Vector3d::Zero(), kBody);
+  bounding_radius_ = std::max(bounding_radius_, 0.5 * g.body_size.norm());
+  for (const auto& r : params_.rotors) {
+    attach(dCreateCylinder(o.space, params_.rotor.radius, 0.02), r.position_B, kRotor);
+    bounding_radius_ = std::max(bounding_radius_, r.position_B.norm() + params_.rotor.radius);
+  }
+  if (terrain_ != nullptr) {
+    o.terrain_geom = std::make_unique<OdeTerrain::Geom>(*terrain_, o.space);
+    dGeomSetData(o.terrain_geom->geom(),
+                 reinterpret_cast<void*>(static_cast<std::intptr_t>(kGround)));
+  } else {
+    o.ground_plane = dCreatePlane(o.space, 0.0, 0.0, 1.0, ground_z_);
+    dGeomSetData(o.ground_plane, reinterpret_cast<void*>(static_cast<std::intptr_t>(kGround)));
+  }
+
+  // Initial pose: resting on the feet, or where asked.
+  Eigen::Vector3d p = config.start_p_W;
+  if (config.start_on_ground) {
+    double h = ground_z_;
+    if (terrain_ != nullptr) {
+      h = -1e300;
+      for (const auto& f : g.feet_B) {
+        const Eigen::Vector2d xy = p.head<2>() + Eigen::Rotation2Dd(config.start_yaw) * f.head<2>();
+        h = std::max(h, terrain_->height_at(xy.x(), xy.y()));
+      }
+    }
+    p.z() = h - lowest_foot + 1e-4;
+  }
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(config.start_yaw, Eigen::Vector3d::UnitZ()));
+  dBodySetPosition(o.body, p.x(), p.y(), p.z());
+  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(o.body, dq);
+  contact_.in_contact = config.start_on_ground;
+
+  rho_ = mars_air(p.z() + params_.site_elevation).density;
+  fc_ = std::make_unique<FlightController>(params_, rho_);
+  read_truth();
+  estimator_.step(truth_, faults_);
+}
+
+VehicleSim::~VehicleSim() = default;
+
+void VehicleSim::emit(std::string_view name, std::string_view detail) {
+  if (trace_ != nullptr) trace_->event(now_, "vehicle", name, detail);
+}
+
+void VehicleSim::read_truth() {
+  const dBodyID b = ode_->body;
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* q = dBodyGetQuaternion(b);
+  const dReal* v = dBodyGetLinearVel(b);
+  const dReal* w = dBodyGetAngularVel(b);
+  truth_.stamp = now_;
+  truth_.p_W = Eigen::Vector3d(p[0], p[1], p[2]);
+  truth_.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  truth_.v_W = Eigen::Vector3d(v[0], v[1], v[2]);
+  truth_.omega_B = truth_.q_WB.conjugate() * Eigen::Vector3d(w[0], w[1], w[2]);
+}
+
+void VehicleSim::apply_forces(double dt) {
+  const dBodyID b = ode_->body;
+  const auto& out = motors_.output();
+  for (int i = 0; i < motors_.count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const auto& r = params_.rotors[k];
+    dBodyAddRelForceAtRelPos(b, 0.0, 0.0, out.thrust[k], r.position_B.x(), r.position_B.y(),
+                             r.position_B.z());
+    // Reaction torque of a rotor spinning counter-clockwise about +z acts about -z.
+    dBodyAddRelTorque(b, 0.0, 0.0, -r.spin * out.torque[k]);
+  }
+  if (params_.configuration == VehicleParams::Configuration::kCoaxial) {
+    // Swashplate cyclic: first-order lag to the FC's moment command, bounded by the thrust
+    // the rotors actually produce.
+    const double a = 1.0 - std::exp(-dt / params_.cyclic_time_constant);
+    cyclic_B_ += a * (fc_->cyclic_moment_B() - cyclic_B_);
+    double thrust = 0.0;
+    for (int i = 0; i < motors_.count(); ++i)
+      thrust += out.thrust[static_cast<std::size_t>(i)];
+    const double m_max = params_.max_cyclic_moment_per_thrust * thrust;
+    const double m = cyclic_B_.head<2>().norm();
+    if (m > m_max) cyclic_B_.head<2>() *= m_max / m;
+    dBodyAddRelTorque(b, cyclic_B_.x(), cyclic_B_.y(), 0.0);
+  }
+  // Parasitic drag of the airframe in the wind: F = -1/2 rho CdA |v_rel| v_rel.
+  const Eigen::Vector3d v_rel = truth_.v_W - wind_.wind_W();
+  const Eigen::Vector3d drag = -0.5 * rho_ * params_.drag_area * v_rel.norm() * v_rel;
+  dBodyAddForce(b, drag.x(), drag.y(), drag.z());
+}
+
+void VehicleSim::collide() {
+  contact_this_step_ = false;
+  // Far above the terrain nothing can touch: skip the narrow phase entirely.
+  const double low = truth_.p_W.z() - bounding_radius_;
+  double top = ground_z_;
+  if (terrain_ != nullptr) {
+    top = terrain_->max_height();
+    if (low <= top)
+      top = terrain_->max_height_near(truth_.p_W.x(), truth_.p_W.y(), bounding_radius_);
+  }
+  if (low > top + 0.05) return;
+  Ode& o = *ode_;
+  const dGeomID ground = terrain_ != nullptr ? o.terrain_geom->geom() : o.ground_plane;
+  dContactGeom cg[kMaxContacts];
+  for (dGeomID g : o.vehicle_geoms) {
+    const int n = dCollide(g, ground, kMaxContacts, cg, sizeof(dContactGeom));
+    if (n <= 0) continue;
+    contact_this_step_ = true;
+    const auto kind = static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(g)));
+    if (kind == kRotor) strike_rotor_ = true;
+    if (kind == kBody) strike_body_ = true;
+    for (int i = 0; i < n; ++i) {
+      dContact c{};
+      c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      c.surface.mu = params_.gear.friction;
+      c.surface.soft_erp = kContactErp;
+      c.surface.soft_cfm = kContactCfm;
+      c.geom = cg[i];
+      dJointID j = dJointCreateContact(o.world, o.contacts, &c);
+      dJointAttach(j, o.body, nullptr);
+    }
+  }
+}
+
+void VehicleSim::crash(const std::string& reason) {
+  if (contact_.crashed) return;
+  contact_.crashed = true;
+  contact_.crash_reason = reason;
+  contact_.crash_time = now_;
+  fc_->notify_crash();
+  emit("crash", reason);
+}
+
+void VehicleSim::check_contacts(const Eigen::Vector3d& v_before) {
+  const auto& g = params_.gear;
+  const double tilt = tilt_of(truth_.q_WB);
+  if (contact_this_step_ && !contact_.in_contact) {
+    ++contact_.touchdowns;
+    contact_.touchdown_time = now_;
+    contact_.touchdown_p_W = truth_.p_W;
+    contact_.touchdown_v_W = v_before;
+    contact_.touchdown_tilt = tilt;
+    emit("touchdown", "");
+    if (-v_before.z() > g.max_impact_speed) crash("impact_speed");
+    if (v_before.head<2>().norm() > g.max_horizontal_speed) crash("horizontal_speed");
+    if (tilt > g.max_touchdown_tilt) crash("touchdown_tilt");
+  }
+  if (strike_rotor_) crash("rotor_strike");
+  if (strike_body_) crash("body_strike");
+  if (contact_this_step_ && tilt > g.tipover_tilt) crash("tipover");
+  strike_rotor_ = strike_body_ = false;
+  contact_.in_contact = contact_this_step_;
+}
+
+void VehicleSim::step_physics(engine::SimTime dt_time) {
+  const double dt = dt_time.seconds();
+  if (!(dt > 0.0)) return;
+  rho_ = mars_air(truth_.p_W.z() + params_.site_elevation).density;
+  wind_.step(dt);
+  motors_.step(fc_->rotor_commands(), dt, rho_, speed_scale_, faults_, now_);
+  battery_.step(motors_.output().electrical_power + params_.avionics_power, dt, faults_, now_);
+  // Motor top speed follows the pack voltage below 90 % of its nominal voltage (motor Kv
+  // sized for full speed there); a cut-off pack stops the motors.
+  const double v_full_speed = 0.9 * params_.battery.cells_series * params_.battery.nominal_voltage;
+  speed_scale_ = battery_.cut_off() ? 0.0 : std::min(1.0, battery_.voltage() / v_full_speed);
+
+  apply_forces(dt);
+  const Eigen::Vector3d v_before = truth_.v_W;
+  collide();
+  dWorldStep(ode_->world, dt);
+  dJointGroupEmpty(ode_->contacts);
+  now_ += dt_time;
+  read_truth();
+  check_contacts(v_before);
+  estimator_.step(truth_, faults_);
+}
+
+void VehicleSim::step_controller(engine::SimTime now) {
+  FcInputs in;
+  in.now = now;
+  in.estimate = estimator_.estimate();
+  in.battery = battery_.telemetry(faults_, now);
+  in.air_density = mars_air(in.estimate.p_W.z() + params_.site_elevation).density;
+  fc_->update(in);
+  if (trace_ != nullptr) {
+    for (const auto& e : fc_->take_events())
+      trace_->event(e.t, "fc", e.name, e.detail);
+  } else {
+    (void)fc_->take_events();
+  }
+}
+
+BatteryTelemetry VehicleSim::battery_status() {
+  return battery_.telemetry(faults_, now_);
+}
+
+RotorTelemetry VehicleSim::rotor_status() const {
+  RotorTelemetry r;
+  r.count = motors_.count();
+  const auto cmd = fc_->rotor_commands();
+  for (int i = 0; i < r.count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    r.commanded[k] = cmd[k];
+    r.measured[k] = motors_.output().speed[k];
+  }
+  return r;
+}
+
+LrfReading VehicleSim::sample_lrf(const terrain::RayCaster& caster) {
+  return lrf_.sample(truth_, estimator_.estimate(), caster, faults_);
+}
+
+bool VehicleSim::capture_depth(const terrain::RayCaster& caster, DepthCloud* out) {
+  return camera_.capture(truth_, estimator_.estimate(), caster, faults_, out);
+}
+
+void VehicleSim::record_sample(engine::Trace& trace) const {
+  const auto t = now_;
+  trace.sample(t, "truth", "x", truth_.p_W.x());
+  trace.sample(t, "truth", "y", truth_.p_W.y());
+  trace.sample(t, "truth", "z", truth_.p_W.z());
+  trace.sample(t, "truth", "vx", truth_.v_W.x());
+  trace.sample(t, "truth", "vy", truth_.v_W.y());
+  trace.sample(t, "truth", "vz", truth_.v_W.z());
+  trace.sample(t, "truth", "qw", truth_.q_WB.w());
+  trace.sample(t, "truth", "qz", truth_.q_WB.z());
+  const auto& e = estimator_.estimate();
+  trace.sample(t, "estimate", "x", e.p_W.x());
+  trace.sample(t, "estimate", "y", e.p_W.y());
+  trace.sample(t, "estimate", "z", e.p_W.z());
+  trace.sample(t, "estimate", "sigma", e.position_sigma);
+  trace.sample(t, "battery", "voltage", battery_.voltage());
+  trace.sample(t, "battery", "soc", battery_.state_of_charge());
+  trace.sample(t, "fc", "mode", static_cast<double>(fc_->mode()));
+  trace.sample(t, "fc", "armed", fc_->armed() ? 1.0 : 0.0);
+}
+
+}  // namespace msh::vehicle

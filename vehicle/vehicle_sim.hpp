@@ -1,0 +1,146 @@
+#pragma once
+#include <array>
+#include <memory>
+#include <string>
+
+#include "engine/sim_time.hpp"
+#include "engine/trace.hpp"
+#include "terrain/ray_caster.hpp"
+#include "vehicle/battery.hpp"
+#include "vehicle/depth_camera.hpp"
+#include "vehicle/estimator_model.hpp"
+#include "vehicle/fault_table.hpp"
+#include "vehicle/flight_controller.hpp"
+#include "vehicle/motor_array.hpp"
+#include "vehicle/range_finder.hpp"
+#include "vehicle/vehicle_params.hpp"
+#include "vehicle/vehicle_state.hpp"
+#include "vehicle/wind_model.hpp"
+
+namespace msh::vehicle {
+
+class OdeTerrain;
+
+/// How one trial's vehicle starts.
+struct VehicleSimConfig {
+  VehicleParams params;
+  std::uint64_t campaign_seed = 0;
+  std::uint64_t trial_index = 0;
+  Eigen::Vector3d start_p_W = Eigen::Vector3d::Zero();  // xy, and z when not on the ground [m]
+  double start_yaw = 0.0;                               // ENU heading [rad]
+  bool start_on_ground = true;                          // z from the terrain: feet resting on it
+  /// Terrain contact geometry shared by the campaign; null = flat ground at ground_z.
+  const OdeTerrain* terrain = nullptr;
+  double ground_z = 0.0;  // [m], with terrain == nullptr
+  FaultTable faults;
+};
+
+/// Rotor speeds commanded by the FC and measured by the ESCs.
+struct RotorTelemetry {
+  int count = 0;
+  std::array<double, 8> commanded = {};  // [rad/s]
+  std::array<double, 8> measured = {};   // [rad/s]
+};
+
+/// Ground contact and crash state (ground truth, for the outcome classifier).
+struct ContactStatus {
+  bool in_contact = false;
+  bool crashed = false;
+  std::string crash_reason;  // "impact_speed", "horizontal_speed", "touchdown_tilt",
+                             // "rotor_strike", "body_strike", "tipover"
+  engine::SimTime crash_time;
+  int touchdowns = 0;                                       // airborne -> contact transitions
+  engine::SimTime touchdown_time;                           // latest touchdown
+  Eigen::Vector3d touchdown_p_W = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d touchdown_v_W = Eigen::Vector3d::Zero();  // at first contact [m/s]
+  double touchdown_tilt = 0.0;                              // [rad]
+};
+
+/// One trial's simulated helicopter: the ODE world (rigid body, landing gear and rotor
+/// collision shapes, terrain), Mars atmosphere and wind, motors and rotors, battery, estimator
+/// model, PX4-like flight controller and on-demand sensors. Not thread-safe; one per trial,
+/// any number of trials in parallel threads (ODE is initialised per thread).
+///
+/// Time advances only through step_physics (>= 400 Hz advised); step_controller runs the FC
+/// at the caller's rate on the latest estimate; sensors produce a sample when called.
+class VehicleSim {
+ public:
+  explicit VehicleSim(const VehicleSimConfig& config);
+  VehicleSim(const VehicleSim&) = delete;
+  VehicleSim& operator=(const VehicleSim&) = delete;
+  VehicleSim(VehicleSim&&) = delete;
+  VehicleSim& operator=(VehicleSim&&) = delete;
+  ~VehicleSim();
+
+  /// Advances the physics by dt: motors, battery, aerodynamics, wind, contacts, ODE step,
+  /// estimator. dt must be positive.
+  void step_physics(engine::SimTime dt);
+  /// Runs the flight controller once at `now` (normally now() after the physics step).
+  void step_controller(engine::SimTime now);
+
+  /// The flight controller: request_mode / arm / disarm / send_setpoint go here.
+  [[nodiscard]] FlightController& fc() { return *fc_; }
+  [[nodiscard]] const FlightController& fc() const { return *fc_; }
+  [[nodiscard]] const TruthState& truth() const { return truth_; }
+  [[nodiscard]] const StateEstimate& estimate() const { return estimator_.estimate(); }
+  /// Battery telemetry with battery-sensor faults applied.
+  [[nodiscard]] BatteryTelemetry battery_status();
+  [[nodiscard]] const Battery& battery() const { return battery_; }
+  [[nodiscard]] RotorTelemetry rotor_status() const;
+  [[nodiscard]] const MotorArray& motors() const { return motors_; }
+  [[nodiscard]] const ContactStatus& contact() const { return contact_; }
+  [[nodiscard]] const EstimatorModel& estimator() const { return estimator_; }
+  /// Air density at the vehicle [kg/m^3].
+  [[nodiscard]] double air_density() const { return rho_; }
+  /// Wind at the vehicle, world [m/s].
+  [[nodiscard]] const Eigen::Vector3d& wind_W() const { return wind_.wind_W(); }
+  [[nodiscard]] engine::SimTime now() const { return now_; }
+  [[nodiscard]] const VehicleParams& params() const { return params_; }
+  /// The trial's faults (the injector may add to it; models read it at every step).
+  [[nodiscard]] FaultTable& faults() { return faults_; }
+
+  /// One LRF sample now, through `caster`.
+  LrfReading sample_lrf(const terrain::RayCaster& caster);
+  /// One depth frame now; false if the camera produced none.
+  bool capture_depth(const terrain::RayCaster& caster, DepthCloud* out);
+
+  /// FC events, touchdowns and crashes go to `trace` (source "vehicle") from now on.
+  void set_trace(engine::Trace* trace) { trace_ = trace; }
+  /// Writes the sampled state (truth pose and velocity, estimate, battery, mode) to `trace`.
+  void record_sample(engine::Trace& trace) const;
+
+ private:
+  struct Ode;
+  void apply_forces(double dt);
+  void collide();
+  void read_truth();
+  void check_contacts(const Eigen::Vector3d& v_before);
+  void crash(const std::string& reason);
+  void emit(std::string_view name, std::string_view detail);
+
+  VehicleParams params_;
+  FaultTable faults_;
+  std::unique_ptr<Ode> ode_;
+  std::unique_ptr<FlightController> fc_;
+  MotorArray motors_;
+  Battery battery_;
+  EstimatorModel estimator_;
+  RangeFinder lrf_;
+  DepthCamera camera_;
+  WindModel wind_;
+  const OdeTerrain* terrain_ = nullptr;
+  double ground_z_ = 0.0;
+  double bounding_radius_ = 0.0;
+  TruthState truth_;
+  engine::SimTime now_;
+  double rho_ = 0.0;
+  double speed_scale_ = 1.0;
+  Eigen::Vector3d cyclic_B_ = Eigen::Vector3d::Zero();  // actual cyclic moment [N m]
+  ContactStatus contact_;
+  bool contact_this_step_ = false;
+  bool strike_rotor_ = false;
+  bool strike_body_ = false;
+  engine::Trace* trace_ = nullptr;
+};
+
+}  // namespace msh::vehicle
