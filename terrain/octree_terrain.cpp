@@ -109,6 +109,11 @@ std::unique_ptr<OctreeTerrain> OctreeTerrain::build(const Heightmap& hm, const O
   const octomap::key_type kx1 = tree.coordToKey(hi.x());
   const octomap::key_type ky0 = tree.coordToKey(lo.y());
   const octomap::key_type ky1 = tree.coordToKey(hi.y());
+  // Each voxel is set straight to the clamped "occupied" log-odds (a DEM is certain), lazily:
+  // inner nodes are updated once at the end.
+  const float occupied = tree.getClampingThresMaxLog();
+  int kz_lo = std::numeric_limits<int>::max();
+  int kz_hi = std::numeric_limits<int>::min();
   // Visit columns in 16 x 16 tiles: neighbouring keys share most of their path in the tree.
   constexpr int kTile = 16;
   for (int ty = ky0; ty <= ky1; ty += kTile) {
@@ -127,18 +132,25 @@ std::unique_ptr<OctreeTerrain> OctreeTerrain::build(const Heightmap& hm, const O
           const int kz_top = tree.coordToKey(zmax);
           const int kz_bot = tree.coordToKey(zmin) - p.extra_depth_voxels;
           for (int kz = kz_top; kz >= kz_bot; --kz) {
-            tree.updateNode(octomap::OcTreeKey(static_cast<octomap::key_type>(kx),
-                                               static_cast<octomap::key_type>(ky),
-                                               static_cast<octomap::key_type>(kz)),
-                            true, true);
+            tree.setNodeValue(octomap::OcTreeKey(static_cast<octomap::key_type>(kx),
+                                                 static_cast<octomap::key_type>(ky),
+                                                 static_cast<octomap::key_type>(kz)),
+                              occupied, true);
           }
+          kz_lo = std::min(kz_lo, kz_bot);
+          kz_hi = std::max(kz_hi, kz_top);
         }
       }
     }
   }
   tree.updateInnerOccupancy();
   tree.prune();
-  impl->update_bounds();
+  // Bounds from the keys we set (OctoMap's getMetricMin/Max const walk the whole tree).
+  auto edge = [&](int k, double side) {
+    return tree.keyToCoord(static_cast<octomap::key_type>(k)) + side * 0.5 * res;
+  };
+  impl->bb_min = Eigen::Vector3d(edge(kx0, -1.0), edge(ky0, -1.0), edge(kz_lo, -1.0));
+  impl->bb_max = Eigen::Vector3d(edge(kx1, 1.0), edge(ky1, 1.0), edge(kz_hi, 1.0));
   return std::unique_ptr<OctreeTerrain>(new OctreeTerrain(std::move(impl)));
 }
 
@@ -159,6 +171,13 @@ std::uint64_t OctreeTerrain::cache_key(const Heightmap& hm, const OctreeParams& 
 std::unique_ptr<OctreeTerrain> OctreeTerrain::load_bt(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open OctoMap file");
+  // Check the header ourselves: OctoMap prints its own complaints to stderr.
+  std::string first;
+  std::getline(in, first);
+  if (first.rfind("# Octomap OcTree binary file", 0) != 0) {
+    throw std::runtime_error(path.string() + ": not an OctoMap binary (.bt) file (bad header)");
+  }
+  in.seekg(0);
   auto impl = std::make_unique<Impl>(0.1);
   if (!impl->tree.readBinary(in) || impl->tree.size() == 0) {
     throw std::runtime_error(path.string() + ": not a valid OctoMap binary (.bt) file");

@@ -22,7 +22,7 @@ struct OctreeParams {
 /// bilinear surface over the voxel's footprint (exact extremes), plus extra_depth_voxels
 /// below: the occupied set covers the surface, so a ray that meets the surface meets an
 /// occupied voxel no later than the surface point (no slipping through steep slopes).
-/// Built through OctoMap's lazy bulk path (updateNode(key, true, lazy_eval = true), then
+/// Built through OctoMap's lazy bulk path (setNodeValue(key, clamping max, lazy_eval = true), then
 /// updateInnerOccupancy(), then prune()). Immutable after construction: cast() is const and
 /// thread-safe, so one instance is shared by concurrent trials.
 class OctreeTerrain final : public RayCaster {
