@@ -115,41 +115,46 @@ void ElevationMap::shift(int level, int dc, int dr) {
 }
 
 void ElevationMap::insert(std::span<const HeightSample> samples) {
-  for (const HeightSample& s : samples) {
-    const double sigma = std::max(static_cast<double>(s.sigma), params_.min_point_sigma);
-    const double w = 1.0 / (sigma * sigma);
-    for (int l = 0; l < levels_; ++l) {
-      // Schoppmann 2021: a measurement updates the layers whose cells are coarse enough for its
-      // uncertainty.
-      if (sigma > params_.level_sigma_ratio * resolution(l)) {
+  for (int l = 0; l < levels_; ++l) {
+    const Eigen::Vector2d o = origin(l);
+    const double res = resolution(l);
+    // Schoppmann 2021: a measurement updates the layers whose cells are coarse enough for its
+    // uncertainty.
+    const double max_sigma = params_.level_sigma_ratio * res;
+    auto& layer = layers_[static_cast<std::size_t>(l)];
+    for (const HeightSample& s : samples) {
+      const double sigma = std::max(static_cast<double>(s.sigma), params_.min_point_sigma);
+      if (sigma > max_sigma) {
         continue;
       }
-      int c = 0;
-      int r = 0;
-      if (!locate(l, s.p_W.x(), s.p_W.y(), &c, &r)) {
+      const double fc = std::floor((s.p_W.x() - o.x()) / res);
+      const double fr = std::floor((s.p_W.y() - o.y()) / res);
+      if (!(fc >= 0.0 && fr >= 0.0 && fc < cells_ && fr < cells_)) {
         continue;
       }
-      const Eigen::Vector2d o = origin(l);
-      const double res = resolution(l);
-      layers_[static_cast<std::size_t>(l)][index(c, r)].add(s.p_W.z(), w,
-                                                            s.p_W.x() - (o.x() + (c + 0.5) * res),
-                                                            s.p_W.y() - (o.y() + (r + 0.5) * res));
+      layer[index(static_cast<int>(fc), static_cast<int>(fr))].add(
+          s.p_W.z(), 1.0 / (sigma * sigma), s.p_W.x() - (o.x() + (fc + 0.5) * res),
+          s.p_W.y() - (o.y() + (fr + 0.5) * res));
     }
   }
 }
 
 void ElevationMap::fuse(std::vector<FusedCell>* out) const {
-  out->assign(static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_), FusedCell{});
+  const std::size_t total = static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_);
+  out->resize(total);
   const int half = cells_ / 2;
+  const double r0 = resolution(0);
   for (int r = 0; r < cells_; ++r) {
     for (int c = 0; c < cells_; ++c) {
       FusedCell& f = (*out)[index(c, r)];
+      f = FusedCell{};
       for (int l = 0; l < levels_; ++l) {
         // Fine cell (c, r) lies in cell ((c + half (2^l - 1)) >> l, ...) of layer l: the layers
         // share their centre.
         const int off = half * ((1 << l) - 1);
-        const ElevationCell& e =
-            layers_[static_cast<std::size_t>(l)][index((c + off) >> l, (r + off) >> l)];
+        const int lc = (c + off) >> l;
+        const int lr = (r + off) >> l;
+        const ElevationCell& e = layers_[static_cast<std::size_t>(l)][index(lc, lr)];
         if (e.count < params_.min_cell_points) {
           continue;
         }
@@ -159,13 +164,11 @@ void ElevationMap::fuse(std::vector<FusedCell>* out) const {
         // A coarse cell says little about where inside it the height is: its spread counts.
         f.variance = e.variance_of_mean() + (l > 0 ? spread : 0.0);
         f.level = l;
-        // The mean was measured at the source cell's centroid.
-        const double res = resolution(l);
-        const Eigen::Vector2d o = origin(l);
-        const Eigen::Vector2d o0 = origin(0);
-        const double r0 = resolution(0);
-        f.dx = (o.x() + (((c + off) >> l) + 0.5) * res + e.dx) - (o0.x() + (c + 0.5) * r0);
-        f.dy = (o.y() + (((r + off) >> l) + 0.5) * res + e.dy) - (o0.y() + (r + 0.5) * r0);
+        // The mean was measured at the source cell's centroid. Centres from the shared map
+        // centre: fine (c + 0.5 - half) r0, coarse (lc + 0.5 - half) res.
+        const double res = r0 * static_cast<double>(1 << l);
+        f.dx = (lc + 0.5 - half) * res + e.dx - (c + 0.5 - half) * r0;
+        f.dy = (lr + 0.5 - half) * res + e.dy - (r + 0.5 - half) * r0;
         break;
       }
     }

@@ -29,6 +29,31 @@ const HazardCell* HazardGrid::at(double x, double y) const {
                static_cast<std::size_t>(fc)];
 }
 
+double HazardGrid::hazard_distance(const Eigen::Vector2d& xy, double max_radius) const {
+  if (cells == 0) {
+    return max_radius;
+  }
+  const double fc = std::floor((xy.x() - origin.x()) / resolution);
+  const double fr = std::floor((xy.y() - origin.y()) / resolution);
+  const int reach = static_cast<int>(std::ceil(max_radius / resolution));
+  if (!(fc > -reach - 1 && fr > -reach - 1 && fc < cells + reach && fr < cells + reach)) {
+    return max_radius;
+  }
+  const int c0 = static_cast<int>(fc);
+  const int r0 = static_cast<int>(fr);
+  double best2 = max_radius * max_radius;
+  for (int r = std::max(0, r0 - reach); r <= std::min(cells - 1, r0 + reach); ++r) {
+    for (int c = std::max(0, c0 - reach); c <= std::min(cells - 1, c0 + reach); ++c) {
+      const HazardCell& h = data[static_cast<std::size_t>(r) * static_cast<std::size_t>(cells) +
+                                 static_cast<std::size_t>(c)];
+      if (h.observed && !h.safe_terrain) {
+        best2 = std::min(best2, (centre(c, r) - xy).squaredNorm());
+      }
+    }
+  }
+  return std::sqrt(best2);
+}
+
 HazardSegmenter::HazardSegmenter(const LsdParams& params) : params_(params) {
   // DESIGN.md: OpenCV inside a trial runs single-threaded.
   cv::setNumThreads(1);
@@ -80,7 +105,14 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
 
   // 1. Summed-area tables of the plane-fit moments, (n + 1)^2 entries per channel.
   const std::size_t stride = un + 1;
-  integral_.assign(stride * stride * kChannels, 0.0);
+  // Only the zero row and column need clearing: every other entry is written below.
+  integral_.resize(stride * stride * kChannels);
+  std::fill(integral_.begin(), integral_.begin() + static_cast<std::ptrdiff_t>(stride * kChannels),
+            0.0);
+  for (std::size_t r = 1; r < stride; ++r) {
+    std::fill_n(integral_.begin() + static_cast<std::ptrdiff_t>(r * stride * kChannels), kChannels,
+                0.0);
+  }
   auto sat = [&](std::size_t c, std::size_t r) { return &integral_[(r * stride + c) * kChannels]; };
   for (std::size_t r = 0; r < un; ++r) {
     double row[kChannels] = {};
@@ -162,7 +194,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
       HazardCell& h = out->data[i];
       h.coverage = static_cast<float>(cnt / window_cells);
-      h.slope = static_cast<float>(std::atan(std::hypot(ga, gb) * tan_unit));
+      h.slope = static_cast<float>(std::atan(std::sqrt(ga * ga + gb * gb) * tan_unit));
       // Roughness of the terrain: the residual less what the cell-mean noise explains, plus the
       // spread inside the cells.
       h.roughness = static_cast<float>(
@@ -198,7 +230,6 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   // 4. Safe mask: every test at value + margin * sigma; the border ring (truncated windows) is
   // never safe.
   mask_.assign(un * un, 0);
-  std::vector<unsigned char> hazard_mask(un * un, 255);
   const double k = params_.hazard_sigma_margin;
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) {
@@ -216,11 +247,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
           static_cast<double>(h.rock) + k * sig <= params_.max_rock_height &&
           sig <= params_.max_height_sigma;
       const bool inner = r >= rad && c >= rad && r < n - rad && c < n - rad;
+      h.safe_terrain = safe;
       h.safe = safe && inner;
       mask_[i] = h.safe ? 255 : 0;
-      if (!safe) {
-        hazard_mask[i] = 0;
-      }
     }
   }
 
@@ -234,14 +263,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
     for (std::size_t i = 0; i < un * un; ++i) {
       out->data[i].clearance = std::min(max_dist, distance_[i] * static_cast<float>(res));
     }
-    cv::Mat hmask(n, n, CV_8U, hazard_mask.data());
-    cv::distanceTransform(hmask, dist, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
-    for (std::size_t i = 0; i < un * un; ++i) {
-      out->data[i].hazard_clearance = std::min(max_dist, distance_[i] * static_cast<float>(res));
-    }
   }
   for (HazardCell& h : out->data) {
-    if (h.safe) {
+    if (h.safe && static_cast<double>(h.clearance) >= params_.min_clearance) {
       h.confidence = confidence(h);
     }
   }

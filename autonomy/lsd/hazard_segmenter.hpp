@@ -10,17 +10,17 @@ namespace msh::autonomy::lsd {
 
 /// Hazard assessment of one fine cell as the centre of a landing footprint.
 struct HazardCell {
-  float slope = 0.0F;      // tilt of the plane fitted over the footprint [rad]
-  float roughness = 0.0F;  // RMS residual of that fit [m]
-  float rock = 0.0F;       // largest step above / below the local planes in the footprint [m]
-  float sigma = 0.0F;      // RMS height uncertainty over the footprint [m]
-  float coverage = 0.0F;   // observed fraction of the footprint [-]
-  float plane_z = 0.0F;    // height of the fitted plane at the cell centre [m]
-  float clearance = 0.0F;  // distance to the nearest unsafe or unknown cell [m]
-  float hazard_clearance = 0.0F;  // distance to the nearest observed unsafe cell [m]
-  float confidence = 0.0F;        // [0..1]
-  bool observed = false;          // enough coverage for a plane fit
-  bool safe = false;              // every hazard test passed
+  float slope = 0.0F;         // tilt of the plane fitted over the footprint [rad]
+  float roughness = 0.0F;     // RMS residual of that fit [m]
+  float rock = 0.0F;          // largest step above / below the local planes in the footprint [m]
+  float sigma = 0.0F;         // RMS height uncertainty over the footprint [m]
+  float coverage = 0.0F;      // observed fraction of the footprint [-]
+  float plane_z = 0.0F;       // height of the fitted plane at the cell centre [m]
+  float clearance = 0.0F;     // distance to the nearest unsafe or unknown cell [m]
+  float confidence = 0.0F;    // [0..1]; only for safe cells with clearance >= min_clearance
+  bool observed = false;      // enough coverage for a plane fit
+  bool safe_terrain = false;  // every hazard test passed
+  bool safe = false;          // safe_terrain and the footprint window lies inside the map
 };
 
 /// The hazard layer over the fused finest map layer (same cells and origin).
@@ -32,6 +32,10 @@ struct HazardGrid {
 
   /// Cell holding world (x, y), or nullptr when outside.
   [[nodiscard]] const HazardCell* at(double x, double y) const;
+  /// Distance from world xy to the nearest observed unsafe cell, searched up to max_radius
+  /// (returned when none is nearer) [m]. Unknown cells do not count: this is what a site that
+  /// drifts towards the map border keeps.
+  [[nodiscard]] double hazard_distance(const Eigen::Vector2d& xy, double max_radius) const;
   /// World xy of the centre of cell (c, r) [m].
   [[nodiscard]] Eigen::Vector2d centre(int c, int r) const {
     return origin + (Eigen::Vector2d(c, r) + Eigen::Vector2d::Constant(0.5)) * resolution;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -79,13 +80,15 @@ void LandingSiteManager::update(const DepthFrame& frame) {
     const bool assessable =
         h != nullptr && h->observed && std::abs(d.x()) < inner_half && std::abs(d.y()) < inner_half;
     if (assessable) {
-      if (!h->safe || static_cast<double>(h->hazard_clearance) < params_.min_clearance) {
+      const double hazard_clearance = m.grid.hazard_distance(
+          s.position.head<2>(), std::max(params_.full_clearance, s.clearance));
+      if (!h->safe || hazard_clearance < params_.min_clearance) {
         m.site_points.erase(s.id);
         continue;
       }
       HazardCell now_cell = *h;
       now_cell.clearance =
-          std::max(h->clearance, std::min(static_cast<float>(s.clearance), h->hazard_clearance));
+          std::max(h->clearance, static_cast<float>(std::min(s.clearance, hazard_clearance)));
       const double conf = m.segmenter.confidence(now_cell);
       if (conf < params_.min_confidence) {
         m.site_points.erase(s.id);
@@ -150,9 +153,20 @@ void LandingSiteManager::update(const DepthFrame& frame) {
 
   // 5. Raw points of this frame around every site, newest kept when over the bound.
   const double keep2 = params_.site_points_radius * params_.site_points_radius;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (const HeightSample& p : m.samples) {
+    lo = lo.cwiseMin(p.p_W.head<2>().cast<double>());
+    hi = hi.cwiseMax(p.p_W.head<2>().cast<double>());
+  }
   for (const LandingSite& s : sites_) {
-    auto& pts = m.site_points[s.id];
     const Eigen::Vector2d xy = s.position.head<2>();
+    const double reach = params_.site_points_radius;
+    if (xy.x() + reach < lo.x() || xy.x() - reach > hi.x() || xy.y() + reach < lo.y() ||
+        xy.y() - reach > hi.y()) {
+      continue;  // this frame saw nothing around the site
+    }
+    auto& pts = m.site_points[s.id];
     for (const HeightSample& p : m.samples) {
       if (xy_distance2(p.p_W.cast<double>(), xy) < keep2) {
         pts.push_back(p);
