@@ -352,8 +352,10 @@ Terrain DemImporter::import(const std::filesystem::path& path, DemInfo* info_out
       ext_min.x() + 0.5 * ((ext_max.x() - ext_min.x()) - (cols - 1) * res),
       ext_min.y() + 0.5 * ((ext_max.y() - ext_min.y()) - (rows - 1) * res));
 
-  // Box-prefilter when downsampling by 2x or more, then sample bilinearly.
-  const int k = static_cast<int>(std::floor(res / native_res + 1e-9));
+  // Box-prefilter when downsampling by 2x or more (odd width, so the box stays centred on
+  // its pixel), then sample bilinearly.
+  const int f = static_cast<int>(std::floor(res / native_res + 1e-9));
+  const int k = f >= 2 ? 2 * (f / 2) + 1 : 1;
   const std::vector<double> src = k >= 2 ? box_filter(z, w, h, k) : z;
   std::vector<float> heights(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
   std::vector<double> bx(static_cast<std::size_t>(cols));
