@@ -363,8 +363,17 @@ void FlightController::control(double dt) {
   Eigen::Vector3d v_sp = v_ff;
   if (pos_xy) v_sp.head<2>() += c_.pos_p_xy * (p_sp.head<2>() - p.head<2>());
   if (pos_z) v_sp.z() += c_.pos_p_z * (p_sp.z() - p.z());
+  // Braking-distance limit: never ask for more speed than the tilt-limited deceleration can
+  // stop within the remaining distance (half the available acceleration, for margin). PX4
+  // gets the same effect from its jerk-limited trajectory generator.
+  const double a_xy_max = kMarsGravity * std::tan(c_.max_tilt);
+  double vxy_max = c_.max_vel_xy;
+  if (pos_xy) {
+    const double dist = (p_sp.head<2>() - p.head<2>()).norm();
+    vxy_max = std::min(vxy_max, std::sqrt(2.0 * 0.5 * a_xy_max * dist) + v_ff.head<2>().norm());
+  }
   const double vxy = v_sp.head<2>().norm();
-  if (vxy > c_.max_vel_xy) v_sp.head<2>() *= c_.max_vel_xy / vxy;
+  if (vxy > vxy_max) v_sp.head<2>() *= vxy_max / vxy;
   v_sp.z() = std::clamp(v_sp.z(), -c_.max_vel_down, max_up);
 
   // 4. Velocity PID -> acceleration setpoint; integrator clamped (anti-windup).
@@ -375,18 +384,21 @@ void FlightController::control(double dt) {
   Eigen::Vector3d a_sp;
   a_sp.head<2>() = c_.vel_p_xy * ev.head<2>() + vel_int_.head<2>() - c_.vel_d_xy * dv.head<2>();
   a_sp.z() = c_.vel_p_z * ev.z() + vel_int_.z() - c_.vel_d_z * dv.z();
-  vel_int_.head<2>() += c_.vel_i_xy * ev.head<2>() * dt;
-  vel_int_.z() += c_.vel_i_z * ev.z() * dt;
-  const double int_xy = vel_int_.head<2>().norm();
-  if (int_xy > 2.0) vel_int_.head<2>() *= 2.0 / int_xy;
-  vel_int_.z() = std::clamp(vel_int_.z(), -kMarsGravity, kMarsGravity);
 
   // 5. Thrust vector with the tilt limit (MPC_TILTMAX_AIR); vertical has priority.
   Eigen::Vector3d f_W = params_.mass * (a_sp + Eigen::Vector3d(0.0, 0.0, kMarsGravity));
   f_W.z() = std::max(f_W.z(), 0.1 * hover_thrust_);
   const double fxy = f_W.head<2>().norm();
   const double fxy_max = f_W.z() * std::tan(c_.max_tilt);
-  if (fxy > fxy_max) f_W.head<2>() *= fxy_max / fxy;
+  const bool tilt_saturated = fxy > fxy_max;
+  if (tilt_saturated) f_W.head<2>() *= fxy_max / fxy;
+
+  // Integrators with anti-windup: horizontal stops integrating while the tilt limit clips.
+  if (!tilt_saturated) vel_int_.head<2>() += c_.vel_i_xy * ev.head<2>() * dt;
+  vel_int_.z() += c_.vel_i_z * ev.z() * dt;
+  const double int_xy = vel_int_.head<2>().norm();
+  if (int_xy > 2.0) vel_int_.head<2>() *= 2.0 / int_xy;
+  vel_int_.z() = std::clamp(vel_int_.z(), -kMarsGravity, kMarsGravity);
 
   // 6. Attitude setpoint from the thrust direction and the yaw setpoint.
   const Eigen::Vector3d b3 = f_W.normalized();

@@ -64,7 +64,7 @@ controller:
   max_vel_xy: 10.0
   max_vel_up: 2.0
   max_vel_down: 1.5
-  max_tilt: 0.35
+  max_tilt: 0.5
   att_p: 4.0
   att_p_yaw: 2.0
   max_rate_xy: 1.5
