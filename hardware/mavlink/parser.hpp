@@ -20,9 +20,10 @@ struct ParserStats {
   std::uint64_t bad_crc = 0;          // candidate frames whose checksum did not match
   std::uint64_t bad_length = 0;       // v2 length 0, or v1 length != the message's base length
   std::uint64_t bad_header = 0;       // v2 incompat_flags with unknown bits
-  std::uint64_t unknown_message = 0;  // well-formed v2 frames of a message id this codec lacks
+  std::uint64_t unknown_message = 0;  // v2 frames of an unknown id skipped whole
   std::uint64_t signed_rejected = 0;  // signed frames dropped (ParserOptions::accept_signed off)
   std::uint64_t garbage_bytes = 0;    // bytes outside any frame, and resync bytes
+  std::uint64_t skipped_bytes = 0;    // bytes of frames skipped whole (unknown id, signed)
 };
 
 /// Parser settings.
@@ -36,9 +37,11 @@ struct ParserOptions {
 /// A candidate frame starts at a magic byte. When its header is implausible (unknown
 /// incompat bits, bad length) or its checksum fails, only that magic byte is dropped and the
 /// search resumes at the next byte, so a real frame hidden inside a corrupted or truncated
-/// one is still found. A well-formed v2 frame of an unknown message id cannot be checked (its
-/// CRC_EXTRA is unknown); it is skipped whole. Frames longer than the known definition (a
-/// newer dialect's extensions) are accepted and the extra bytes ignored.
+/// one is still found. A v2 frame of an unknown message id cannot be checked (its CRC_EXTRA
+/// is unknown): it is skipped whole unless a good frame of a known message starts inside it, in
+/// which case it was garbage and the search resumes after its magic byte (so the parser may hold up
+/// to two frames' bytes while it decides). Frames longer than the known definition (a newer
+/// dialect's extensions) are accepted and the extra bytes ignored.
 class Parser {
  public:
   /// Called for every good frame.
@@ -56,10 +59,22 @@ class Parser {
   [[nodiscard]] std::size_t pending_bytes() const { return buffer_.size(); }
 
  private:
-  enum class Step : std::uint8_t { kNeedMore, kConsumed };
-  Step try_frame(std::size_t start, std::size_t* consumed, const FrameSink& sink);
-  Step try_v2(std::size_t start, std::size_t* consumed, const FrameSink& sink);
-  Step try_v1(std::size_t start, std::size_t* consumed, const FrameSink& sink);
+  // What the bytes at a magic byte are, without consuming them.
+  enum class Verdict : std::uint8_t {
+    kNeedMore,
+    kGood,
+    kBadLength,
+    kBadHeader,
+    kBadCrc,
+    kUnknown,
+    kGarbage,  // no frame here (not counted as a bad frame)
+  };
+  Verdict inspect(std::size_t start, std::size_t* total) const;
+  Verdict inspect_v2(std::size_t start, std::size_t* total) const;
+  Verdict inspect_v1(std::size_t start, std::size_t* total) const;
+  // Whether a good frame of a known message starts inside (start, start + total).
+  Verdict good_frame_inside(std::size_t start, std::size_t total) const;
+  void deliver(std::size_t start, const FrameSink& sink);
 
   ParserOptions options_;
   ParserStats stats_;

@@ -1,3 +1,22 @@
 msh_test(mavlink_codec_tests
-  SOURCES mavlink_definitions_test.cpp
+  SOURCES mavlink_definitions_test.cpp mavlink_codec_test.cpp mavlink_parser_test.cpp
+          mavlink_fuzz_replay_test.cpp fuzz_mavlink_parser.cpp
   LIBS msh_mavlink)
+
+# libFuzzer target: only with clang, which ships -fsanitize=fuzzer (not part of ctest; run
+# e.g. `fuzz_mavlink_parser -max_total_time=60`).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS "-fsanitize=fuzzer")
+  check_cxx_source_compiles(
+    "#include <cstdint>\n#include <cstddef>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }"
+    MSH_HAVE_LIBFUZZER)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(MSH_HAVE_LIBFUZZER)
+    add_executable(fuzz_mavlink_parser fuzz_mavlink_parser.cpp)
+    target_compile_definitions(fuzz_mavlink_parser PRIVATE MSH_LIBFUZZER)
+    target_compile_options(fuzz_mavlink_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_mavlink_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(fuzz_mavlink_parser PRIVATE msh_mavlink msh_warnings)
+  endif()
+endif()
