@@ -20,6 +20,17 @@ template <>
   return "string";
 }
 
+/// A fully initialised T: T::Zero() for Eigen fixed-size types (whose T{} is uninitialised),
+/// else T{}.
+template <class T>
+[[nodiscard]] T initial_value() {
+  if constexpr (requires { T::Zero(); }) {
+    return T::Zero();
+  } else {
+    return T{};
+  }
+}
+
 /// A type-erased value (a small std::any that can be assigned in place without allocating).
 /// Creating a value allocates once; assigning a value of the same type later does not.
 class AnyValue {

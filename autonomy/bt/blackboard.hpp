@@ -78,7 +78,7 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   [[nodiscard]] std::optional<T> get(std::string_view key) const {
     const BlackboardEntry* e = find_entry(key);
     if (e == nullptr) return std::nullopt;
-    T out{};
+    T out = initial_value<T>();
     if (!read(*e, &out)) return std::nullopt;
     return out;
   }

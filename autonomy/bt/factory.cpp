@@ -515,8 +515,14 @@ void Factory::register_behavior_tree_from_file(const std::filesystem::path& file
 void Factory::register_behavior_tree_from_text(std::string_view xml, const std::string& name) {
   auto doc = std::make_unique<XMLDocument>();
   if (doc->Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
-    throw LoadError(name, doc->ErrorLineNum(),
-                    std::string("malformed XML: ") + XMLDocument::ErrorIDToName(doc->ErrorID()));
+    // ErrorStr(): "Error=<ID> ErrorID=<n> (0x..) Line number=<l>: <detail>"; keep the detail.
+    std::string detail = doc->ErrorStr();
+    const auto at = detail.find("Line number=");
+    const auto colon = at == std::string::npos ? at : detail.find(": ", at);
+    detail = colon == std::string::npos ? std::string() : " (" + detail.substr(colon + 2) + ")";
+    throw LoadError(
+        name, doc->ErrorLineNum(),
+        std::string("malformed XML: ") + XMLDocument::ErrorIDToName(doc->ErrorID()) + detail);
   }
   const XMLElement* root = doc->RootElement();
   if (root == nullptr) throw LoadError(name, 1, "empty document: expected <root>");

@@ -54,7 +54,7 @@ PortInfo make_port(PortDirection dir, std::string name, std::string description)
     };
   }
   if constexpr (std::is_default_constructible_v<T>) {
-    p.make_empty = [] { return AnyValue::make<T>(T{}); };
+    p.make_empty = [] { return AnyValue::make<T>(initial_value<T>()); };
   }
   return p;
 }

@@ -31,6 +31,8 @@ Tree::Tree(Parts parts)
 
 NodeStatus Tree::tick_once() {
   if (root_ == nullptr) return NodeStatus::kIdle;
+  // A finished root starts over (BT.CPP's tickRoot resets a completed root).
+  if (is_completed(root_->status())) root_->halt_node();
   return root_->execute_tick();
 }
 

@@ -24,6 +24,8 @@ class Tree {
   ~Tree();
 
   /// One tick of the root; returns the root's status after it (Skipped when the root skipped).
+  /// A root that finished on the previous tick is reset to Idle first (BT.CPP's tickRoot), so
+  /// every tick after Success/Failure starts a new run.
   NodeStatus tick_once();
   /// Ticks until the root is not Running or `max_ticks` ticks were made; no sleeping (with a
   /// simulated clock the caller advances time between calls, so keep max_ticks small).

@@ -39,7 +39,8 @@ NodeStatus TreeNode::execute_tick() {
   }
   const NodeStatus s = tick();
   if (s == NodeStatus::kIdle) fail("tick() returned IDLE");
-  if (s != NodeStatus::kSkipped) set_status(s);
+  // A skipped node stays (or goes back to) Idle; only the parent sees Skipped.
+  set_status(s == NodeStatus::kSkipped ? NodeStatus::kIdle : s);
   return s;
 }
 

@@ -141,7 +141,7 @@ class TreeNode {
   /// get_input returning std::optional.
   template <class T>
   [[nodiscard]] std::optional<T> get_input(std::string_view name) const {
-    T v{};
+    T v = initial_value<T>();
     if (!get_input(name, &v)) return std::nullopt;
     return v;
   }
