@@ -177,7 +177,13 @@ Terrain DemImporter::import(const std::filesystem::path& path, DemInfo* info_out
   CPLErrorReset();
   std::unique_ptr<GDALDataset, DatasetCloser> ds(GDALDataset::FromHandle(
       GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-  if (!ds) throw fail("unsupported or unreadable raster format (" + last_gdal_error() + ")");
+  if (!ds) {
+    const char* msg = CPLGetLastErrorMsg();
+    throw fail(
+        std::string("unsupported or unreadable raster format (") +
+        ((msg != nullptr && *msg != '\0') ? msg : "no GDAL raster driver recognises the file") +
+        ")");
+  }
   DemInfo info;
   info.path = name;
   info.driver = ds->GetDriver() != nullptr ? ds->GetDriver()->GetDescription() : "unknown";
