@@ -1,0 +1,169 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sim_helpers.hpp"
+#include "vehicle/depth_camera.hpp"
+#include "vehicle/range_finder.hpp"
+
+namespace msh::vehicle {
+namespace {
+
+using engine::SimTime;
+
+TruthState at(double z, double pitch = 0.0) {
+  TruthState t;
+  t.p_W = Eigen::Vector3d(3.0, -2.0, z);
+  t.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
+  return t;
+}
+
+StateEstimate est_of(const TruthState& t) {
+  StateEstimate e;
+  e.p_W = t.p_W;
+  e.q_WB = t.q_WB;
+  e.valid = true;
+  return e;
+}
+
+TEST(RangeFinder, FlatGroundNoiseAndRange) {
+  LrfParams p;
+  p.dropout_probability = 0.0;
+  RangeFinder lrf(p, 7);
+  const testing::PlaneCaster ground(0.0);
+  const FaultTable none;
+  double sum = 0.0, sq = 0.0;
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    auto t = at(20.0);
+    t.stamp = SimTime::from_ms(k);
+    const auto r = lrf.sample(t, est_of(t), ground, none);
+    ASSERT_TRUE(r.valid);
+    sum += r.distance;
+    sq += (r.distance - 20.0) * (r.distance - 20.0);
+  }
+  EXPECT_NEAR(sum / n, 20.0, 0.005);
+  EXPECT_NEAR(std::sqrt(sq / n), p.noise_sigma + p.noise_per_m * 20.0, 0.005);
+  auto high = at(150.0);
+  EXPECT_FALSE(lrf.sample(high, est_of(high), ground, none).valid);  // beyond 100 m
+  auto low = at(0.1);
+  EXPECT_FALSE(lrf.sample(low, est_of(low), ground, none).valid);  // below 0.2 m
+}
+
+TEST(RangeFinder, TiltedMountAndAttitudeGiveAgl) {
+  LrfParams p;
+  p.dropout_probability = 0.0;
+  p.noise_sigma = 0.0;
+  p.noise_per_m = 0.0;
+  p.tilt = 0.3;
+  RangeFinder lrf(p, 7);
+  const testing::PlaneCaster ground(0.0);
+  const FaultTable none;
+  auto t = at(10.0, 0.0);
+  auto r = lrf.sample(t, est_of(t), ground, none);
+  EXPECT_NEAR(r.distance, 10.0 / std::cos(0.3), 1e-9);
+  EXPECT_NEAR(r.agl, 10.0, 1e-9);
+  // Pitching by the mount tilt (about body +y) points the beam straight down.
+  t = at(10.0, 0.3);
+  r = lrf.sample(t, est_of(t), ground, none);
+  EXPECT_NEAR(r.distance, 10.0, 1e-9);
+  // On a 10 % slope the beam hits nearer.
+  const testing::PlaneCaster slope(0.0, 0.1, 0.0);
+  t = at(10.0, 0.3);
+  r = lrf.sample(t, est_of(t), slope, none);
+  EXPECT_NEAR(r.distance, 10.0 - 0.1 * 3.0, 1e-9);
+}
+
+TEST(RangeFinder, DropoutRate) {
+  LrfParams p;
+  p.dropout_probability = 0.2;
+  RangeFinder lrf(p, 9);
+  const testing::PlaneCaster ground(0.0);
+  int lost = 0;
+  for (int k = 0; k < 5000; ++k) {
+    auto t = at(10.0);
+    lost += lrf.sample(t, est_of(t), ground, FaultTable()).valid ? 0 : 1;
+  }
+  EXPECT_NEAR(lost / 5000.0, 0.2, 0.02);
+}
+
+TEST(DepthCamera, PointsLieOnTheGroundInCameraFrame) {
+  CameraParams p;
+  p.range_sigma_per_m = 0.0;
+  p.hole_probability = 0.0;
+  DepthCamera cam(p, 3);
+  const testing::PlaneCaster ground(1.0);
+  const auto t = at(21.0);
+  DepthCloud c;
+  ASSERT_TRUE(cam.capture(t, est_of(t), ground, FaultTable(), &c));
+  // The top corners look beyond the 60 m depth limit; everything else hits.
+  ASSERT_GT(c.points_C.size(), static_cast<std::size_t>(0.95 * p.width * p.height));
+  const Eigen::Matrix3d r_WC = c.q_WC.toRotationMatrix();
+  for (const auto& q : c.points_C) {
+    const Eigen::Vector3d w = c.p_WC + r_WC * q.cast<double>();
+    EXPECT_NEAR(w.z(), 1.0, 1e-3);
+  }
+  // OpenCV convention: z forward, the principal ray is 45 deg down, ground "down" is +y.
+  Eigen::Vector3f centre = c.points_C.front();
+  for (const auto& q : c.points_C) {
+    if (q.normalized().z() > centre.normalized().z()) centre = q;
+  }
+  EXPECT_NEAR(centre.norm(), 20.0 / std::sin(p.tilt), 0.6);
+  EXPECT_GT(centre.z(), 0.0F);
+  // Rows lower in the image (larger v) look more steeply down: nearer.
+  EXPECT_LT(c.points_C.back().norm(), c.points_C.front().norm());
+}
+
+TEST(DepthCamera, NoiseGrowsWithRangeAndHoles) {
+  CameraParams p;
+  p.hole_probability = 0.0;
+  const testing::PlaneCaster ground(0.0);
+  const auto t = at(20.0);
+  std::size_t full = 0;
+  {
+    DepthCamera clean(p, 3);
+    DepthCloud c;
+    ASSERT_TRUE(clean.capture(t, est_of(t), ground, FaultTable(), &c));
+    full = c.points_C.size();
+  }
+  p.hole_probability = 0.1;
+  DepthCamera noisy(p, 3);
+  double err_near = 0.0, err_far = 0.0;
+  int n_near = 0, n_far = 0, points = 0;
+  for (int f = 0; f < 20; ++f) {
+    DepthCloud c;
+    ASSERT_TRUE(noisy.capture(t, est_of(t), ground, FaultTable(), &c));
+    points += static_cast<int>(c.points_C.size());
+    const Eigen::Matrix3d r_WC = c.q_WC.toRotationMatrix();
+    for (const auto& q : c.points_C) {
+      const Eigen::Vector3d w = c.p_WC + r_WC * q.cast<double>();
+      // Height error of a point is its depth error times the ray's vertical component.
+      const double range = q.norm();
+      if (range < 25.0) {
+        err_near += w.z() * w.z();
+        ++n_near;
+      } else if (range > 35.0) {
+        err_far += w.z() * w.z();
+        ++n_far;
+      }
+    }
+  }
+  ASSERT_GT(n_near, 100);
+  ASSERT_GT(n_far, 100);
+  EXPECT_GT(std::sqrt(err_far / n_far), 1.5 * std::sqrt(err_near / n_near));
+  EXPECT_NEAR(points / (20.0 * static_cast<double>(full)), 0.9, 0.02);
+}
+
+TEST(DepthCamera, FrameCarriesTheEstimatedPose) {
+  CameraParams p;
+  DepthCamera cam(p, 3);
+  const auto t = at(20.0);
+  auto e = est_of(t);
+  e.p_W += Eigen::Vector3d(1.5, 0.0, 0.0);  // drifted estimate
+  DepthCloud c;
+  ASSERT_TRUE(cam.capture(t, e, testing::PlaneCaster(0.0), FaultTable(), &c));
+  EXPECT_NEAR((c.p_WC - (e.p_W + e.q_WB * p.position_B)).norm(), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace msh::vehicle
