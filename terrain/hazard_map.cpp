@@ -14,6 +14,12 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 bool positive(double v) {
   return std::isfinite(v) && v > 0.0;
 }
+
+// Cells whose centres lie within the radius (with a relative tolerance, so that cells exactly on
+// the circle count the same whichever way the offset was computed).
+bool in_disc(double dx, double dy, double radius) {
+  return dx * dx + dy * dy <= radius * radius * (1.0 + 1e-9);
+}
 }  // namespace
 
 HazardMap::HazardMap(const Terrain& terrain, const HazardLimits& limits)
@@ -31,14 +37,66 @@ HazardMap::HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks,
   }
   if (heightmap_.cols() < 2) throw std::invalid_argument("HazardMap: empty heightmap");
   index_rocks();
+  // Every cell-centred footprint holds the same integer offsets, so the plane fit's normal
+  // matrix is one constant (symmetric disc: diagonal); a cell is then two passes over them.
   const int cols = heightmap_.cols();
   const int rows = heightmap_.rows();
+  const double res = heightmap_.resolution();
+  const double radius = std::max(limits_.footprint_radius, res);
+  const int reach = static_cast<int>(std::floor(radius / res + 1e-9));
+  struct Offset {
+    int dc;
+    int dr;
+    double dx;
+    double dy;
+  };
+  std::vector<Offset> offsets;
+  double sxx = 0.0;
+  double syy = 0.0;
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const double dx = dc * res;
+      const double dy = dr * res;
+      if (in_disc(dx, dy, radius)) {
+        offsets.push_back({dc, dr, dx, dy});
+        sxx += dx * dx;
+        syy += dy * dy;
+      }
+    }
+  }
+  const auto n = static_cast<double>(offsets.size());
   cells_.resize(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
+      HazardAssessment& a = cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+                                   static_cast<std::size_t>(c)];
       const Eigen::Vector2d xy = heightmap_.cell_center(c, r);
-      cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
-             static_cast<std::size_t>(c)] = assess(xy.x(), xy.y());
+      if (c < reach || r < reach || c + reach >= cols || r + reach >= rows || offsets.size() < 3) {
+        a = assess(xy.x(), xy.y());
+        continue;
+      }
+      const double zref = heightmap_.cell(c, r);
+      double sz = 0.0;
+      double sxz = 0.0;
+      double syz = 0.0;
+      for (const Offset& o : offsets) {
+        const double z = heightmap_.cell(c + o.dc, r + o.dr) - zref;
+        sz += z;
+        sxz += o.dx * z;
+        syz += o.dy * z;
+      }
+      const double p0 = sz / n;
+      const double px = sxz / sxx;
+      const double py = syz / syy;
+      a.slope_deg = std::atan(std::hypot(px, py)) * kRadToDeg;
+      double rough = 0.0;
+      for (const Offset& o : offsets) {
+        const double z = heightmap_.cell(c + o.dc, r + o.dr) - zref;
+        rough = std::max(rough, std::abs(z - (p0 + px * o.dx + py * o.dy)));
+      }
+      a.roughness = rough;
+      a.max_rock_height = max_rock_height(xy.x(), xy.y());
+      a.flags = flags_for(a);
     }
   }
 }
@@ -81,7 +139,6 @@ HazardAssessment HazardMap::assess(double x, double y) const {
   const int c1 = std::min(hm.cols() - 1, static_cast<int>(std::floor((x + radius - lo.x()) / res)));
   const int r0 = std::max(0, static_cast<int>(std::ceil((y - radius - lo.y()) / res)));
   const int r1 = std::min(hm.rows() - 1, static_cast<int>(std::floor((y + radius - lo.y()) / res)));
-  const double r2 = radius * radius;
   Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
   Eigen::Vector3d atz = Eigen::Vector3d::Zero();
   double zref = 0.0;
@@ -91,7 +148,7 @@ HazardAssessment HazardMap::assess(double x, double y) const {
     const double dy = lo.y() + r * res - y;
     for (int c = c0; c <= c1; ++c) {
       const double dx = lo.x() + c * res - x;
-      if (dx * dx + dy * dy > r2) continue;
+      if (!in_disc(dx, dy, radius)) continue;
       if (!have_ref) {
         zref = hm.cell(c, r);
         have_ref = true;
@@ -113,12 +170,20 @@ HazardAssessment HazardMap::assess(double x, double y) const {
     const double dy = lo.y() + r * res - y;
     for (int c = c0; c <= c1; ++c) {
       const double dx = lo.x() + c * res - x;
-      if (dx * dx + dy * dy > r2) continue;
+      if (!in_disc(dx, dy, radius)) continue;
       const double dev = std::abs(hm.cell(c, r) - zref - (p.x() + p.y() * dx + p.z() * dy));
       a.roughness = std::max(a.roughness, dev);
     }
   }
+  a.max_rock_height = max_rock_height(x, y);
+  a.flags = flags_for(a);
+  return a;
+}
+
+double HazardMap::max_rock_height(double x, double y) const {
   // Rocks above the clearance whose disc touches the footprint.
+  const Eigen::Vector2d lo = heightmap_.min_xy();
+  double best = 0.0;
   const double reach = limits_.footprint_radius + max_rock_radius_;
   const int b0 = std::max(0, static_cast<int>(std::floor((x - reach - lo.x()) / bucket_size_)));
   const int b1 =
@@ -133,16 +198,20 @@ HazardAssessment HazardMap::assess(double x, double y) const {
                     static_cast<std::size_t>(bc)]) {
         const Rock& rk = rocks_[i];
         const double touch = limits_.footprint_radius + 0.5 * rk.diameter;
-        if ((rk.center - Eigen::Vector2d(x, y)).squaredNorm() < touch * touch) {
-          a.max_rock_height = std::max(a.max_rock_height, rk.height);
-        }
+        if ((rk.center - Eigen::Vector2d(x, y)).squaredNorm() < touch * touch)
+          best = std::max(best, rk.height);
       }
     }
   }
-  if (a.slope_deg > limits_.max_slope_deg) a.flags |= kHazardSlope;
-  if (a.roughness > limits_.max_roughness) a.flags |= kHazardRoughness;
-  if (a.max_rock_height > limits_.clearance) a.flags |= kHazardRock;
-  return a;
+  return best;
+}
+
+std::uint8_t HazardMap::flags_for(const HazardAssessment& a) const {
+  std::uint8_t f = kHazardNone;
+  if (a.slope_deg > limits_.max_slope_deg) f |= kHazardSlope;
+  if (a.roughness > limits_.max_roughness) f |= kHazardRoughness;
+  if (a.max_rock_height > limits_.clearance) f |= kHazardRock;
+  return f;
 }
 
 double HazardMap::safe_fraction() const {

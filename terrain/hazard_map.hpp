@@ -68,6 +68,8 @@ class HazardMap {
 
  private:
   void index_rocks();
+  [[nodiscard]] double max_rock_height(double x, double y) const;
+  [[nodiscard]] std::uint8_t flags_for(const HazardAssessment& a) const;
 
   Heightmap heightmap_;
   std::vector<Rock> rocks_;

@@ -1,4 +1,5 @@
 #include "terrain/hazard_map.hpp"
+#include "terrain/terrain_generator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -90,6 +91,30 @@ TEST(HazardMap, FootprintOutsideTheMapIsUnsafe) {
   EXPECT_EQ(map.assess(100.0, 0.0).flags, kHazardOutside);
   EXPECT_EQ(map.assess(std::nan(""), 0.0).flags, kHazardOutside);
   EXPECT_EQ(map.cell(0, 10).flags, kHazardOutside);
+}
+
+TEST(HazardMap, PrecomputedCellsEqualThePointAssessment) {
+  GeneratorParams p;
+  p.size_x = 40;
+  p.size_y = 30;
+  p.rock_abundance = 0.1;
+  p.crater_density = 5000;
+  const Terrain t = TerrainGenerator(p).generate(9);
+  const HazardMap map(t, HazardLimits{});
+  int unsafe = 0;
+  for (int r = 0; r < t.heightmap.rows(); r += 3) {
+    for (int c = 0; c < t.heightmap.cols(); c += 3) {
+      const Eigen::Vector2d xy = t.heightmap.cell_center(c, r);
+      const HazardAssessment a = map.assess(xy.x(), xy.y());
+      const HazardAssessment& b = map.cell(c, r);
+      ASSERT_EQ(a.flags, b.flags) << c << "," << r;
+      ASSERT_NEAR(a.slope_deg, b.slope_deg, 1e-9);
+      ASSERT_NEAR(a.roughness, b.roughness, 1e-9);
+      ASSERT_EQ(a.max_rock_height, b.max_rock_height);
+      unsafe += a.safe() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(unsafe, 0);
 }
 
 TEST(HazardMap, RejectsBadLimits) {
