@@ -109,6 +109,9 @@ CampaignSpec load_campaign_spec(const std::string& path) {
         FaultKind fk;
         fk.component = yc.need<std::string>(k, "component");
         fk.type = yc.need<std::string>(k, "type");
+        if (!scenarios::fault_supported(fk.component, fk.type)) {
+          yc.fail(k, "fault " + fk.component + "." + fk.type + " is not modelled");
+        }
         fk.index_count = static_cast<int>(yc.number_in(k, "index_count", 1, 1, 64));
         if (k["magnitude"]) fk.magnitude = Distribution::parse(yc, k["magnitude"], "magnitude");
         fk.weight = yc.number_in(k, "weight", 1.0, 0.0, 1e9);

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "scenarios/yaml_checker.hpp"
+#include "vehicle/fault_table.hpp"
 
 namespace msh::scenarios {
 namespace {
@@ -53,22 +54,35 @@ FaultInjection parse_fault(const YamlChecker& yc, const YAML::Node& n) {
   yc.require_map(n, "fault", {"component", "index", "type", "onset_s", "magnitude"});
   FaultInjection f;
   f.component = yc.need<std::string>(n, "component");
-  const char* components[] = {"rotor", "battery", "estimator", "lrf", "camera"};
+  const char* components[] = {"rotor", "battery", "estimator", "lrf", "camera", "link"};
   bool known = false;
   for (const char* c : components)
     known = known || f.component == c;
   if (!known) {
     yc.fail(n["component"], "fault component '" + f.component +
-                                "' is not one of rotor, battery, estimator, lrf, camera");
+                                "' is not one of rotor, battery, estimator, lrf, camera, link");
   }
   f.index = static_cast<int>(yc.number_in(n, "index", 0, 0, 64));
   f.type = yc.need<std::string>(n, "type");
+  if (!fault_supported(f.component, f.type)) {
+    yc.fail(n["type"], "fault " + f.component + "." + f.type + " is not modelled");
+  }
   f.onset_s = yc.number_in(n, "onset_s", 0.0, 0.0, 1e6);
   f.magnitude = yc.number_in(n, "magnitude", 1.0, -1e6, 1e6);
   return f;
 }
 
 }  // namespace
+
+bool fault_supported(const std::string& component, const std::string& type) {
+  if (component == "link") return type == "off";  // the link can only be cut
+  try {
+    return vehicle::FaultTable::supported(vehicle::FaultTable::parse_component(component),
+                                          vehicle::FaultTable::parse_type(type));
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
 
 ScenarioSpec load_scenario_spec(const std::string& path) {
   const YAML::Node root = YamlChecker::load_file(path);

@@ -81,6 +81,9 @@ struct TrialOverrides {
   std::vector<FaultInjection> faults;  // replace the scenario's faults when non-empty
 };
 
+/// Whether a fault (component, type) is modelled: the vehicle's FaultTable, or `link.off`.
+bool fault_supported(const std::string& component, const std::string& type);
+
 /// Loads and validates a scenario file; throws YamlError with file:line:col.
 ScenarioSpec load_scenario_spec(const std::string& path);
 

@@ -15,5 +15,5 @@ dispersions:
   fault:
     kinds:
       - {component: rotor, type: degraded, index_count: 6, magnitude: {uniform: [0.3, 0.7]}}
-      - {component: battery, type: cell_loss, magnitude: {constant: 1}}
+      - {component: battery, type: "off", magnitude: {constant: 1}}
     onset_s: {uniform: [30, 300]}
