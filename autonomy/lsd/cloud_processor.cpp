@@ -17,6 +17,11 @@ namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
+// A raw point counts as rock when it stands above the plane by more than this fraction of the
+// rock limit plus 2 sigma: voxel centroids sit below a rock's top, and one such point is enough
+// to refuse the site (design choice, tuned on the generated-terrain evaluation).
+constexpr double kRockFraction = 0.7;
+
 /// PCL 1.13 seeds every SampleConsensusModel's sampler with 12345 (or the wall clock when
 /// random=true, which we never pass; sac_model.h) and has no setSeed: this subclass re-seeds the
 /// protected generator with our own fixed seed.
@@ -152,7 +157,8 @@ PlaneFit CloudProcessor::fit_plane(std::span<const HeightSample> points) const {
   for (std::size_t i = 0; i < points.size(); ++i) {
     const pcl::PointXYZ& q = cloud->points[i];
     const double above = nrm.x() * q.x + nrm.y() * q.y + nrm.z() * q.z + d_local;
-    if (above > params_.max_rock_height + 3.0 * static_cast<double>(points[i].sigma)) {
+    if (above >
+        kRockFraction * params_.max_rock_height + 2.0 * static_cast<double>(points[i].sigma)) {
       ++fit.rock_points;
     }
   }

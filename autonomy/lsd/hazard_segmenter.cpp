@@ -88,6 +88,10 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   out->origin = map.origin(0);
   out->data.assign(un * un, HazardCell{});
   map.fuse(&fused_);
+  cells_ = n;
+  resolution_ = res;
+  origin_ = out->origin;
+  has_plane_.assign(un * un, 0);
 
   // Heights relative to the mean observed height keep the moment sums well conditioned.
   double z_ref = 0.0;
@@ -102,6 +106,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
     return;
   }
   z_ref /= static_cast<double>(observed);
+  z_ref_ = z_ref;
 
   // 1. Summed-area tables of the plane-fit moments, (n + 1)^2 entries per channel.
   const std::size_t stride = un + 1;
@@ -146,6 +151,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
 
   // 2. Least-squares plane per footprint window, in coordinates centred on the cell.
   top_.assign(un * un, 0.0F);
+  grad_.assign(2 * un * un, 0.0F);
+  plane_.assign(un * un, 0.0F);
+  has_plane_.assign(un * un, 0);
   bottom_.assign(un * un, 0.0F);
   const double tan_unit = 1.0 / res;
   for (int r = 0; r < n; ++r) {
@@ -193,6 +201,10 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       const double rss = s[kZZ] - (ga * suz + gb * svz + z0 * sz);
       const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
       HazardCell& h = out->data[i];
+      grad_[2 * i] = static_cast<float>(ga);
+      grad_[2 * i + 1] = static_cast<float>(gb);
+      plane_[i] = static_cast<float>(z0);
+      has_plane_[i] = 1;
       h.coverage = static_cast<float>(cnt / window_cells);
       h.slope = static_cast<float>(std::atan(std::sqrt(ga * ga + gb * gb) * tan_unit));
       // Roughness of the terrain: the residual less what the cell-mean noise explains, plus the
@@ -271,6 +283,48 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   }
 }
 
+double HazardSegmenter::footprint_deviation(const Eigen::Vector2d& xy) const {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  if (cells_ == 0 || has_plane_.empty()) {
+    return kNone;
+  }
+  const double fc = std::floor((xy.x() - origin_.x()) / resolution_);
+  const double fr = std::floor((xy.y() - origin_.y()) / resolution_);
+  if (!(fc >= 0.0 && fr >= 0.0 && fc < cells_ && fr < cells_)) {
+    return kNone;
+  }
+  const int c0 = static_cast<int>(fc);
+  const int r0 = static_cast<int>(fr);
+  const auto un = static_cast<std::size_t>(cells_);
+  const std::size_t j = static_cast<std::size_t>(r0) * un + static_cast<std::size_t>(c0);
+  if (has_plane_[j] == 0) {
+    return kNone;
+  }
+  const double ga = grad_[2 * j];
+  const double gb = grad_[2 * j + 1];
+  const double z0 = plane_[j];
+  const double reach = params_.footprint_radius / resolution_ + 1.0;  // [cells]
+  const int rad = static_cast<int>(std::ceil(reach));
+  double worst = 0.0;
+  for (int r = std::max(0, r0 - rad); r <= std::min(cells_ - 1, r0 + rad); ++r) {
+    for (int c = std::max(0, c0 - rad); c <= std::min(cells_ - 1, c0 + rad); ++c) {
+      const double u = c - c0;
+      const double v = r - r0;
+      if (u * u + v * v > reach * reach) {
+        continue;
+      }
+      const FusedCell& f = fused_[static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c)];
+      if (f.level < 0) {
+        continue;
+      }
+      const double at = z0 + ga * (u + f.dx / resolution_) + gb * (v + f.dy / resolution_);
+      const double z = f.mean - z_ref_;
+      worst = std::max({worst, z + 2.0 * f.intrinsic_std - at, at - (z - 2.0 * f.intrinsic_std)});
+    }
+  }
+  return worst;
+}
+
 std::vector<SiteCandidate> HazardSegmenter::candidates(const HazardGrid& grid) const {
   std::vector<SiteCandidate> out;
   const int n = grid.cells;
@@ -326,8 +380,12 @@ std::vector<SiteCandidate> HazardSegmenter::candidates(const HazardGrid& grid) c
         break;
       }
     }
+    const HazardCell& h = grid.data[b.index];
+    if (spaced &&
+        footprint_deviation(xy) + params_.hazard_sigma_margin * h.sigma > params_.max_rock_height) {
+      spaced = false;
+    }
     if (spaced) {
-      const HazardCell& h = grid.data[b.index];
       out.push_back(SiteCandidate{Eigen::Vector3d(xy.x(), xy.y(), h.plane_z), h});
     }
   }

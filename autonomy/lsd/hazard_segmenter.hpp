@@ -65,8 +65,14 @@ class HazardSegmenter {
 
   /// Computes the hazard layer of the map's current fused finest layer.
   void segment(const ElevationMap& map, HazardGrid* out);
-  /// Candidate sites of a hazard layer, best first (deterministic order).
+  /// Candidate sites of the hazard layer of the last segment() call, best first (deterministic
+  /// order); each confirmed by footprint_deviation.
   [[nodiscard]] std::vector<SiteCandidate> candidates(const HazardGrid& grid) const;
+  /// Largest deviation [m] of the terrain (cell mean +- 2 spread) from the plane fitted at the
+  /// cell holding xy, over the footprint disc grown by one cell, from the last segment() call:
+  /// the exact form of the windowed rock / roughness test, used to confirm candidates and sites.
+  /// +inf when xy is outside the map or has no plane.
+  [[nodiscard]] double footprint_deviation(const Eigen::Vector2d& xy) const;
   /// Confidence in [0, 1] of a cell with the given hazards and clearance.
   [[nodiscard]] float confidence(const HazardCell& cell) const;
 
@@ -75,8 +81,15 @@ class HazardSegmenter {
   std::vector<FusedCell> fused_;
   std::vector<double> integral_;  // summed-area tables, interleaved channels
   std::vector<float> top_;        // per-cell step above its own local plane [m]
-  std::vector<float> bottom_;     // per-cell step below its own local plane [m]
-  std::vector<float> rock_;       // max-filtered steps [m]
+  std::vector<float> grad_;       // per-cell plane gradient (x, y) interleaved [m/cell]
+  std::vector<float> plane_;      // per-cell plane height at the cell centre, relative [m]
+  std::vector<unsigned char> has_plane_;
+  double z_ref_ = 0.0;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  int cells_ = 0;
+  double resolution_ = 0.0;
+  std::vector<float> bottom_;  // per-cell step below its own local plane [m]
+  std::vector<float> rock_;    // max-filtered steps [m]
   std::vector<unsigned char> mask_;
   std::vector<float> distance_;
 };

@@ -82,7 +82,9 @@ void LandingSiteManager::update(const DepthFrame& frame) {
     if (assessable) {
       const double hazard_clearance = m.grid.hazard_distance(
           s.position.head<2>(), std::max(params_.full_clearance, s.clearance));
-      if (!h->safe || hazard_clearance < params_.min_clearance) {
+      const double deviation = m.segmenter.footprint_deviation(s.position.head<2>());
+      if (!h->safe || hazard_clearance < params_.min_clearance ||
+          deviation + params_.hazard_sigma_margin * h->sigma > params_.max_rock_height) {
         m.site_points.erase(s.id);
         continue;
       }
@@ -237,7 +239,9 @@ FinalCheckResult LandingSiteManager::final_check(int id, TimeNs now, Event* even
   }
   const Eigen::Vector2d xy = it->position.head<2>();
   std::vector<HeightSample> footprint;
-  const double r2 = params_.footprint_radius * params_.footprint_radius;
+  // The footprint grown by one voxel: a rock touching the footprint's edge counts.
+  const double reach = params_.footprint_radius + params_.voxel_leaf;
+  const double r2 = reach * reach;
   for (const HeightSample& p : m.site_points[id]) {
     if (xy_distance2(p.p_W.cast<double>(), xy) <= r2) {
       footprint.push_back(p);

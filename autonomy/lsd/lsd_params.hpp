@@ -57,7 +57,7 @@ struct LsdParams {
   unsigned ransac_seed = 12345U;         // fixed seed of the RANSAC sampler [-]
   int final_check_min_points = 50;       // raw points needed within the footprint [-]
   double final_check_min_inliers = 0.9;  // inlier fraction [-]
-  int final_check_max_rock_points = 3;   // points above the plane by > rock height + 3 sigma [-]
+  int final_check_max_rock_points = 0;  // points above the plane by > 0.7 rock height + 2 sigma [-]
 
   /// Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;
