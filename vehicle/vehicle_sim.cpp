@@ -135,6 +135,7 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
   const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
   dBodySetQuaternion(o.body, dq);
   contact_.in_contact = config.start_on_ground;
+  airborne_time_ = config.start_on_ground ? 0.0 : 1e9;
 
   rho_ = mars_air(p.z() + params_.site_elevation).density;
   fc_ = std::make_unique<FlightController>(params_, rho_);
@@ -234,10 +235,13 @@ void VehicleSim::crash(const std::string& reason) {
   emit("crash", reason);
 }
 
-void VehicleSim::check_contacts(const Eigen::Vector3d& v_before) {
+void VehicleSim::check_contacts(const Eigen::Vector3d& v_before, double dt) {
   const auto& g = params_.gear;
   const double tilt = tilt_of(truth_.q_WB);
-  if (contact_this_step_ && !contact_.in_contact) {
+  // A touchdown is the first contact after being clear of the ground for kAirborneMin;
+  // contact flicker (gear bouncing, sliding feet) inside that window is the same contact.
+  constexpr double kAirborneMin = 0.2;  // [s]
+  if (contact_this_step_ && airborne_time_ >= kAirborneMin && !contact_.crashed) {
     ++contact_.touchdowns;
     contact_.touchdown_time = now_;
     contact_.touchdown_p_W = truth_.p_W;
@@ -252,7 +256,8 @@ void VehicleSim::check_contacts(const Eigen::Vector3d& v_before) {
   if (strike_body_) crash("body_strike");
   if (contact_this_step_ && tilt > g.tipover_tilt) crash("tipover");
   strike_rotor_ = strike_body_ = false;
-  contact_.in_contact = contact_this_step_;
+  airborne_time_ = contact_this_step_ ? 0.0 : airborne_time_ + dt;
+  contact_.in_contact = airborne_time_ < kAirborneMin;
 }
 
 void VehicleSim::step_physics(engine::SimTime dt_time) {
@@ -274,7 +279,7 @@ void VehicleSim::step_physics(engine::SimTime dt_time) {
   dJointGroupEmpty(ode_->contacts);
   now_ += dt_time;
   read_truth();
-  check_contacts(v_before);
+  check_contacts(v_before, dt);
   estimator_.step(truth_, faults_);
 }
 

@@ -114,7 +114,7 @@ class VehicleSim {
   void apply_forces(double dt);
   void collide();
   void read_truth();
-  void check_contacts(const Eigen::Vector3d& v_before);
+  void check_contacts(const Eigen::Vector3d& v_before, double dt);
   void crash(const std::string& reason);
   void emit(std::string_view name, std::string_view detail);
 
@@ -138,6 +138,7 @@ class VehicleSim {
   Eigen::Vector3d cyclic_B_ = Eigen::Vector3d::Zero();  // actual cyclic moment [N m]
   ContactStatus contact_;
   bool contact_this_step_ = false;
+  double airborne_time_ = 0.0;  // time since the last contact [s]
   bool strike_rotor_ = false;
   bool strike_body_ = false;
   engine::Trace* trace_ = nullptr;
