@@ -241,6 +241,9 @@ void VehicleSim::check_contacts(const Eigen::Vector3d& v_before, double dt) {
   // A touchdown is the first contact after being clear of the ground for kAirborneMin;
   // contact flicker (gear bouncing, sliding feet) inside that window is the same contact.
   constexpr double kAirborneMin = 0.2;  // [s]
+  // Rotor and body contacts come first: they name the cause when a touchdown is also bad.
+  if (strike_rotor_) crash("rotor_strike");
+  if (strike_body_) crash("body_strike");
   if (contact_this_step_ && airborne_time_ >= kAirborneMin && !contact_.crashed) {
     ++contact_.touchdowns;
     contact_.touchdown_time = now_;
@@ -252,8 +255,6 @@ void VehicleSim::check_contacts(const Eigen::Vector3d& v_before, double dt) {
     if (v_before.head<2>().norm() > g.max_horizontal_speed) crash("horizontal_speed");
     if (tilt > g.max_touchdown_tilt) crash("touchdown_tilt");
   }
-  if (strike_rotor_) crash("rotor_strike");
-  if (strike_body_) crash("body_strike");
   if (contact_this_step_ && tilt > g.tipover_tilt) crash("tipover");
   strike_rotor_ = strike_body_ = false;
   airborne_time_ = contact_this_step_ ? 0.0 : airborne_time_ + dt;
