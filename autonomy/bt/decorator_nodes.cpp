@@ -164,7 +164,7 @@ NodeStatus TimeoutNode::tick() {
     return NodeStatus::kFailure;
   }
   const NodeStatus s = child()->execute_tick();
-  if (is_completed(s)) {
+  if (is_completed(s) || s == NodeStatus::kSkipped) {
     started_ = false;
     reset_child();
   }
@@ -194,7 +194,7 @@ NodeStatus DelayNode::tick() {
   }
   if (now() < until_) return NodeStatus::kRunning;
   const NodeStatus s = child()->execute_tick();
-  if (is_completed(s)) {
+  if (is_completed(s) || s == NodeStatus::kSkipped) {
     started_ = false;
     reset_child();
   }

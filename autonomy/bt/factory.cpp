@@ -492,6 +492,18 @@ void Factory::register_simple_condition(const std::string& id, SimpleTickFunctor
   });
 }
 
+void Factory::set_leaf_outcomes(const std::string& id, LeafOutcomes outcomes) {
+  const auto it = impl_->registry.find(id);
+  if (it == impl_->registry.end()) {
+    throw std::logic_error("bt::Factory: unknown node ID '" + id + "'");
+  }
+  const NodeCategory c = it->second.manifest.category;
+  if (c != NodeCategory::kAction && c != NodeCategory::kCondition) {
+    throw std::logic_error("bt::Factory: '" + id + "' is not a leaf");
+  }
+  it->second.manifest.outcomes = outcomes;
+}
+
 const NodeManifest* Factory::manifest(std::string_view id) const {
   const auto it = impl_->registry.find(id);
   return it == impl_->registry.end() ? nullptr : &it->second.manifest;

@@ -73,6 +73,9 @@ class Factory {
   void register_simple_condition(const std::string& id, SimpleTickFunctor tick,
                                  PortsList ports = {});
 
+  /// What analyze_outcomes may assume leaf type `id` returns (e.g. {true, false} for an action
+  /// that never fails). Throws std::logic_error for an unknown ID or a non-leaf.
+  void set_leaf_outcomes(const std::string& id, LeafOutcomes outcomes);
   /// The manifest registered under `id`, or nullptr.
   [[nodiscard]] const NodeManifest* manifest(std::string_view id) const;
   /// Registered node IDs, sorted.

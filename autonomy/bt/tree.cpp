@@ -8,13 +8,7 @@ namespace msh::autonomy::bt {
 Tree::Tree() : context_(std::make_unique<TreeContext>()) {}
 Tree::Tree(Tree&&) noexcept = default;
 Tree& Tree::operator=(Tree&&) noexcept = default;
-Tree::~Tree() {
-  // Halt running actions so their on_halted runs while everything is still alive.
-  if (root_ != nullptr && root_->status() == NodeStatus::kRunning) {
-    context_->observers.clear();
-    root_->halt_node();
-  }
-}
+Tree::~Tree() = default;
 
 Tree::Tree(Parts parts)
     : id_(std::move(parts.id)),

@@ -13,7 +13,8 @@
 namespace msh::autonomy::bt {
 
 /// A built behavior tree: owns its nodes, blackboard scopes, clock and observers. Ticking
-/// never allocates, sleeps or starts threads. Movable, not copyable.
+/// never allocates, sleeps or starts threads. Movable, not copyable. Destroying a running tree
+/// does not call on_halted: call halt() first when the running actions must be told.
 class Tree {
  public:
   Tree();

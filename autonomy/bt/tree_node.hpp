@@ -145,6 +145,15 @@ class TreeNode {
     if (!get_input(name, &v)) return std::nullopt;
     return v;
   }
+  /// Pointer to the current value of input port `name` when it holds a T (literal, default or
+  /// entry; no parsing, no copy), else nullptr. Valid until the entry is next written.
+  template <class T>
+  [[nodiscard]] const T* get_input_ptr(std::string_view name) const {
+    const PortBinding* b = port(name);
+    if (b == nullptr) throw_unknown_port(name);
+    if (b->entry != nullptr) return b->entry->has_value ? b->entry->value.get_if<T>() : nullptr;
+    return b->literal.get_if<T>();
+  }
   /// Writes output port `name`; false when the port is not connected to an entry.
   template <class T>
   bool set_output(std::string_view name, const T& value) {

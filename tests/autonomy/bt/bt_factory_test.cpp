@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "autonomy/blackboard.hpp"
 #include "autonomy/bt/factory.hpp"
 #include "autonomy/bt/outcomes.hpp"
 #include "bt_test_helpers.hpp"
@@ -218,6 +219,64 @@ INSTANTIATE_TEST_SUITE_P(
         OutcomeCase{"<Parallel success_count=\"2\" "
                     "failure_count=\"2\"><Act/><Act/><AlwaysFailure/></Parallel>",
                     true, true, false, ""}));
+
+}  // namespace
+}  // namespace msh::autonomy::bt
+
+namespace msh::autonomy::bt {
+namespace {
+
+TEST(BtOutcomesHints, LeafOutcomesChangeTheAnalysis) {
+  testing::ProbeFactory pf;
+  pf.factory.set_leaf_outcomes("Act", {true, false});
+  Tree t = pf.build(R"(<Sequence><Act/><Act/></Sequence>)");
+  const TreeOutcomes o = analyze_outcomes(t);
+  EXPECT_TRUE(o.can_succeed);
+  EXPECT_FALSE(o.can_fail);
+  EXPECT_THROW(pf.factory.set_leaf_outcomes("Sequence", {}), std::logic_error);
+  EXPECT_THROW(pf.factory.set_leaf_outcomes("Nope", {}), std::logic_error);
+  const TreeOutcomes sub = analyze_outcomes(*t.root()->children()[0]);
+  EXPECT_FALSE(sub.can_fail);
+}
+
+TEST(BtOutcomesHints, RunOnceCanSkip) {
+  testing::ProbeFactory pf;
+  Tree t = pf.build(R"(<RunOnce><Act/></RunOnce>)");
+  EXPECT_TRUE(analyze_outcomes(t).can_skip);
+}
+
+TEST(BtFactoryTypes, GlobalEntryTypeConflictIsLoadErrorWithLine) {
+  testing::ProbeFactory pf;
+  GlobalBlackboard global;
+  global.set("sites", 2.5);
+  try {
+    Tree t = pf.factory.create_tree_from_text(
+        "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"M\">\n<IsPositive value=\"{@sites}\"/>\n"
+        "</BehaviorTree>\n</root>",
+        global.scope(), "typed.xml");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "typed.xml:3: blackboard type mismatch: entry 'sites' has type double, but port "
+              "'value' of 'IsPositive' is int");
+  }
+}
+
+TEST(BtPortsPtr, GetInputPtrDoesNotCopy) {
+  testing::ProbeFactory pf;
+  const std::string* seen = nullptr;
+  pf.factory.register_simple_action("Say",
+                                    [&seen](TreeNode& n) {
+                                      seen = n.get_input_ptr<std::string>("text");
+                                      return NodeStatus::kSuccess;
+                                    },
+                                    {input_port<std::string>("text", "words")});
+  Tree t = pf.build(R"(<Say text="a fairly long sentence beyond SSO"/>)");
+  t.tick_once();
+  ASSERT_NE(seen, nullptr);
+  EXPECT_EQ(*seen, "a fairly long sentence beyond SSO");
+  EXPECT_EQ(seen, t.root()->port("text")->literal.get_if<std::string>());
+}
 
 }  // namespace
 }  // namespace msh::autonomy::bt

@@ -323,3 +323,30 @@ TEST_F(BtNodes, TickWhileRunningStopsAtMaxTicks) {
 
 }  // namespace
 }  // namespace msh::autonomy::bt
+
+namespace msh::autonomy::bt {
+namespace {
+
+TEST(BtNodesSkip, TimeoutWithSkippedChildRestartsItsDeadline) {
+  testing::ProbeFactory pf;
+  Tree t = pf.build(R"(<Timeout msec="10"><Act name="A"/></Timeout>)");
+  pf.probes["A"].start_result = NodeStatus::kRunning;
+  t.find("A")->mark_skipped();
+  EXPECT_EQ(t.tick_once(), NodeStatus::kSkipped);
+  pf.clock_ns += 50'000'000;  // long after a deadline that must not exist any more
+  EXPECT_EQ(t.tick_once(), NodeStatus::kRunning);
+  EXPECT_EQ(pf.probes["A"].starts, 1);
+}
+
+TEST(BtNodesSkip, ReactiveSequenceSkipsMarkedCondition) {
+  testing::ProbeFactory pf;
+  Tree t = pf.build(R"(<ReactiveSequence><Cond name="C"/><Act name="A"/></ReactiveSequence>)");
+  pf.probes["C"].start_result = NodeStatus::kFailure;
+  t.find("C")->mark_skipped();
+  EXPECT_EQ(t.tick_once(), NodeStatus::kSuccess);
+  EXPECT_EQ(pf.probes["C"].starts, 0);
+  EXPECT_EQ(t.tick_once(), NodeStatus::kFailure);
+}
+
+}  // namespace
+}  // namespace msh::autonomy::bt
