@@ -15,3 +15,11 @@ msh_include_root(msh_mavlink mavlink hardware/mavlink)
 # included; the generator expression keeps the flags without tripping the std-only rule.
 target_link_libraries(msh_mavlink PRIVATE $<BUILD_INTERFACE:msh_warnings>)
 set_property(GLOBAL APPEND PROPERTY MSH_LIBRARIES msh_mavlink)
+
+# msh_hardware: the PX4 MAVLink Connector (autonomy::Connector over msh_mavlink). Never the
+# simulator (checked by msh_check_dependency_rules).
+if(TARGET msh_autonomy)
+  msh_library(msh_hardware hardware
+    SOURCES px4_mavlink_connector.cpp monotonic_clock.cpp
+    DEPS msh_autonomy msh_mavlink)
+endif()

@@ -37,6 +37,17 @@ constexpr Quat quat_mul(const Quat& a, const Quat& b) {
       a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
+/// Conjugate (the inverse of a unit quaternion).
+constexpr Quat quat_conj(const Quat& q) {
+  return Quat{q.w, -q.x, -q.y, -q.z};
+}
+
+/// Rotates v by the unit quaternion q (q * (0, v) * q^-1).
+constexpr Vec3 quat_rotate(const Quat& q, const Vec3& v) {
+  const Quat r = quat_mul(quat_mul(q, Quat{0.0, v.x, v.y, v.z}), quat_conj(q));
+  return Vec3{r.x, r.y, r.z};
+}
+
 /// NED world vector to ENU (and back: the map is an involution).
 constexpr Vec3 enu_from_ned(const Vec3& v_ned) {
   return Vec3{v_ned.y, v_ned.x, -v_ned.z};

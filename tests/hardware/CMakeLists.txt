@@ -20,3 +20,13 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     target_link_libraries(fuzz_mavlink_parser PRIVATE msh_mavlink msh_warnings)
   endif()
 endif()
+
+msh_test(mavlink_transport_tests
+  SOURCES transport_test.cpp ned_enu_test.cpp
+  LIBS msh_mavlink Eigen3::Eigen)
+
+if(TARGET msh_hardware)
+  msh_test(hardware_connector_tests
+    SOURCES px4_mavlink_connector_test.cpp
+    LIBS msh_hardware)
+endif()

@@ -1,0 +1,178 @@
+#pragma once
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "autonomy/connector.hpp"
+#include "hardware/mavlink/channel.hpp"
+#include "hardware/mavlink/messages.hpp"
+#include "hardware/mavlink/px4_modes.hpp"
+#include "hardware/mavlink/transport.hpp"
+
+namespace msh::hardware {
+
+/// Settings of the PX4 link. Defaults are those of a VOXL2 companion on PX4's TELEM2 port.
+struct Px4ConnectorConfig {
+  std::uint8_t system_id = 1;            // ours: the vehicle's system id (companion convention)
+  std::uint8_t component_id = 191;       // MAV_COMP_ID_ONBOARD_COMPUTER
+  std::uint8_t target_system = 1;        // the flight controller
+  std::uint8_t target_component = 1;     // MAV_COMP_ID_AUTOPILOT1
+  double heartbeat_period = 1.0;         // our HEARTBEAT [s] (MAVLink: 1 Hz)
+  double setpoint_period = 0.05;         // offboard stream [s]: 20 Hz (PX4 needs > 2 Hz)
+  int offboard_min_setpoints = 10;       // setpoints streamed before asking for OFFBOARD
+                                         // (PX4 refuses OFFBOARD without a live stream)
+  double command_timeout = 0.5;          // wait for COMMAND_ACK before resending [s]
+  int command_retries = 3;               // resends after the first attempt
+  double link_timeout = 3.0;             // autopilot heartbeat age that means "link lost" [s]
+  double estimate_timeout = 0.5;         // position age after which the estimate is invalid [s]
+  std::size_t status_text_history = 32;  // STATUSTEXT messages kept
+};
+
+/// How a command (COMMAND_LONG) ended, or that it has not yet.
+struct CommandOutcome {
+  enum class State : std::uint8_t { kPending, kAccepted, kRejected, kTimedOut, kSuperseded };
+  std::uint16_t command = 0;  // MAV_CMD
+  State state = State::kPending;
+  std::uint8_t result = 0;  // MAV_RESULT of the last COMMAND_ACK (kRejected)
+  int attempts = 0;         // transmissions so far
+};
+
+/// One STATUSTEXT from the flight controller.
+struct StatusMessage {
+  autonomy::TimeNs stamp = 0;
+  std::uint8_t severity = 0;  // MAV_SEVERITY
+  std::string text;
+};
+
+/// The autonomy's Connector over MAVLink to a PX4 flight controller (UDP or serial).
+///
+/// Single-threaded and non-blocking: call spin_once() from the control loop; it reads every
+/// available byte, updates telemetry, and sends what is due (heartbeat at 1 Hz as
+/// MAV_TYPE_ONBOARD_CONTROLLER, the offboard setpoint stream, command (re)transmissions).
+/// Commands are queued and sent one at a time; each waits for its COMMAND_ACK, is resent
+/// (with confirmation + 1) after command_timeout, and gives up after command_retries.
+///
+/// Frames: the autonomy works in ENU world / FLU body; PX4 in NED local / FRD body. This
+/// class is the only place they are converted (hardware/mavlink/ned_enu.hpp):
+/// p_ENU = (p_NED.y, p_NED.x, -p_NED.z), likewise velocities; q_ENU_FLU = q_ENU_NED * q_NED_FRD
+/// * q_FRD_FLU; yaw_ENU = pi/2 - yaw_NED. Setpoints go the other way.
+///
+/// Telemetry: LOCAL_POSITION_NED (p, v), ODOMETRY (p, q, v rotated from body to world when
+/// child_frame_id is BODY_FRD, position_sigma = sqrt(max(var_x, var_y)) from pose_covariance,
+/// confidence = quality / 100), ATTITUDE (q when no ODOMETRY arrives), HEARTBEAT (armed =
+/// MAV_MODE_FLAG_SAFETY_ARMED, PX4 custom mode -> FlightMode, link), EXTENDED_SYS_STATE
+/// (landed), BATTERY_STATUS (sum of cells, current, remaining; SYS_STATUS as a fallback),
+/// DISTANCE_SENSOR facing down (distance, agl = distance * cos(tilt)). link.heartbeat_age is
+/// the age of the last autopilot heartbeat; link.connected is false once it exceeds
+/// link_timeout (the Healthguard raises LinkLost from it).
+class Px4MavlinkConnector final : public autonomy::Connector {
+ public:
+  /// The Connector's clock (CLOCK_MONOTONIC on the vehicle: monotonic_clock_ns).
+  using Clock = std::function<autonomy::TimeNs()>;
+  /// Source of depth frames (the camera pipeline on the VOXL2; none by default).
+  using DepthSource = std::function<bool(autonomy::DepthFrame*)>;
+
+  /// Takes the transport (see mavlink::open_transport) and the clock.
+  Px4MavlinkConnector(std::unique_ptr<mavlink::Transport> transport, Clock clock,
+                      const Px4ConnectorConfig& config = {});
+
+  [[nodiscard]] autonomy::TimeNs now() const override;
+  [[nodiscard]] const autonomy::VehicleTelemetry& telemetry() const override { return tm_; }
+  /// Queues MAV_CMD_DO_SET_MODE with PX4's custom main/sub mode. OFFBOARD starts the setpoint
+  /// stream (holding the current position if no setpoint was given) and is sent only once
+  /// offboard_min_setpoints were streamed. False for kUnknown, or OFFBOARD without any
+  /// setpoint and without a valid position to hold.
+  bool request_mode(autonomy::FlightMode mode) override;
+  /// Queues MAV_CMD_COMPONENT_ARM_DISARM(1).
+  bool arm() override;
+  /// Queues MAV_CMD_COMPONENT_ARM_DISARM(0).
+  bool disarm() override;
+  /// Sets the setpoint streamed from now on (sent at once, then every setpoint_period).
+  bool send_setpoint(const autonomy::Setpoint& setpoint) override;
+  /// Asks the depth source, if any.
+  bool poll_depth_frame(autonomy::DepthFrame* frame) override;
+
+  /// Reads all available bytes, updates telemetry and the link state, sends due messages.
+  void spin_once();
+
+  /// Plugs in a depth frame source.
+  void set_depth_source(DepthSource source) { depth_source_ = std::move(source); }
+  /// Stops streaming setpoints (PX4 then leaves OFFBOARD by its failsafe).
+  void stop_setpoint_stream() { streaming_ = false; }
+  /// True while the setpoint stream runs.
+  [[nodiscard]] bool streaming_setpoints() const { return streaming_; }
+  /// The outcome of the latest request of MAV_CMD `command`, if there was one.
+  [[nodiscard]] std::optional<CommandOutcome> command_outcome(std::uint16_t command) const;
+  /// The latest STATUSTEXT messages, oldest first.
+  [[nodiscard]] const std::deque<StatusMessage>& status_messages() const { return texts_; }
+  /// The PX4 custom mode of the last autopilot heartbeat.
+  [[nodiscard]] mavlink::Px4Mode px4_mode() const { return px4_mode_; }
+  /// The MAVLink channel (parser counters, frames sent).
+  [[nodiscard]] const mavlink::Channel& channel() const { return channel_; }
+  /// Setpoints sent since the stream (re)started.
+  [[nodiscard]] long setpoints_streamed() const { return streamed_; }
+
+  /// The PX4 mode that realises `mode`, if any.
+  [[nodiscard]] static std::optional<mavlink::Px4Mode> px4_mode_for(autonomy::FlightMode mode);
+  /// The FlightMode a PX4 custom mode shows as.
+  [[nodiscard]] static autonomy::FlightMode flight_mode_of(mavlink::Px4Mode mode);
+  /// SET_POSITION_TARGET_LOCAL_NED (NED, MAV_FRAME_LOCAL_NED) for an ENU setpoint.
+  [[nodiscard]] static mavlink::SetPositionTargetLocalNed to_mavlink(
+      const autonomy::Setpoint& setpoint);
+
+ private:
+  struct PendingCommand {
+    mavlink::CommandLong message;
+    bool needs_offboard_stream = false;  // hold until the stream is warm
+    bool in_flight = false;
+    autonomy::TimeNs deadline = 0;
+    int attempts = 0;
+  };
+
+  void handle(const mavlink::Frame& frame);
+  void on_heartbeat(const mavlink::Heartbeat& hb, autonomy::TimeNs t);
+  void on_ack(const mavlink::CommandAck& ack);
+  void on_odometry(const mavlink::Odometry& od, autonomy::TimeNs t);
+  void on_battery(const mavlink::BatteryStatusMsg& bs);
+  void on_sys_status(const mavlink::SysStatus& ss);
+  void on_distance(const mavlink::DistanceSensor& ds);
+  void queue_command(mavlink::CommandLong message, bool needs_offboard_stream);
+  void pump_commands(autonomy::TimeNs t);
+  void transmit(PendingCommand* pending, autonomy::TimeNs t);
+  void finish(const PendingCommand& pending, CommandOutcome::State state, std::uint8_t result);
+  bool stream_setpoint(autonomy::TimeNs t);
+  void update_link(autonomy::TimeNs t);
+  [[nodiscard]] std::uint32_t boot_ms(autonomy::TimeNs t) const;
+
+  mavlink::Channel channel_;
+  Clock clock_;
+  Px4ConnectorConfig config_;
+  autonomy::TimeNs start_ = 0;
+  autonomy::VehicleTelemetry tm_;
+  mavlink::Px4Mode px4_mode_;
+  DepthSource depth_source_;
+
+  bool streaming_ = false;
+  bool have_setpoint_ = false;
+  autonomy::Setpoint setpoint_;
+  long streamed_ = 0;
+  autonomy::TimeNs next_setpoint_ = 0;
+  autonomy::TimeNs next_heartbeat_ = 0;
+
+  std::deque<PendingCommand> commands_;
+  std::deque<CommandOutcome> outcomes_;  // latest per command id
+  std::deque<StatusMessage> texts_;
+
+  bool heard_autopilot_ = false;
+  autonomy::TimeNs last_heartbeat_ = 0;
+  autonomy::TimeNs last_position_ = 0;
+  bool have_position_ = false;
+  bool have_odometry_attitude_ = false;
+  bool have_battery_status_ = false;
+  int battery_id_ = -1;  // the BATTERY_STATUS id followed (the first one heard)
+};
+
+}  // namespace msh::hardware
