@@ -4,6 +4,10 @@
 # Reasoning for each transition: docs/autonomy.md.
 parameters: params.yaml
 
+# Internal event of the Takeoff tree: the takeoff was aborted and the vehicle is back on the
+# ground, disarmed.
+events: [TakeoffAborted]
+
 # Several events in the same tick are applied most urgent first (docs/autonomy.md).
 priorities:
   - EmergencyBattery
@@ -16,6 +20,7 @@ priorities:
   - LandingSiteSearchFailed
   - LandingSiteCheckFailed
   - NoLandingSitesFound
+  - TakeoffAborted
   - Failure
   - Success
 
@@ -60,6 +65,7 @@ states:
     transitions:
       Success: Mission
       Failure: EmergencyLand
+      TakeoffAborted: Terminate
       EmergencyBattery: EmergencyLand
       BatteryCritical: EmergencyLand
       StateEstimatorFailure: EmergencyLand

@@ -5,7 +5,9 @@ list(APPEND MSH_AUTONOMY_SOURCES
      ${CMAKE_CURRENT_LIST_DIR}/state.cpp
      ${CMAKE_CURRENT_LIST_DIR}/fsm.cpp
      ${CMAKE_CURRENT_LIST_DIR}/event_queue.cpp
-     ${CMAKE_CURRENT_LIST_DIR}/verifier.cpp)
+     ${CMAKE_CURRENT_LIST_DIR}/verifier.cpp
+     ${CMAKE_CURRENT_LIST_DIR}/bt_state.cpp
+     ${CMAKE_CURRENT_LIST_DIR}/bt_analyzer.cpp)
 if(TARGET yaml-cpp::yaml-cpp)
   list(APPEND MSH_AUTONOMY_DEPS yaml-cpp::yaml-cpp)
 else()

@@ -64,7 +64,8 @@ TEST(ShippedTable, EveryEventInEveryStateGivesTheTablesTransition) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 8 * 12);
+  EXPECT_EQ(checked, 8 * static_cast<int>(table.events().size()));
+  EXPECT_EQ(table.events().size(), 13U);  // 12 built-in + TakeoffAborted
 }
 
 TEST(ShippedTable, HealthEventsFromTheMission) {

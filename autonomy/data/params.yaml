@@ -1,0 +1,21 @@
+# Default parameters of the shipped autonomy (loaded by Coordinator::default_parameters for
+# autonomy.yaml). Everything not listed keeps the default its module declares (Healthguard
+# thresholds: autonomy/healthguard/healthguard.hpp). `msh verify` checks this file loads.
+autonomy:
+  bt_rate_hz: 20.0          # BT tick rate [Hz]
+  lsd:
+    enabled: true
+  nodes:
+    takeoff_altitude: 5.0         # used when the plan has no takeoff waypoint [m]
+    climb_speed: 1.0              # [m/s]
+    takeoff_timeout_factor: 2.0   # Timeout = factor * distance / speed + slack
+    takeoff_timeout_slack_s: 5.0  # [s]
+    mode_timeout_s: 3.0           # [s]
+    min_soc: 0.3                  # HealthCheck (PreChecks asks 0.5 in its tree) [-]
+    min_confidence: 0.5           # [-]
+    descend_speed: 0.7            # takeoff abort descent (PX4 MPC_LAND_SPEED 0.7) [m/s]
+    emergency_descent_speed: 1.5  # rapid descent (PX4 MPC_Z_VEL_MAX_DN 1.5) [m/s]
+    search_altitude: 8.0          # landing-site search, lower than cruise [m]
+    search_radius: 15.0           # [m]
+    search_spacing: 5.0           # [m]
+    search_speed: 2.0             # [m/s]

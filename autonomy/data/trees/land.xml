@@ -1,0 +1,41 @@
+<?xml version="1.0"?>
+<!-- Land (paper, Fig. FSM-BT): land at the closest identified site; if there is none (or it
+     fails its final check), fly a search pattern at lower altitude until a site is found
+     (two attempts, then LandingSiteSearchFailed), then land at the most confident site. If
+     both branches fail the tree fails (-> EmergencyLand). -->
+<root BTCPP_format="4" main_tree_to_execute="Land">
+  <BehaviorTree ID="Land">
+    <Sequence>
+      <SetMode mode="Offboard"/>
+      <Fallback name="LandAtSite">
+        <Sequence name="LandAtClosestSite">
+          <SelectLandingSite strategy="closest" site_id="{site_id}" site_position="{site_position}"/>
+          <FinalSiteCheck site_id="{site_id}"/>
+          <SubTree ID="TouchDown" site_position="{site_position}"/>
+        </Sequence>
+        <Sequence name="SearchAndLand">
+          <Fallback>
+            <RetryUntilSuccessful num_attempts="2">
+              <LandingSiteSearch/>
+            </RetryUntilSuccessful>
+            <ForceFailure>
+              <PostEvent event="LandingSiteSearchFailed"/>
+            </ForceFailure>
+          </Fallback>
+          <SelectLandingSite strategy="most_confident" site_id="{site_id}" site_position="{site_position}"/>
+          <FinalSiteCheck site_id="{site_id}"/>
+          <SubTree ID="TouchDown" site_position="{site_position}"/>
+        </Sequence>
+      </Fallback>
+      <Disarm/>
+    </Sequence>
+  </BehaviorTree>
+
+  <BehaviorTree ID="TouchDown">
+    <Sequence>
+      <FlyToPosition position="{site_position}" keep_altitude="true"/>
+      <Land/>
+      <WaitLanded/>
+    </Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,359 @@
+// Flight action/condition nodes: health, modes, arming, takeoff, descents and landing.
+// bt::detail::make_port<Eigen::Vector3d> value-initialises with T{} (Eigen leaves it
+// uninitialised): GCC 12 flags it at -O3. Reported to the BT engine's owner.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <algorithm>
+#include <cmath>
+
+#include "autonomy/nodes/node_base.hpp"
+
+namespace msh::autonomy::nodes {
+namespace {
+
+using bt::NodeStatus;
+using bt::PortsList;
+
+bool parse_mode(const std::string& s, FlightMode* mode) {
+  static const std::pair<const char*, FlightMode> kModes[] = {
+      {"Offboard", FlightMode::kOffboard},       {"AutoLand", FlightMode::kAutoLand},
+      {"Position", FlightMode::kPosition},       {"AutoLoiter", FlightMode::kAutoLoiter},
+      {"AutoTakeoff", FlightMode::kAutoTakeoff}, {"Manual", FlightMode::kManual}};
+  for (const auto& [name, m] : kModes)
+    if (s == name) {
+      *mode = m;
+      return true;
+    }
+  return false;
+}
+
+/// HealthCheck: link up, estimate valid and confident, battery above min_soc.
+class HealthCheck final : public bt::ConditionNode {
+ public:
+  HealthCheck(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
+      : bt::ConditionNode(name, config), ctx_(ctx) {}
+  static PortsList provided_ports() {
+    return {bt::optional_input_port<double>("min_soc", "minimum state of charge [-]"),
+            bt::optional_input_port<double>("min_confidence", "minimum estimator confidence")};
+  }
+
+ private:
+  NodeStatus on_tick() override {
+    const VehicleTelemetry& t = ctx_->connector->telemetry();
+    double min_soc = ctx_->config.min_soc;
+    double min_conf = ctx_->config.min_confidence;
+    get_input("min_soc", &min_soc);
+    get_input("min_confidence", &min_conf);
+    const bool ok = t.link.connected && t.estimate.valid && t.estimate.confidence >= min_conf &&
+                    t.battery.valid && t.battery.state_of_charge >= min_soc;
+    return ok ? NodeStatus::kSuccess : NodeStatus::kFailure;
+  }
+  MissionContext* ctx_;
+};
+
+/// IsLanded: the land detector reports on-ground.
+class IsLanded final : public bt::ConditionNode {
+ public:
+  IsLanded(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
+      : bt::ConditionNode(name, config), ctx_(ctx) {}
+
+ private:
+  NodeStatus on_tick() override {
+    return ctx_->connector->telemetry().landed == LandedState::kOnGround ? NodeStatus::kSuccess
+                                                                         : NodeStatus::kFailure;
+  }
+  MissionContext* ctx_;
+};
+
+/// WaitUntilReady: Running until the link is up and the estimate valid (Idle state).
+class WaitUntilReady final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+
+ private:
+  NodeStatus on_start() override { return on_running(); }
+  NodeStatus on_running() override {
+    return tm().link.connected && tm().estimate.valid ? NodeStatus::kSuccess : NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+};
+
+/// SetMode mode="Offboard|AutoLand|Position|...": requests the mode until telemetry shows it
+/// (streaming a hold setpoint first for OFFBOARD, as PX4 requires); Failure after timeout.
+class SetMode final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+  static PortsList provided_ports() {
+    return {bt::input_port<std::string>("mode", "PX4 mode: Offboard, AutoLand, Position, ...")};
+  }
+
+ private:
+  NodeStatus on_start() override {
+    std::string name;
+    if (!get_input("mode", &name) || !parse_mode(name, &mode_)) fail("unknown mode '" + name + "'");
+    start_clock();
+    hold_at_ = tm().estimate.p_W;
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    if (tm().mode == mode_) return NodeStatus::kSuccess;
+    if (elapsed() > cfg().mode_timeout_s) return NodeStatus::kFailure;
+    if (mode_ == FlightMode::kOffboard) hold(hold_at_);
+    vehicle().request_mode(mode_);
+    return NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+  FlightMode mode_ = FlightMode::kOffboard;
+  Eigen::Vector3d hold_at_ = Eigen::Vector3d::Zero();
+};
+
+/// Arm: arms and waits for telemetry to show it (holding position); Failure after timeout.
+class Arm final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+
+ private:
+  NodeStatus on_start() override {
+    start_clock();
+    hold_at_ = tm().estimate.p_W;
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    hold(hold_at_);
+    if (tm().armed) return NodeStatus::kSuccess;
+    if (elapsed() > cfg().mode_timeout_s) return NodeStatus::kFailure;
+    vehicle().arm();
+    return NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+  Eigen::Vector3d hold_at_ = Eigen::Vector3d::Zero();
+};
+
+/// Disarm: Success once disarmed (at once if already); Failure after timeout (PX4 refuses
+/// in the air).
+class Disarm final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+
+ private:
+  NodeStatus on_start() override {
+    start_clock();
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    if (!tm().armed) return NodeStatus::kSuccess;
+    if (elapsed() > cfg().mode_timeout_s) return NodeStatus::kFailure;
+    vehicle().disarm();
+    return NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+};
+
+/// The takeoff target altitude: port, else the plan's takeoff waypoint, else the parameter.
+double takeoff_altitude(const bt::TreeNode& node, const MissionContext& ctx) {
+  double alt = 0.0;
+  if (node.get_input("altitude", &alt)) return alt;
+  if (ctx.plan != nullptr)
+    for (const Waypoint& wp : ctx.plan->waypoints)
+      if (wp.kind == WaypointKind::kTakeoff) return wp.p_W.z();
+  return ctx.config.takeoff_altitude;
+}
+
+/// ComputeTakeoffTimeout timeout_ms="{key}": the paper's dynamic takeoff timeout,
+/// factor * |target - z| / climb_speed + slack, written for the Timeout above Takeoff.
+class ComputeTakeoffTimeout final : public bt::SyncActionNode {
+ public:
+  ComputeTakeoffTimeout(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
+      : bt::SyncActionNode(name, config), ctx_(ctx) {}
+  static PortsList provided_ports() {
+    return {bt::optional_input_port<double>("altitude", "target altitude [m]"),
+            bt::optional_input_port<double>("speed", "climb speed [m/s]"),
+            bt::output_port<unsigned>("timeout_ms", "computed timeout [ms]")};
+  }
+
+ private:
+  NodeStatus on_tick() override {
+    const double target = takeoff_altitude(*this, *ctx_);
+    double speed = ctx_->config.climb_speed;
+    get_input("speed", &speed);
+    const double dist = std::abs(target - ctx_->connector->telemetry().estimate.p_W.z());
+    const double s = ctx_->config.takeoff_timeout_factor * dist / std::max(speed, 1e-3) +
+                     ctx_->config.takeoff_timeout_slack_s;
+    set_output("timeout_ms", static_cast<unsigned>(std::lround(s * 1000.0)));
+    return NodeStatus::kSuccess;
+  }
+  MissionContext* ctx_;
+};
+
+/// Takeoff: lateral position hold + vertical velocity control (the paper) up to the target
+/// altitude; Failure when disarmed or out of OFFBOARD.
+class Takeoff final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+  static PortsList provided_ports() {
+    return {bt::optional_input_port<double>("altitude", "target altitude [m]"),
+            bt::optional_input_port<double>("speed", "climb speed [m/s]")};
+  }
+
+ private:
+  NodeStatus on_start() override {
+    target_ = takeoff_altitude(*this, *ctx_);
+    speed_ = cfg().climb_speed;
+    get_input("speed", &speed_);
+    xy_ = tm().estimate.p_W;
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    if (!tm().armed || tm().mode != FlightMode::kOffboard) return NodeStatus::kFailure;
+    const double dz = target_ - tm().estimate.p_W.z();
+    if (std::abs(dz) <= cfg().altitude_tolerance) {
+      hold(Eigen::Vector3d(xy_.x(), xy_.y(), target_));
+      return NodeStatus::kSuccess;
+    }
+    Setpoint sp;
+    sp.type = Setpoint::Type::kPositionXyVelocityZ;
+    sp.p_W = Eigen::Vector3d(xy_.x(), xy_.y(), target_);
+    sp.v_W.z() = std::clamp(dz, -speed_, speed_);  // slows down over the last metre
+    vehicle().send_setpoint(sp);
+    return NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+  double target_ = 0.0;
+  double speed_ = 0.0;
+  Eigen::Vector3d xy_ = Eigen::Vector3d::Zero();
+};
+
+/// Vertical descent at the current xy at `speed` down to `to_agl` above ground (Success), or
+/// until landed. `rapid` selects the emergency speed.
+class DescendBase : public MissionAction {
+ public:
+  DescendBase(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx,
+              bool rapid)
+      : MissionAction(name, config, ctx), rapid_(rapid) {}
+
+ private:
+  NodeStatus on_start() override {
+    xy_ = tm().estimate.p_W;
+    start_clock();
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    if (tm().landed == LandedState::kOnGround) return NodeStatus::kSuccess;
+    const double agl = tm().range.valid ? tm().range.agl : tm().estimate.p_W.z();
+    if (!rapid_ && agl <= cfg().descend_to_agl) return NodeStatus::kSuccess;
+    Setpoint sp;
+    sp.type = Setpoint::Type::kPositionXyVelocityZ;
+    sp.p_W = xy_;
+    sp.v_W.z() = -(rapid_ ? cfg().emergency_descent_speed : cfg().descend_speed);
+    vehicle().send_setpoint(sp);
+    if (tm().mode != FlightMode::kOffboard) {
+      if (elapsed() > cfg().mode_timeout_s) return NodeStatus::kFailure;
+      vehicle().request_mode(FlightMode::kOffboard);
+    }
+    if (elapsed() > cfg().landed_timeout_s) return NodeStatus::kFailure;
+    return NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+  bool rapid_;
+  Eigen::Vector3d xy_ = Eigen::Vector3d::Zero();
+};
+
+/// Descend: controlled descent to descend_to_agl (the takeoff abort's first step).
+class Descend final : public DescendBase {
+ public:
+  Descend(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
+      : DescendBase(name, config, ctx, false) {}
+};
+
+/// EmergencyDescend: rapid descent at the current position down to the ground.
+class EmergencyDescend final : public DescendBase {
+ public:
+  EmergencyDescend(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
+      : DescendBase(name, config, ctx, true) {}
+};
+
+/// Land: hands the landing to PX4 (AUTO.LAND); Success once the mode is active or landed.
+class Land final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+
+ private:
+  NodeStatus on_start() override {
+    start_clock();
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    if (tm().landed == LandedState::kOnGround || tm().mode == FlightMode::kAutoLand)
+      return NodeStatus::kSuccess;
+    if (elapsed() > cfg().mode_timeout_s) return NodeStatus::kFailure;
+    vehicle().request_mode(FlightMode::kAutoLand);
+    return NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+};
+
+/// WaitLanded: Running until the land detector reports on-ground; Failure after timeout.
+class WaitLanded final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+
+ private:
+  NodeStatus on_start() override {
+    start_clock();
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    if (tm().landed == LandedState::kOnGround) return NodeStatus::kSuccess;
+    return elapsed() > cfg().landed_timeout_s ? NodeStatus::kFailure : NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+};
+
+/// FlyToPosition position="{p}" [keep_altitude]: flies to p (at the current altitude when
+/// keep_altitude) at `speed`; Success within point_tolerance.
+class FlyToPosition final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+  static PortsList provided_ports() {
+    return {bt::input_port<Eigen::Vector3d>("position", "target, world ENU [m]"),
+            bt::input_port<bool>("keep_altitude", true, "fly at the current altitude"),
+            bt::input_port<double>("speed", 3.0, "speed [m/s]")};
+  }
+
+ private:
+  NodeStatus on_start() override {
+    if (!get_input("position", &target_)) return NodeStatus::kFailure;
+    bool keep = true;
+    get_input("keep_altitude", &keep);
+    get_input("speed", &speed_);
+    if (keep) target_.z() = tm().estimate.p_W.z();
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    if (!tm().armed || tm().mode != FlightMode::kOffboard) return NodeStatus::kFailure;
+    return fly_towards(target_, speed_) <= cfg().point_tolerance ? NodeStatus::kSuccess
+                                                                 : NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+  Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
+  double speed_ = 3.0;
+};
+
+}  // namespace
+
+void register_flight_nodes(bt::Factory& f, MissionContext* ctx) {
+  f.register_node_type<HealthCheck>("HealthCheck", ctx);
+  f.register_node_type<IsLanded>("IsLanded", ctx);
+  f.register_node_type<WaitUntilReady>("WaitUntilReady", ctx);
+  f.register_node_type<SetMode>("SetMode", ctx);
+  f.register_node_type<Arm>("Arm", ctx);
+  f.register_node_type<Disarm>("Disarm", ctx);
+  f.register_node_type<ComputeTakeoffTimeout>("ComputeTakeoffTimeout", ctx);
+  f.register_node_type<Takeoff>("Takeoff", ctx);
+  f.register_node_type<Descend>("Descend", ctx);
+  f.register_node_type<EmergencyDescend>("EmergencyDescend", ctx);
+  f.register_node_type<Land>("Land", ctx);
+  f.register_node_type<WaitLanded>("WaitLanded", ctx);
+  f.register_node_type<FlyToPosition>("FlyToPosition", ctx);
+}
+
+}  // namespace msh::autonomy::nodes

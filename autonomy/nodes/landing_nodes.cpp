@@ -1,0 +1,143 @@
+// Landing nodes: choose a site (closest / most confident), final check, search pattern.
+// bt::detail::make_port<Eigen::Vector3d> value-initialises with T{} (Eigen leaves it
+// uninitialised): GCC 12 flags it at -O3. Reported to the BT engine's owner.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <limits>
+#include <vector>
+
+#include "autonomy/lsd/landing_site_manager.hpp"
+#include "autonomy/nodes/node_base.hpp"
+
+namespace msh::autonomy::nodes {
+namespace {
+
+using bt::NodeStatus;
+using bt::PortsList;
+
+/// The sites published on the GlobalBlackboard (nullptr or empty: none known).
+const std::vector<lsd::LandingSite>* published_sites(const MissionContext& ctx) {
+  return ctx.blackboard->get_ptr<std::vector<lsd::LandingSite>>(keys::kLandingSites);
+}
+
+/// SelectLandingSite strategy="closest|most_confident": picks a site among those published
+/// (ties: lower id, as the Landing Site Manager) and writes its id and position; Failure when
+/// there is none.
+class SelectLandingSite final : public bt::SyncActionNode {
+ public:
+  SelectLandingSite(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
+      : bt::SyncActionNode(name, config), ctx_(ctx) {}
+  static PortsList provided_ports() {
+    return {bt::input_port<std::string>("strategy", "closest", "closest | most_confident"),
+            bt::output_port<int>("site_id", "chosen site id"),
+            bt::output_port<Eigen::Vector3d>("site_position", "chosen site, world ENU [m]")};
+  }
+
+ private:
+  NodeStatus on_tick() override {
+    std::string strategy = "closest";
+    get_input("strategy", &strategy);
+    const bool closest = strategy == "closest";
+    if (!closest && strategy != "most_confident") fail("unknown strategy '" + strategy + "'");
+    const auto* sites = published_sites(*ctx_);
+    if (sites == nullptr || sites->empty()) return NodeStatus::kFailure;
+    const Eigen::Vector3d p = ctx_->connector->telemetry().estimate.p_W;
+    const lsd::LandingSite* best = nullptr;
+    double best_key = std::numeric_limits<double>::infinity();
+    for (const lsd::LandingSite& s : *sites) {
+      const double key = closest ? (s.position - p).head<2>().squaredNorm() : -s.confidence;
+      if (best == nullptr || key < best_key || (key == best_key && s.id < best->id)) {
+        best = &s;
+        best_key = key;
+      }
+    }
+    set_output("site_id", best->id);
+    set_output("site_position", best->position);
+    return NodeStatus::kSuccess;
+  }
+  MissionContext* ctx_;
+};
+
+/// FinalSiteCheck site_id="{id}": the Landing Site Manager's final check (a failed site is
+/// rejected for good and it raises LandingSiteCheckFailed). Without a manager the check
+/// passes if the site is still published.
+class FinalSiteCheck final : public bt::SyncActionNode {
+ public:
+  FinalSiteCheck(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
+      : bt::SyncActionNode(name, config), ctx_(ctx) {}
+  static PortsList provided_ports() { return {bt::input_port<int>("site_id", "site to check")}; }
+
+ private:
+  NodeStatus on_tick() override {
+    int id = -1;
+    if (!get_input("site_id", &id)) return NodeStatus::kFailure;
+    if (ctx_->landing_sites != nullptr) {
+      const lsd::FinalCheckResult r = ctx_->landing_sites->final_check(id, ctx_->connector->now());
+      return r.ok ? NodeStatus::kSuccess : NodeStatus::kFailure;
+    }
+    const auto* sites = published_sites(*ctx_);
+    if (sites == nullptr) return NodeStatus::kFailure;
+    for (const auto& s : *sites)
+      if (s.id == id) return NodeStatus::kSuccess;
+    return NodeStatus::kFailure;
+  }
+  MissionContext* ctx_;
+};
+
+/// LandingSiteSearch altitude radius spacing: flies a lawnmower pattern around the current
+/// position at the (lower) search altitude; Success as soon as a site is published, Failure
+/// when the pattern is done without one.
+class LandingSiteSearch final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+  static PortsList provided_ports() {
+    return {bt::optional_input_port<double>("altitude", "search altitude [m]"),
+            bt::optional_input_port<double>("radius", "pattern radius [m]"),
+            bt::optional_input_port<double>("spacing", "row spacing [m]")};
+  }
+
+ private:
+  NodeStatus on_start() override {
+    LandingSiteSearchTask task;
+    task.altitude_m = cfg().search_altitude;
+    task.radius_m = cfg().search_radius;
+    task.spacing_m = cfg().search_spacing;
+    get_input("altitude", &task.altitude_m);
+    get_input("radius", &task.radius_m);
+    get_input("spacing", &task.spacing_m);
+    const Eigen::Vector3d centre = tm().estimate.p_W;
+    points_.clear();
+    points_.push_back(Eigen::Vector3d(centre.x(), centre.y(), task.altitude_m));  // descend
+    for (const auto& p : search_pattern(task, centre))
+      points_.push_back(p);
+    next_ = 0;
+    if (ctx_->landing_sites != nullptr) ctx_->landing_sites->begin_search(clock());
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    if (!tm().armed || tm().mode != FlightMode::kOffboard) return finish(false);
+    const auto* sites = published_sites(*ctx_);
+    if (sites != nullptr && !sites->empty()) return finish(true);
+    if (next_ >= points_.size()) return finish(false);
+    if (fly_towards(points_[next_], cfg().search_speed) <= cfg().point_tolerance) ++next_;
+    return NodeStatus::kRunning;
+  }
+  void on_halted() override {
+    if (ctx_->landing_sites != nullptr) ctx_->landing_sites->end_search(clock());
+  }
+  NodeStatus finish(bool found) {
+    if (ctx_->landing_sites != nullptr) found = ctx_->landing_sites->end_search(clock()) || found;
+    return found ? NodeStatus::kSuccess : NodeStatus::kFailure;
+  }
+  std::vector<Eigen::Vector3d> points_;
+  size_t next_ = 0;
+};
+
+}  // namespace
+
+void register_landing_nodes(bt::Factory& f, MissionContext* ctx) {
+  f.register_node_type<SelectLandingSite>("SelectLandingSite", ctx);
+  f.register_node_type<FinalSiteCheck>("FinalSiteCheck", ctx);
+  f.register_node_type<LandingSiteSearch>("LandingSiteSearch", ctx);
+}
+
+}  // namespace msh::autonomy::nodes

@@ -1,0 +1,66 @@
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "autonomy/blackboard.hpp"
+#include "autonomy/connector.hpp"
+#include "autonomy/event.hpp"
+#include "autonomy/mission/mission_plan.hpp"
+#include "autonomy/params.hpp"
+
+namespace msh::autonomy::lsd {
+class LandingSiteManager;
+}  // namespace msh::autonomy::lsd
+
+namespace msh::autonomy::nodes {
+
+/// Tunables of the mission nodes (parameters `autonomy.nodes.*`).
+struct MissionNodeConfig {
+  double takeoff_altitude = 5.0;         // when the plan has no takeoff waypoint [m]
+  double climb_speed = 1.0;              // takeoff vertical speed [m/s]
+  double takeoff_timeout_factor = 2.0;   // Timeout = factor * distance / speed + slack [-]
+  double takeoff_timeout_slack_s = 5.0;  // [s]
+  double altitude_tolerance = 0.3;       // takeoff / search altitude reached within [m]
+  double mode_timeout_s = 3.0;           // SetMode / Arm / Disarm give up after [s]
+  double min_soc = 0.3;                  // HealthCheck: battery state of charge at least [-]
+  double min_confidence = 0.5;           // HealthCheck: estimator confidence at least [-]
+  double descend_speed = 0.7;            // Descend (takeoff abort) [m/s]
+  double descend_to_agl = 1.0;           // Descend stops at this height above ground [m]
+  double emergency_descent_speed = 1.5;  // EmergencyDescend [m/s]
+  double landed_timeout_s = 120.0;       // WaitLanded gives up after [s]
+  double search_altitude = 8.0;          // LandingSiteSearch (Land state) altitude [m]
+  double search_radius = 15.0;           // [m]
+  double search_spacing = 5.0;           // [m]
+  double search_speed = 2.0;             // [m/s]
+  double point_tolerance = 0.5;          // a pattern point / position is reached within [m]
+
+  /// Declares every `autonomy.nodes.*` parameter with its default and range.
+  static void declare_parameters(ParameterServer* params);
+  /// Reads them back (declare_parameters must have run).
+  [[nodiscard]] static MissionNodeConfig from_params(const ParameterServer& params);
+};
+
+/// What the mission nodes act on. Owned by the Coordinator; must outlive the trees.
+///
+/// GlobalBlackboard keys the nodes use (documented in docs/autonomy.md):
+/// mission_index (int), waypoint_count (int), home (Vector3d), landing_sites
+/// (std::vector<lsd::LandingSite>, published by the Coordinator), landing_site_id (int).
+struct MissionContext {
+  Connector* connector = nullptr;
+  GlobalBlackboard* blackboard = nullptr;
+  const MissionPlan* plan = nullptr;                 // may be null (no mission)
+  lsd::LandingSiteManager* landing_sites = nullptr;  // may be null (no LSD)
+  std::function<void(const Event&)> post_event;      // internal events (PostEvent node)
+  MissionNodeConfig config;
+};
+
+/// Blackboard key names.
+namespace keys {
+inline constexpr const char* kMissionIndex = "mission_index";
+inline constexpr const char* kWaypointCount = "waypoint_count";
+inline constexpr const char* kHome = "home";
+inline constexpr const char* kLandingSites = "landing_sites";
+}  // namespace keys
+
+}  // namespace msh::autonomy::nodes

@@ -1,0 +1,59 @@
+#pragma once
+// Internal helpers shared by the mission nodes (not part of the public API).
+#include <cmath>
+#include <string>
+
+#include "autonomy/bt/factory.hpp"
+#include "autonomy/nodes/mission_context.hpp"
+
+namespace msh::autonomy::nodes {
+
+inline constexpr double kNsPerS = 1e9;
+
+/// Base of stateful mission actions: the context, the start time and common helpers.
+class MissionAction : public bt::StatefulActionNode {
+ public:
+  MissionAction(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
+      : bt::StatefulActionNode(name, config), ctx_(ctx) {}
+
+ protected:
+  [[nodiscard]] Connector& vehicle() const { return *ctx_->connector; }
+  [[nodiscard]] const VehicleTelemetry& tm() const { return ctx_->connector->telemetry(); }
+  [[nodiscard]] const MissionNodeConfig& cfg() const { return ctx_->config; }
+  [[nodiscard]] TimeNs clock() const { return ctx_->connector->now(); }
+  /// Marks the start of the action (for elapsed()).
+  void start_clock() { started_ = clock(); }
+  /// Seconds since start_clock() [s].
+  [[nodiscard]] double elapsed() const { return static_cast<double>(clock() - started_) / kNsPerS; }
+  /// Streams a position setpoint holding `p_W` (keeps OFFBOARD alive).
+  void hold(const Eigen::Vector3d& p_W) {
+    Setpoint sp;
+    sp.type = Setpoint::Type::kPosition;
+    sp.p_W = p_W;
+    sp.yaw = yaw_;
+    vehicle().send_setpoint(sp);
+  }
+  /// Streams a setpoint towards `target` moving at most `speed` (a carrot one second ahead).
+  /// Returns the remaining distance [m].
+  double fly_towards(const Eigen::Vector3d& target, double speed) {
+    const Eigen::Vector3d to = target - tm().estimate.p_W;
+    const double dist = to.norm();
+    Setpoint sp;
+    sp.type = Setpoint::Type::kPosition;
+    sp.p_W = dist > speed ? Eigen::Vector3d(tm().estimate.p_W + to * (speed / dist)) : target;
+    sp.yaw = yaw_;
+    vehicle().send_setpoint(sp);
+    return dist;
+  }
+
+  MissionContext* ctx_;
+  TimeNs started_ = 0;
+  double yaw_ = 0.0;  // [rad]
+};
+
+/// Registration functions of each node family (register_mission_nodes calls them all).
+void register_flight_nodes(bt::Factory& factory, MissionContext* ctx);
+void register_mission_task_nodes(bt::Factory& factory, MissionContext* ctx);
+void register_landing_nodes(bt::Factory& factory, MissionContext* ctx);
+
+}  // namespace msh::autonomy::nodes
