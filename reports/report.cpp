@@ -1,0 +1,897 @@
+#include "reports/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "msh/version.hpp"
+#include "reports/base64.hpp"
+#include "reports/csv.hpp"
+#include "reports/html.hpp"
+#include "reports/report_assets.hpp"
+#include "reports/svg_chart.hpp"
+
+namespace msh::reports {
+namespace {
+
+/// An outcome with its label and colour (the paper's bar chart: blue / orange / red).
+struct OutcomeStyle {
+  const char* key;
+  const char* label;
+  const char* color;
+};
+constexpr OutcomeStyle kOutcomeStyles[] = {
+    {"completed", "Completed", "#3b7dd8"},
+    {"landed_early", "Landed early", "#2aa198"},
+    {"emergency_landed", "Emergency landing", "#f08c2e"},
+    {"crash", "Crash", "#d9463b"},
+    {"hung", "Hung", "#8e5fc2"},
+    {"error", "Error", "#6b7280"},
+};
+
+/// FSM states in mission order (paper, section "Mission Autonomy"); others follow by name.
+const std::vector<std::string> kStateOrder = {"Idle",    "Init", "PreChecks",     "Takeoff",
+                                              "Mission", "Land", "EmergencyLand", "Terminate"};
+/// Events in the order of the paper's Table I, then the other known ones; others by name.
+const std::vector<std::string> kEventOrder = {"StateEstimatorFailure",
+                                              "BatteryLow",
+                                              "BatteryCritical",
+                                              "EmergencyBattery",
+                                              "NoLandingSitesFound",
+                                              "LandingSiteChecks",
+                                              "LandingSiteCheckFailed",
+                                              "LandingSiteSearchFailed",
+                                              "ActuatorFailure",
+                                              "AltimeterInconsistent",
+                                              "LinkLost",
+                                              "Success",
+                                              "Failure"};
+
+const OutcomeStyle& outcome_style(const std::string& key) {
+  for (const auto& s : kOutcomeStyles)
+    if (key == s.key) return s;
+  return kOutcomeStyles[5];
+}
+
+/// Sorts names by their position in `order`, unknown names after, alphabetically.
+std::vector<std::string> ordered(const std::set<std::string>& names,
+                                 const std::vector<std::string>& order) {
+  std::vector<std::string> out;
+  for (const auto& n : order)
+    if (names.count(n)) out.push_back(n);
+  for (const auto& n : names)
+    if (std::find(order.begin(), order.end(), n) == order.end()) out.push_back(n);
+  return out;
+}
+
+std::string esc(const std::string& s) {
+  return html_escape(s);
+}
+
+std::string badge(const std::string& outcome) {
+  const OutcomeStyle& st = outcome_style(outcome);
+  return "<span class=\"badge outcome-" + esc(outcome) + "\">" + esc(st.label) + "</span>";
+}
+
+std::string trial_link(std::int64_t k) {
+  return "<a href=\"#trial-" + std::to_string(k) + "\">" + std::to_string(k) + "</a>";
+}
+
+std::string pct(double num, double den, int decimals = 1) {
+  if (den <= 0) return "—";
+  return fmt_fixed(100.0 * num / den, decimals) + "%";
+}
+
+/// Median, mean, percentile helpers over a copy of the finite values.
+struct Stats {
+  std::size_t n = 0;
+  double min = 0, max = 0, mean = 0, median = 0, p95 = 0, sum = 0;
+};
+Stats stats_of(std::vector<double> v) {
+  Stats s;
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  s.n = v.size();
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.max = v.back();
+  for (double x : v)
+    s.sum += x;
+  s.mean = s.sum / static_cast<double>(v.size());
+  s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  // Nearest-rank 95th percentile.
+  const auto rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size())));
+  s.p95 = v[std::max<std::size_t>(rank, 1) - 1];
+  return s;
+}
+
+std::string card(const std::string& label, const std::string& value, const std::string& id = "") {
+  return "<div class=\"card\"" + (id.empty() ? std::string() : " id=\"" + id + "\"") +
+         "><div class=\"card-label\">" + esc(label) + "</div><div class=\"card-value\">" +
+         esc(value) + "</div></div>";
+}
+
+/// A claim check: ok → green tick, else red cross.
+std::string check(bool ok, const std::string& text, const std::string& id) {
+  return std::string("<li class=\"check ") + (ok ? "ok" : "bad") + "\" id=\"" + id + "\">" +
+         (ok ? "&#10003; " : "&#10007; ") + esc(text) + "</li>";
+}
+
+/// Number for the embedded JSON: fixed decimals, trailing zeros stripped; NaN → null.
+std::string jnum(double v, int decimals) {
+  if (!std::isfinite(v)) return "null";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s = buf;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0')
+      s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+std::string jstr(const std::string& s) {
+  return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+std::string jopt(const std::optional<double>& v, int decimals) {
+  return v ? jnum(*v, decimals) : "null";
+}
+
+// ------------------------------------------------------------------------------ sections
+
+std::string section_summary(const CampaignData& d) {
+  const Summary& s = d.summary;
+  std::map<std::string, std::int64_t> counts;
+  for (const auto& t : d.trials)
+    ++counts[t.outcome];
+  std::string h = "<section id=\"summary\"><h2>Campaign summary</h2><div class=\"cards\">";
+  h += card("Trials", std::to_string(d.trials.size()), "card-trials");
+  h += card("Campaign seed", s.seed.empty() ? "—" : s.seed, "card-seed");
+  h += card("Threads", s.threads ? std::to_string(*s.threads) : "—", "card-threads");
+  h += card("Wall time", s.wall_time_s ? fmt_fixed(*s.wall_time_s, 1) + " s" : "—", "card-wall");
+  double sim_total = 0;
+  for (const auto& t : d.trials)
+    sim_total += t.sim_time_s.value_or(0.0);
+  h += card("Simulated time", fmt_fixed(sim_total / 3600.0, 2) + " h", "card-sim");
+  h += card("msh version", s.msh_version.empty() ? "—" : s.msh_version, "card-version");
+  h += "</div><div class=\"badges\" id=\"outcome-badges\">";
+  for (const auto& st : kOutcomeStyles) {
+    const std::int64_t n = counts.count(st.key) ? counts[st.key] : 0;
+    h += "<span class=\"badge big outcome-" + std::string(st.key) + (n == 0 ? " zero" : "") +
+         "\" data-outcome=\"" + st.key + "\" data-count=\"" + std::to_string(n) + "\">" + st.label +
+         " <b>" + std::to_string(n) + "</b></span>";
+  }
+  h += "</div>";
+  // A strip showing the outcome mix.
+  if (!d.trials.empty()) {
+    h += "<svg class=\"outcome-strip\" id=\"outcome-strip\" viewBox=\"0 0 1000 14\" "
+         "preserveAspectRatio=\"none\" width=\"100%\" height=\"14\">";
+    double x = 0;
+    for (const auto& st : kOutcomeStyles) {
+      const double n = counts.count(st.key) ? static_cast<double>(counts[st.key]) : 0.0;
+      if (n == 0) continue;
+      const double w = 1000.0 * n / static_cast<double>(d.trials.size());
+      h += "<rect x=\"" + svg_num(x) + "\" y=\"0\" width=\"" + svg_num(w) +
+           "\" height=\"14\" fill=\"" + st.color + "\"><title>" + st.label + ": " +
+           fmt_fixed(n, 0) + "</title></rect>";
+      x += w;
+    }
+    h += "</svg>";
+  }
+  // The paper's claims, checked on this campaign.
+  std::int64_t transitions = 0, incorrect = 0, faults = 0, detected = 0;
+  for (const auto& t : d.trials) {
+    transitions += t.transitions.value_or(0);
+    incorrect += t.incorrect_transitions.value_or(0);
+    if (!t.fault_kind.empty()) {
+      ++faults;
+      detected += t.detected.value_or(0) == 1 ? 1 : 0;
+    }
+  }
+  const std::int64_t crashes = counts.count("crash") ? counts["crash"] : 0;
+  const std::int64_t failed =
+      (counts.count("error") ? counts["error"] : 0) + (counts.count("hung") ? counts["hung"] : 0);
+  h += "<ul class=\"checks\">";
+  h += check(
+      incorrect == 0,
+      "State transitions correct: " + std::to_string(transitions - incorrect) + " of " +
+          std::to_string(transitions) + " (" +
+          pct(static_cast<double>(transitions - incorrect), static_cast<double>(transitions), 2) +
+          ")",
+      "check-transitions");
+  h += check(crashes == 0, "Crashes: " + std::to_string(crashes), "check-crashes");
+  if (faults > 0) {
+    h += check(detected * 1000 >= faults * 985,
+               "Healthguard detection accuracy: " +
+                   pct(static_cast<double>(detected), static_cast<double>(faults)) +
+                   " (paper: > 98.5%)",
+               "check-detection");
+  }
+  h += check(failed == 0, "Trials that errored or hung: " + std::to_string(failed), "check-errors");
+  h += "</ul>";
+  // Consistency notes.
+  if (s.trials && *s.trials != static_cast<std::int64_t>(d.trials.size())) {
+    h += "<p class=\"warn\">summary.json says " + std::to_string(*s.trials) +
+         " trials, trials.csv has " + std::to_string(d.trials.size()) +
+         " (an interrupted or partial campaign?).</p>";
+  }
+  for (const auto& [k, v] : s.outcomes) {
+    const std::int64_t have = counts.count(k) ? counts[k] : 0;
+    if (have != v) {
+      h += "<p class=\"warn\">summary.json counts " + std::to_string(v) + " '" + esc(k) +
+           "', trials.csv has " + std::to_string(have) + ".</p>";
+    }
+  }
+  if (d.orphan_rows > 0) {
+    h += "<p class=\"warn\">" + std::to_string(d.orphan_rows) +
+         " rows of events.csv / transitions.csv / timing.csv name trials that are not in "
+         "trials.csv; they are left out.</p>";
+  }
+  if (!s.totals.empty()) {
+    h += "<details><summary>Totals from summary.json</summary><table class=\"kv\">";
+    for (const auto& [k, v] : s.totals)
+      h += "<tr><th>" + esc(k) + "</th><td>" + esc(v) + "</td></tr>";
+    h += "</table></details>";
+  }
+  h += "</section>";
+  return h;
+}
+
+/// A tiny stacked bar of an outcome mix (inline SVG, 64×8).
+std::string mini_bar(const std::map<std::string, int>& mix, int total) {
+  std::string s = "<svg class=\"mini-bar\" viewBox=\"0 0 64 8\" width=\"64\" height=\"8\">";
+  double x = 0;
+  for (const auto& st : kOutcomeStyles) {
+    auto it = mix.find(st.key);
+    if (it == mix.end() || total == 0) continue;
+    const double w = 64.0 * it->second / total;
+    s += "<rect x=\"" + svg_num(x) + "\" y=\"0\" width=\"" + svg_num(w) +
+         "\" height=\"8\" fill=\"" + st.color + "\"/>";
+    x += w;
+  }
+  return s + "</svg>";
+}
+
+std::string mix_text(const std::map<std::string, int>& mix) {
+  std::string s;
+  for (const auto& st : kOutcomeStyles) {
+    auto it = mix.find(st.key);
+    if (it == mix.end()) continue;
+    if (!s.empty()) s += ", ";
+    s += std::to_string(it->second) + " " + st.label;
+  }
+  return s;
+}
+
+std::string section_table_i(const CampaignData& d) {
+  std::string h =
+      "<section id=\"table-i-section\"><h2>Events &times; FSM state at injection "
+      "<span class=\"sub\">(the paper's Table I)</span></h2>";
+  std::set<std::string> events, states;
+  std::map<std::pair<std::string, std::string>, std::map<std::string, int>> cell;
+  for (const auto& t : d.trials) {
+    if (t.injected_event.empty()) continue;
+    const std::string st = t.injected_state.empty() ? "(none)" : t.injected_state;
+    events.insert(t.injected_event);
+    states.insert(st);
+    ++cell[{t.injected_event, st}][t.outcome];
+  }
+  if (events.empty()) {
+    return h +
+           "<p class=\"empty\">No autonomy-level events were injected in this campaign.</p>"
+           "</section>";
+  }
+  const auto ev = ordered(events, kEventOrder);
+  const auto sts = ordered(states, kStateOrder);
+  auto td = [&](const std::string& e, const std::string& s, const std::map<std::string, int>& mix,
+                bool total) {
+    int n = 0;
+    for (const auto& [k, v] : mix)
+      n += v;
+    const int emerg = mix.count("emergency_landed") ? mix.at("emergency_landed") : 0;
+    std::string c = "<td class=\"t1-cell" + std::string(total ? " total" : "") +
+                    (n == 0 ? " zero" : "") + "\" data-event=\"" + esc(e) + "\" data-state=\"" +
+                    esc(s) + "\" data-n=\"" + std::to_string(n) + "\" title=\"" + esc(e) + " in " +
+                    esc(s) + ": " + std::to_string(n) + " trials" +
+                    (n ? " — " + esc(mix_text(mix)) : "") + "\">";
+    if (n == 0) return c + "<span class=\"n\">0</span></td>";
+    c += "<span class=\"n\">" + std::to_string(n) + "</span>";
+    if (emerg) c += " <span class=\"emerg\">(" + std::to_string(emerg) + " emerg.)</span>";
+    return c + "<br>" + mini_bar(mix, n) + "</td>";
+  };
+  h += "<table class=\"matrix\" id=\"table-i\"><thead><tr><th>Event</th>";
+  for (const auto& s : sts)
+    h += "<th>" + esc(s) + "</th>";
+  h += "<th>Total</th></tr></thead><tbody>";
+  std::map<std::string, std::map<std::string, int>> col_total;
+  std::map<std::string, int> all;
+  for (const auto& e : ev) {
+    h += "<tr><th class=\"row-head\">" + esc(e) + "</th>";
+    std::map<std::string, int> row_total;
+    for (const auto& s : sts) {
+      const auto it = cell.find({e, s});
+      const std::map<std::string, int> mix =
+          it == cell.end() ? std::map<std::string, int>{} : it->second;
+      for (const auto& [k, v] : mix) {
+        row_total[k] += v;
+        col_total[s][k] += v;
+        all[k] += v;
+      }
+      h += td(e, s, mix, false);
+    }
+    h += td(e, "Total", row_total, true) + "</tr>";
+  }
+  h += "</tbody><tfoot><tr><th>Total</th>";
+  for (const auto& s : sts)
+    h += td("Total", s, col_total[s], true);
+  h += td("Total", "Total", all, true) + "</tr></tfoot></table>";
+  h += "<p class=\"legend-row\">";
+  for (const auto& st : kOutcomeStyles) {
+    h += "<span class=\"swatch\" style=\"background:" + std::string(st.color) + "\"></span>" +
+         st.label + " ";
+  }
+  h += "</p></section>";
+  return h;
+}
+
+/// Flight distance of a trial for the distance chart: planned, else flown.
+std::optional<double> flight_distance(const TrialRow& t) {
+  return t.planned_distance_m ? t.planned_distance_m : t.distance_flown_m;
+}
+
+std::string section_distance(const CampaignData& d) {
+  std::string h = "<section id=\"distance\"><h2>Outcome by flight distance</h2>";
+  // The paper's bins (Fig. "missions_bar_chart"), with under/over bins when needed.
+  struct Bin {
+    std::string label;
+    double hi;
+  };
+  const std::vector<Bin> bins = {{"< 200", 200.0 - 1e-9}, {"200–500", 500.0},
+                                 {"501–800", 800.0},      {"801–1000", 1000.0},
+                                 {"1001–1200", 1200.0},   {"> 1200", INFINITY}};
+  const std::vector<std::string> outs = {"completed", "landed_early", "emergency_landed", "crash"};
+  std::vector<std::vector<double>> counts(outs.size(), std::vector<double>(bins.size(), 0.0));
+  std::vector<int> per_bin(bins.size(), 0);
+  int other = 0, none = 0;
+  for (const auto& t : d.trials) {
+    const auto dist = flight_distance(t);
+    if (!dist) {
+      ++none;
+      continue;
+    }
+    std::size_t b = 0;
+    while (b + 1 < bins.size() && *dist > bins[b].hi)
+      ++b;
+    if (*dist < 200.0) b = 0;
+    const auto it = std::find(outs.begin(), outs.end(), t.outcome);
+    if (it == outs.end()) {
+      ++other;
+      continue;
+    }
+    counts[it - outs.begin()][b] += 1;
+    ++per_bin[b];
+  }
+  BarChartSpec spec;
+  spec.id = "chart-distance";
+  spec.title = "Missions by flight distance and outcome";
+  spec.x_label = "Flight distance [m]";
+  spec.y_label = "Number of missions";
+  spec.width = 720;
+  std::vector<std::size_t> used;
+  for (std::size_t b = 0; b < bins.size(); ++b) {
+    const bool edge = b == 0 || b + 1 == bins.size();
+    if (!edge || per_bin[b] > 0) used.push_back(b);
+  }
+  for (std::size_t b : used)
+    spec.categories.push_back(bins[b].label);
+  for (std::size_t k = 0; k < outs.size(); ++k) {
+    const OutcomeStyle& st = outcome_style(outs[k]);
+    BarSeries ser{st.label, outs[k], st.color, {}};
+    for (std::size_t b : used)
+      ser.values.push_back(counts[k][b]);
+    spec.series.push_back(std::move(ser));
+  }
+  h += "<div class=\"chart-box\">" + svg_bar_chart(spec) + "</div>";
+  h += "<p class=\"note\">Flight distance is the planned mission length "
+       "(<code>planned_distance_m</code>; <code>distance_flown_m</code> when it is empty). "
+       "Bins as in the paper: 200–500, 501–800, 801–1000, 1001–1200 m.";
+  if (other) h += " " + std::to_string(other) + " hung/error trials are not shown.";
+  if (none) h += " " + std::to_string(none) + " trials have no distance.";
+  h += "</p></section>";
+  return h;
+}
+
+std::string section_healthguard(const CampaignData& d) {
+  std::string h = "<section id=\"healthguard\"><h2>Healthguard</h2>";
+  std::int64_t faults = 0, detected = 0, false_alarms = 0, fa_trials = 0;
+  std::vector<double> lat;
+  struct Kind {
+    int injected = 0, detected = 0;
+    std::vector<double> lat;
+  };
+  std::map<std::string, Kind> kinds;
+  std::vector<const TrialRow*> missed;
+  for (const auto& t : d.trials) {
+    const std::int64_t fa = t.false_alarms.value_or(0);
+    false_alarms += fa;
+    if (fa > 0) ++fa_trials;
+    if (t.fault_kind.empty()) continue;
+    ++faults;
+    Kind& k = kinds[t.fault_kind];
+    ++k.injected;
+    if (t.detected.value_or(0) == 1) {
+      ++detected;
+      ++k.detected;
+      if (t.detection_latency_s) {
+        lat.push_back(*t.detection_latency_s);
+        k.lat.push_back(*t.detection_latency_s);
+      }
+    } else {
+      missed.push_back(&t);
+    }
+  }
+  h += "<div class=\"cards\">";
+  h += card("Faults injected", std::to_string(faults), "hg-faults");
+  h += card("Detected", std::to_string(detected), "hg-detected");
+  h += card("Detection accuracy", pct(static_cast<double>(detected), static_cast<double>(faults)),
+            "hg-accuracy");
+  h += card("False alarms",
+            std::to_string(false_alarms) + " in " + std::to_string(fa_trials) + " trials",
+            "hg-false-alarms");
+  const Stats ls = stats_of(lat);
+  h += card("Median latency", ls.n ? fmt_fixed(ls.median, 2) + " s" : "—", "hg-latency-median");
+  h += card("95th pct latency", ls.n ? fmt_fixed(ls.p95, 2) + " s" : "—", "hg-latency-p95");
+  h += "</div>";
+  if (faults == 0) {
+    h += "<p class=\"empty\">No physical faults were injected in this campaign.</p>";
+  } else {
+    h += "<div class=\"row\"><div class=\"chart-box\">";
+    HistogramSpec hs;
+    hs.id = "chart-latency";
+    hs.title = "Detection latency (fault onset to Healthguard event)";
+    hs.x_label = "latency [s]";
+    hs.values = lat;
+    hs.color = "#7c5cd6";
+    h += svg_histogram(hs) +
+         "</div><div><table class=\"data\" id=\"hg-by-kind\"><thead><tr>"
+         "<th>Fault kind</th><th>Injected</th><th>Detected</th>"
+         "<th>Accuracy</th><th>Median latency [s]</th></tr></thead><tbody>";
+    for (const auto& [name, k] : kinds) {
+      const Stats ks = stats_of(k.lat);
+      h += "<tr><td>" + esc(name) + "</td><td class=\"num\">" + std::to_string(k.injected) +
+           "</td><td class=\"num\">" + std::to_string(k.detected) + "</td><td class=\"num\">" +
+           pct(k.detected, k.injected) + "</td><td class=\"num\">" +
+           (ks.n ? fmt_fixed(ks.median, 2) : "—") + "</td></tr>";
+    }
+    h += "</tbody></table>";
+    if (!missed.empty()) {
+      h += "<p class=\"warn\">Missed faults: ";
+      for (std::size_t i = 0; i < missed.size(); ++i) {
+        h += (i ? ", " : "") + trial_link(missed[i]->index) + " (" + esc(missed[i]->fault_kind) +
+             ")";
+      }
+      h += "</p>";
+    }
+    h += "</div></div>";
+  }
+  h += "</section>";
+  return h;
+}
+
+std::string section_transitions(const CampaignData& d) {
+  std::string h = "<section id=\"transitions\"><h2>Transition correctness</h2>";
+  std::int64_t total = 0, incorrect = 0;
+  for (const auto& t : d.trials) {
+    total += t.transitions.value_or(0);
+    incorrect += t.incorrect_transitions.value_or(0);
+  }
+  h += "<div class=\"cards\">";
+  h += card("Transitions", std::to_string(total), "tr-total");
+  h += card("Incorrect", std::to_string(incorrect), "tr-incorrect");
+  h += card("Correct", pct(static_cast<double>(total - incorrect), static_cast<double>(total), 2),
+            "tr-correct");
+  h += "</div>";
+  if (!d.transitions) {
+    h += "<p class=\"empty\">transitions.csv is not in the campaign directory.</p>";
+    return h + "</section>";
+  }
+  std::vector<const TransitionRow*> bad;
+  std::map<std::pair<std::string, std::string>, int> matrix;
+  std::set<std::string> states;
+  for (const auto& t : *d.transitions) {
+    if (!t.correct) bad.push_back(&t);
+    ++matrix[{t.from, t.to}];
+    states.insert(t.from);
+    states.insert(t.to);
+  }
+  if (static_cast<std::int64_t>(bad.size()) != incorrect) {
+    h += "<p class=\"warn\">transitions.csv lists " + std::to_string(bad.size()) +
+         " incorrect transitions, trials.csv counts " + std::to_string(incorrect) + ".</p>";
+  }
+  if (bad.empty()) {
+    h += "<p class=\"ok-note\" id=\"no-incorrect\">&#10003; No incorrect transitions in "
+         "transitions.csv (" +
+         std::to_string(d.transitions->size()) + " rows).</p>";
+  } else {
+    h += "<table class=\"data\" id=\"incorrect-transitions\"><thead><tr><th>Trial</th>"
+         "<th>Time [s]</th><th>From</th><th>To</th><th>Event</th><th>Where</th></tr></thead>"
+         "<tbody>";
+    for (const TransitionRow* t : bad) {
+      h += "<tr><td>" + trial_link(t->trial) + "</td><td class=\"num\">" + fmt_fixed(t->time_s, 2) +
+           "</td><td>" + esc(t->from) + "</td><td>" + esc(t->to) + "</td><td>" + esc(t->event) +
+           "</td><td><code>" + esc(t->where) + "</code></td></tr>";
+    }
+    h += "</tbody></table>";
+  }
+  // From × to counts: which transitions the campaign exercised.
+  if (!matrix.empty()) {
+    const auto sts = ordered(states, kStateOrder);
+    h += "<details open><summary>Transitions observed (from &rarr; to)</summary>"
+         "<table class=\"matrix small\" id=\"transition-matrix\"><thead><tr><th>from \\ to</th>";
+    for (const auto& s : sts)
+      h += "<th>" + esc(s) + "</th>";
+    h += "</tr></thead><tbody>";
+    for (const auto& f : sts) {
+      h += "<tr><th class=\"row-head\">" + esc(f) + "</th>";
+      for (const auto& t : sts) {
+        const auto it = matrix.find({f, t});
+        const int n = it == matrix.end() ? 0 : it->second;
+        h += "<td class=\"" + std::string(n ? "" : "zero") + "\">" + std::to_string(n) + "</td>";
+      }
+      h += "</tr>";
+    }
+    h += "</tbody></table></details>";
+  }
+  return h + "</section>";
+}
+
+/// World box for the map: terrain extents, else the landing points' bounds.
+struct Box {
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
+};
+
+std::string section_map(const CampaignData& d) {
+  std::vector<const TrialRow*> pts;
+  for (const auto& t : d.trials)
+    if (t.landing_x && t.landing_y) pts.push_back(&t);
+  if (pts.empty() && !d.terrain) return {};
+  Box b;
+  if (d.terrain) {
+    b = {d.terrain->min_x, d.terrain->min_y, d.terrain->max_x, d.terrain->max_y};
+  } else {
+    b = {pts[0]->landing_x.value(), pts[0]->landing_y.value(), pts[0]->landing_x.value(),
+         pts[0]->landing_y.value()};
+    for (auto* t : pts) {
+      b.x0 = std::min(b.x0, *t->landing_x);
+      b.x1 = std::max(b.x1, *t->landing_x);
+      b.y0 = std::min(b.y0, *t->landing_y);
+      b.y1 = std::max(b.y1, *t->landing_y);
+    }
+    const double pad = std::max({10.0, 0.1 * (b.x1 - b.x0), 0.1 * (b.y1 - b.y0)});
+    b = {b.x0 - pad, b.y0 - pad, b.x1 + pad, b.y1 + pad};
+  }
+  const double dx = b.x1 - b.x0, dy = b.y1 - b.y0;
+  const double scale = std::min(640.0 / dx, 520.0 / dy);  // [px/m]
+  const double w = dx * scale, hgt = dy * scale;
+  std::string h = "<section id=\"map\"><h2>Landing sites</h2><div class=\"chart-box\">";
+  h += "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart map\" id=\"campaign-map\" "
+       "viewBox=\"0 0 " +
+       svg_num(w) + " " + svg_num(hgt) + "\" width=\"" + svg_num(w) + "\" height=\"" +
+       svg_num(hgt) + "\" data-min-x=\"" + fmt_sig(b.x0, 9) + "\" data-min-y=\"" +
+       fmt_sig(b.y0, 9) + "\" data-max-x=\"" + fmt_sig(b.x1, 9) + "\" data-max-y=\"" +
+       fmt_sig(b.y1, 9) + "\">";
+  if (d.terrain) {
+    h += "<image id=\"map-terrain\" x=\"0\" y=\"0\" width=\"" + svg_num(w) + "\" height=\"" +
+         svg_num(hgt) + "\" preserveAspectRatio=\"none\" href=\"data:image/png;base64," +
+         base64_encode(d.terrain->png) + "\"/>";
+  } else {
+    h += "<rect x=\"0\" y=\"0\" width=\"" + svg_num(w) + "\" height=\"" + svg_num(hgt) +
+         "\" fill=\"#e5e7eb\"/>";
+  }
+  for (auto* t : pts) {
+    const double px = (*t->landing_x - b.x0) * scale;
+    const double py = (b.y1 - *t->landing_y) * scale;
+    h += "<a href=\"#trial-" + std::to_string(t->index) + "\"><circle class=\"landing outcome-" +
+         esc(t->outcome) + "\" cx=\"" + svg_num(px) + "\" cy=\"" + svg_num(py) +
+         "\" r=\"5\" fill=\"" + outcome_style(t->outcome).color + "\"><title>trial " +
+         std::to_string(t->index) + ": " + esc(outcome_style(t->outcome).label) +
+         (t->landing_verdict.empty() ? "" : ", landing " + esc(t->landing_verdict)) +
+         "</title></circle></a>";
+  }
+  // Scale bar: a 1-2-5 length about a fifth of the width.
+  const double len = nice_step(dx / 5.0, 1);
+  h += "<g class=\"scale-bar\"><rect x=\"8\" y=\"" + svg_num(hgt - 30) + "\" width=\"" +
+       svg_num(len * scale + 16) +
+       "\" height=\"24\" rx=\"4\" fill=\"rgba(255,255,255,0.8)\"/>"
+       "<line x1=\"16\" y1=\"" +
+       svg_num(hgt - 14) + "\" x2=\"" + svg_num(16 + len * scale) + "\" y2=\"" + svg_num(hgt - 14) +
+       "\" stroke=\"#111\" stroke-width=\"3\"/><text x=\"" + svg_num(16 + len * scale / 2) +
+       "\" y=\"" + svg_num(hgt - 18) + "\">" + fmt_sig(len, 6) + " m</text></g>";
+  h += "</svg></div><p class=\"note\">Touchdown points of all trials, coloured by outcome, over "
+       "the campaign's base terrain" +
+       std::string(d.terrain ? "" : " (no terrain.png in the campaign directory)") +
+       ". Click a point to open its trial.</p></section>";
+  return h;
+}
+
+std::string section_trials(const CampaignData& d) {
+  std::map<std::int64_t, const TimingRow*> timing;
+  if (d.timing)
+    for (const auto& t : *d.timing)
+      timing[t.index] = &t;
+  std::string h =
+      "<section id=\"trials\"><h2>Trials</h2><p class=\"note\">Click a column "
+      "header to sort, a row to open the trial's view. <input type=\"search\" "
+      "id=\"trial-filter\" placeholder=\"filter rows…\" aria-label=\"filter "
+      "trials\"></p><div class=\"table-wrap\"><table class=\"data sortable\" "
+      "id=\"trials-table\"><thead><tr>";
+  const char* heads[] = {"#",         "Outcome",     "Final state", "Event",       "State",
+                         "t inj [s]", "Fault",       "Detected",    "Lat. [s]",    "False al.",
+                         "Trans.",    "Incorrect",   "WPs",         "Planned [m]", "Flown [m]",
+                         "Compl. %",  "Energy [Wh]", "Landing",     "Sim [s]",     "Wall [s]",
+                         "RTF",       "Error"};
+  for (const char* c : heads)
+    h += "<th scope=\"col\">" + esc(c) + "</th>";
+  h += "</tr></thead><tbody>";
+  auto num = [](const std::optional<double>& v, int dec) {
+    if (!v) return std::string("<td class=\"num\" data-v=\"\"></td>");
+    return "<td class=\"num\" data-v=\"" + fmt_sig(*v, 9, "") + "\">" + fmt_fixed(*v, dec) +
+           "</td>";
+  };
+  auto inum = [](const std::optional<std::int64_t>& v) {
+    if (!v) return std::string("<td class=\"num\" data-v=\"\"></td>");
+    return "<td class=\"num\" data-v=\"" + std::to_string(*v) + "\">" + std::to_string(*v) +
+           "</td>";
+  };
+  auto txt = [](const std::string& s) { return "<td>" + esc(s) + "</td>"; };
+  for (std::size_t i = 0; i < d.trials.size(); ++i) {
+    const TrialRow& t = d.trials[i];
+    const TimingRow* tm = timing.count(t.index) ? timing[t.index] : nullptr;
+    h += "<tr id=\"row-" + std::to_string(t.index) + "\" data-trial=\"" + std::to_string(t.index) +
+         "\" data-i=\"" + std::to_string(i) + "\" class=\"outcome-row-" + esc(t.outcome) + "\">";
+    h += "<td class=\"num\" data-v=\"" + std::to_string(t.index) + "\">" + trial_link(t.index) +
+         "</td>";
+    h += "<td data-v=\"" + esc(t.outcome) + "\">" + badge(t.outcome) + "</td>";
+    h += txt(t.final_state) + txt(t.injected_event) + txt(t.injected_state);
+    h += num(t.injected_time_s, 1) + txt(t.fault_kind);
+    h += inum(t.detected) + num(t.detection_latency_s, 2) + inum(t.false_alarms);
+    h += inum(t.transitions);
+    h += "<td class=\"num" + std::string(t.incorrect_transitions.value_or(0) ? " bad" : "") +
+         "\" data-v=\"" +
+         (t.incorrect_transitions ? std::to_string(*t.incorrect_transitions) : "") + "\">" +
+         (t.incorrect_transitions ? std::to_string(*t.incorrect_transitions) : "") + "</td>";
+    h += inum(t.waypoints) + num(t.planned_distance_m, 0) + num(t.distance_flown_m, 0);
+    h += num(
+        t.mission_completion ? std::optional<double>(*t.mission_completion * 100.0) : std::nullopt,
+        0);
+    h += num(t.energy_used_wh, 1) + txt(t.landing_verdict) + num(t.sim_time_s, 1);
+    h += num(tm ? tm->wall_time_s : std::nullopt, 3) +
+         num(tm ? tm->real_time_factor : std::nullopt, 0);
+    const std::string err = t.error.size() > 80 ? t.error.substr(0, 77) + "..." : t.error;
+    h += "<td class=\"err\" title=\"" + esc(t.error) + "\">" + esc(err) + "</td></tr>";
+  }
+  h += "</tbody></table></div></section>";
+  return h;
+}
+
+std::string section_trial_view() {
+  return "<section id=\"trial-view\"><h2>Trial view</h2><div id=\"trial-view-body\"><p "
+         "class=\"empty\">Click a trial in the table (or a landing site on the map) to see its "
+         "trajectory, altitude, battery, FSM states and events here.</p></div></section>";
+}
+
+std::string section_performance(const CampaignData& d) {
+  std::string h = "<section id=\"performance\"><h2>Performance</h2>";
+  if (!d.timing || d.timing->empty()) {
+    return h + "<p class=\"empty\">timing.csv is not in the campaign directory.</p></section>";
+  }
+  std::vector<double> wall, rtf;
+  for (const auto& t : *d.timing) {
+    if (t.wall_time_s) wall.push_back(*t.wall_time_s);
+    if (t.real_time_factor) rtf.push_back(*t.real_time_factor);
+  }
+  const Stats ws = stats_of(wall), rs = stats_of(rtf);
+  double sim_total = 0;
+  for (const auto& t : d.trials)
+    sim_total += t.sim_time_s.value_or(0.0);
+  h += "<div class=\"cards\">";
+  h += card("Wall time, all trials", fmt_fixed(ws.sum, 2) + " s", "perf-wall-sum");
+  h += card("Per trial (median / max)",
+            ws.n ? fmt_fixed(ws.median, 3) + " / " + fmt_fixed(ws.max, 3) + " s" : "—",
+            "perf-wall-trial");
+  h += card("Real-time factor (median)", rs.n ? fmt_fixed(rs.median, 0) + "×" : "—",
+            "perf-rtf-median");
+  h += card("Real-time factor (min)", rs.n ? fmt_fixed(rs.min, 0) + "×" : "—", "perf-rtf-min");
+  h += card("Aggregate RTF", ws.sum > 0 ? fmt_fixed(sim_total / ws.sum, 0) + "×" : "—",
+            "perf-rtf-aggregate");
+  if (d.summary.wall_time_s && *d.summary.wall_time_s > 0) {
+    h += card(
+        "Throughput",
+        fmt_fixed(static_cast<double>(d.trials.size()) / *d.summary.wall_time_s, 1) + " trials/s",
+        "perf-throughput");
+  }
+  h += "</div><div class=\"row\"><div class=\"chart-box\">";
+  HistogramSpec hw;
+  hw.id = "chart-wall";
+  hw.title = "Wall time per trial";
+  hw.x_label = "wall time [s]";
+  hw.values = wall;
+  hw.color = "#4b9bd6";
+  h += svg_histogram(hw) + "</div><div class=\"chart-box\">";
+  HistogramSpec hr;
+  hr.id = "chart-rtf";
+  hr.title = "Real-time factor per trial";
+  hr.x_label = "simulated time / wall time";
+  hr.values = rtf;
+  hr.color = "#3aa37a";
+  h += svg_histogram(hr) + "</div></div></section>";
+  return h;
+}
+
+/// Evenly spaced sample indices, at most `max_points`, always the first and last.
+std::vector<std::size_t> decimate(std::size_t n, std::size_t max_points) {
+  std::vector<std::size_t> idx;
+  if (n <= max_points) {
+    for (std::size_t i = 0; i < n; ++i)
+      idx.push_back(i);
+    return idx;
+  }
+  for (std::size_t i = 0; i < max_points; ++i) {
+    idx.push_back((i * (n - 1) + (max_points - 1) / 2) / (max_points - 1));
+  }
+  return idx;
+}
+
+constexpr std::size_t kMaxSeriesPoints = 300;
+
+/// The embedded data for the per-trial views (compact JSON, built by hand for byte-stable
+/// number formatting).
+std::string trial_json(const CampaignData& d) {
+  std::map<std::int64_t, std::vector<const EventRow*>> events;
+  if (d.events)
+    for (const auto& e : *d.events)
+      events[e.trial].push_back(&e);
+  std::map<std::int64_t, std::vector<const TransitionRow*>> trans;
+  if (d.transitions)
+    for (const auto& t : *d.transitions)
+      trans[t.trial].push_back(&t);
+  std::string j = "{\"outcomes\":{";
+  for (std::size_t i = 0; i < std::size(kOutcomeStyles); ++i) {
+    j += (i ? "," : "") + jstr(kOutcomeStyles[i].key) + ":[" + jstr(kOutcomeStyles[i].label) + "," +
+         jstr(kOutcomeStyles[i].color) + "]";
+  }
+  j += "},\"states\":[";
+  for (std::size_t i = 0; i < kStateOrder.size(); ++i)
+    j += (i ? "," : "") + jstr(kStateOrder[i]);
+  j += "],\"terrain\":";
+  if (d.terrain) {
+    j += "[" + jnum(d.terrain->min_x, 3) + "," + jnum(d.terrain->min_y, 3) + "," +
+         jnum(d.terrain->max_x, 3) + "," + jnum(d.terrain->max_y, 3) + "]";
+  } else {
+    j += "null";
+  }
+  j += ",\"has_events\":" + std::string(d.events ? "true" : "false");
+  j += ",\"has_transitions\":" + std::string(d.transitions ? "true" : "false");
+  j += ",\"order\":[";
+  for (std::size_t i = 0; i < d.trials.size(); ++i)
+    j += (i ? "," : "") + std::to_string(d.trials[i].index);
+  j += "],\"trials\":{";
+  for (std::size_t i = 0; i < d.trials.size(); ++i) {
+    const TrialRow& t = d.trials[i];
+    j += (i ? ",\"" : "\"") + std::to_string(t.index) + "\":{\"outcome\":" + jstr(t.outcome);
+    j += ",\"lx\":" + jopt(t.landing_x, 2) + ",\"ly\":" + jopt(t.landing_y, 2);
+    j += ",\"ti\":" + jopt(t.injected_time_s, 2) + ",\"tf\":" + jopt(t.fault_onset_s, 2);
+    j += ",\"kv\":[";
+    bool first = true;
+    for (const auto& [k, v] : t.cells) {
+      if (v.empty()) continue;
+      j += (first ? "[" : ",[") + jstr(k) + "," + jstr(v) + "]";
+      first = false;
+    }
+    j += "]";
+    auto it = d.series.find(t.index);
+    if (it != d.series.end() && !it->second.t.empty()) {
+      const Series& s = it->second;
+      const auto idx = decimate(s.t.size(), kMaxSeriesPoints);
+      auto arr = [&](const char* name, const std::vector<double>& v, int dec) {
+        std::string a = std::string(",\"") + name + "\":[";
+        for (std::size_t k = 0; k < idx.size(); ++k)
+          a += (k ? "," : "") + jnum(v[idx[k]], dec);
+        return a + "]";
+      };
+      j += ",\"s\":{\"n\":" + std::to_string(s.t.size());
+      j += arr("t", s.t, 2).substr(0) + arr("x", s.x, 2) + arr("y", s.y, 2) +
+           arr("ex", s.est_x, 2) + arr("ey", s.est_y, 2) + arr("z", s.z, 2) + arr("agl", s.agl, 2) +
+           arr("soc", s.soc, 4) + "}";
+      // FSM state segments from the full-rate series (run-length encoded).
+      j += ",\"seg\":[";
+      std::string prev;
+      bool any = false;
+      for (std::size_t k = 0; k < s.t.size(); ++k) {
+        if (k == 0 || s.state[k] != prev) {
+          j += (any ? ",[" : "[") + jnum(s.t[k], 2) + "," + jstr(s.state[k]) + "]";
+          prev = s.state[k];
+          any = true;
+        }
+      }
+      j += "],\"tend\":" + jnum(s.t.back(), 2);
+    }
+    j += ",\"ev\":[";
+    const auto& evs = events[t.index];
+    for (std::size_t k = 0; k < evs.size(); ++k) {
+      const EventRow& e = *evs[k];
+      j += (k ? ",[" : "[") + jnum(e.time_s, 3) + "," + jstr(e.source) + "," + jstr(e.name) + "," +
+           jstr(e.state) + "," + jstr(e.detail) + "]";
+    }
+    j += "],\"tr\":[";
+    const auto& trs = trans[t.index];
+    for (std::size_t k = 0; k < trs.size(); ++k) {
+      const TransitionRow& r = *trs[k];
+      j += (k ? ",[" : "[") + jnum(r.time_s, 3) + "," + jstr(r.from) + "," + jstr(r.to) + "," +
+           jstr(r.event) + "," + (r.correct ? "1" : "0") + "]";
+    }
+    j += "]}";
+  }
+  j += "}}";
+  return script_safe_json(j);
+}
+
+}  // namespace
+
+std::string render_report(const CampaignData& d) {
+  const std::string name = d.summary.campaign.empty() ? "campaign" : d.summary.campaign;
+  std::string h;
+  h.reserve(1 << 20);
+  h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
+       "<meta name=\"generator\" content=\"msh ";
+  h += kVersion;
+  h += "\"><title>msh report: " + esc(name) + "</title><style>";
+  h += kReportCss;
+  h += "</style></head>\n<body data-js=\"off\">";
+  h += "<div id=\"js-error-banner\" class=\"js-error\" hidden></div>";
+  h += "<header><div class=\"title\"><h1>" + esc(name) +
+       "</h1><p class=\"subtitle\">msh Monte "
+       "Carlo campaign report &middot; " +
+       std::to_string(d.trials.size()) + " trials" +
+       (d.summary.seed.empty() ? "" : " &middot; seed " + esc(d.summary.seed)) +
+       "</p></div><nav><a href=\"#summary\">Summary</a><a href=\"#table-i-section\">Table I</a>"
+       "<a href=\"#distance\">Distance</a><a href=\"#healthguard\">Healthguard</a>"
+       "<a href=\"#transitions\">Transitions</a><a href=\"#map\">Map</a>"
+       "<a href=\"#trials\">Trials</a><a href=\"#performance\">Performance</a></nav></header>"
+       "<main>";
+  h += section_summary(d);
+  h += "<div class=\"two-col\">" + section_table_i(d) + section_distance(d) + "</div>";
+  h += section_healthguard(d);
+  h += "<div class=\"two-col\">" + section_transitions(d) + section_map(d) + "</div>";
+  h += section_trials(d);
+  h += section_trial_view();
+  h += section_performance(d);
+  h += "</main><footer>Generated by msh ";
+  h += kVersion;
+  h += " from the campaign's CSV/JSON files (<code>msh report DIR</code> regenerates it). "
+       "Self-contained: no network access needed.</footer>";
+  h += "<script type=\"application/json\" id=\"msh-data\">" + trial_json(d) + "</script>";
+  h += "<script>";
+  h += kReportJs;
+  h += "</script></body></html>\n";
+  return h;
+}
+
+void write_report(const std::filesystem::path& campaign_dir,
+                  const std::filesystem::path& out_html) {
+  const CampaignData data = load_campaign(campaign_dir);
+  atomic_write_file(out_html, render_report(data));
+}
+
+void write_report(const std::filesystem::path& campaign_dir) {
+  write_report(campaign_dir, campaign_dir / "report.html");
+}
+
+}  // namespace msh::reports

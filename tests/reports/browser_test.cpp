@@ -1,0 +1,162 @@
+// The report in a real browser: headless Chromium renders it, runs its script, and we check the
+// DOM after the script ran, the absence of JS errors, and keep screenshots as test artifacts.
+// Also `msh report` end to end (exit codes, output bytes).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "campaign_fixture.hpp"
+#include "reports/report.hpp"
+
+namespace fs = std::filesystem;
+using msh::reports::testing::slurp;
+
+namespace {
+
+constexpr const char* kChromium = "/usr/bin/chromium";
+
+fs::path artifacts() {
+  fs::path p = fs::path(MSH_BINARY_DIR) / "tests" / "reports" / "artifacts";
+  fs::create_directories(p);
+  return p;
+}
+
+/// Runs a shell command, returns its exit status; stdout/stderr go to the given files.
+int run(const std::string& cmd, const fs::path& out, const fs::path& err) {
+  const std::string full = cmd + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int st = std::system(full.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::string chromium(const std::string& args, const fs::path& profile) {
+  fs::remove_all(profile);
+  fs::create_directories(profile);
+  return std::string("timeout 120 ") + kChromium +
+         " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+         " --disable-background-networking --disable-component-update --disable-sync"
+         " --disable-dev-shm-usage --enable-logging=stderr --v=0 --user-data-dir='" +
+         profile.string() + "' " + args;
+}
+
+/// The fixture campaign and its report, written once into the artifacts directory.
+const fs::path& campaign() {
+  static const fs::path dir = [] {
+    fs::path d = artifacts() / "campaign";
+    fs::remove_all(d);
+    msh::reports::testing::write_fixture_campaign(d);
+    msh::reports::write_report(d);
+    return d;
+  }();
+  return dir;
+}
+
+bool has(const std::string& hay, const std::string& needle) {
+  return hay.find(needle) != std::string::npos;
+}
+
+}  // namespace
+
+TEST(ReportInBrowser, ChartsTablesAndTrialViewAreInTheDom) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  const fs::path out = artifacts() / "dom.html";
+  const fs::path err = artifacts() / "chromium-dom.log";
+  const std::string url = "file://" + (campaign() / "report.html").string() + "#trial-4";
+  const int rc = run(
+      chromium("--virtual-time-budget=5000 --dump-dom '" + url + "'", artifacts() / "profile-dom"),
+      out, err);
+  ASSERT_EQ(rc, 0) << slurp(err);
+  const std::string dom = slurp(out);
+  // The script ran to its end and caught no error.
+  EXPECT_TRUE(has(dom, "data-js=\"ready\"")) << dom.substr(0, 400);
+  EXPECT_TRUE(has(dom, "data-js-errors=\"0\""));
+  EXPECT_FALSE(has(slurp(err), "Uncaught")) << slurp(err);
+  // Charts and tables generated in C++.
+  for (const char* id :
+       {"id=\"chart-distance\"", "id=\"chart-latency\"", "id=\"chart-wall\"", "id=\"chart-rtf\"",
+        "id=\"campaign-map\"", "id=\"table-i\"", "id=\"trials-table\"", "id=\"outcome-badges\""}) {
+    EXPECT_TRUE(has(dom, id)) << id;
+  }
+  // The per-trial view the script built from the embedded JSON (#trial-4 in the URL).
+  EXPECT_TRUE(has(dom, "data-trial-view=\"4\""));
+  for (const char* id : {"id=\"trial-traj\"", "id=\"trial-alt\"", "id=\"trial-soc\"",
+                         "id=\"trial-states\"", "id=\"trial-events\"", "id=\"trial-kv\""}) {
+    EXPECT_TRUE(has(dom, id)) << id;
+  }
+  EXPECT_TRUE(has(dom, "class=\"path-true\""));
+  EXPECT_TRUE(has(dom, "class=\"path-est\""));
+  EXPECT_TRUE(has(dom, "class=\"landing-marker\""));
+  EXPECT_TRUE(has(dom, "class=\"state-band\" data-state=\"Mission\""));
+  EXPECT_TRUE(has(dom, "<tr id=\"row-4\" data-trial=\"4\" data-i=\"4\" class=\"outcome-row-"));
+  EXPECT_TRUE(has(dom, "selected"));
+  // The escaped error message stays text in the DOM: no injected element.
+  EXPECT_FALSE(has(dom, "<script>alert"));
+}
+
+TEST(ReportInBrowser, ErrorTrialViewRendersEscapedText) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  const fs::path out = artifacts() / "dom-17.html";
+  const fs::path err = artifacts() / "chromium-dom-17.log";
+  const std::string url = "file://" + (campaign() / "report.html").string() + "#trial-17";
+  ASSERT_EQ(run(chromium("--dump-dom '" + url + "'", artifacts() / "profile-17"), out, err), 0)
+      << slurp(err);
+  const std::string dom = slurp(out);
+  EXPECT_TRUE(has(dom, "data-js-errors=\"0\""));
+  EXPECT_TRUE(has(dom, "data-trial-view=\"17\""));
+  EXPECT_TRUE(has(dom, "&lt;script&gt;alert"));
+  EXPECT_FALSE(has(dom, "<script>alert"));
+}
+
+TEST(ReportInBrowser, Screenshots) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  const std::string url = "file://" + (campaign() / "report.html").string();
+  struct Shot {
+    const char* file;
+    std::string url;
+  };
+  for (const Shot& s : {Shot{"report.png", url}, Shot{"report-trial.png", url + "#trial-4"}}) {
+    const fs::path png = artifacts() / s.file;
+    fs::remove(png);
+    const fs::path log = artifacts() / (std::string(s.file) + ".log");
+    ASSERT_EQ(run(chromium("--hide-scrollbars --window-size=1400,3000 --screenshot='" +
+                               png.string() + "' '" + s.url + "'",
+                           artifacts() / "profile-shot"),
+                  artifacts() / "shot.out", log),
+              0)
+        << slurp(log);
+    ASSERT_TRUE(fs::exists(png)) << slurp(log);
+    const std::string bytes = slurp(png);
+    EXPECT_EQ(bytes.substr(0, 8), "\x89PNG\r\n\x1a\n");
+    EXPECT_GT(bytes.size(), 50000u);  // a rendered page, not a blank one
+    EXPECT_FALSE(has(slurp(log), "Uncaught"));
+  }
+}
+
+TEST(MshReportCli, RegeneratesTheReportAndRejectsBadDirs) {
+  const fs::path msh = fs::path(MSH_BINARY_DIR) / "bin" / "msh";
+  if (!fs::exists(msh)) GTEST_SKIP() << msh << " not built";
+  const fs::path out = artifacts() / "cli-report.html";
+  fs::remove(out);
+  const fs::path so = artifacts() / "cli.out", se = artifacts() / "cli.err";
+  ASSERT_EQ(run("'" + msh.string() + "' report '" + campaign().string() + "' --out '" +
+                    out.string() + "'",
+                so, se),
+            0)
+      << slurp(se);
+  EXPECT_TRUE(slurp(out) == slurp(campaign() / "report.html"));
+  EXPECT_TRUE(has(slurp(so), out.string()));
+
+  EXPECT_EQ(run("'" + msh.string() + "' report /nonexistent/campaign", so, se), 2);
+  EXPECT_TRUE(has(slurp(se), "/nonexistent/campaign: not a campaign directory")) << slurp(se);
+
+  const fs::path bad = artifacts() / "bad-campaign";
+  fs::remove_all(bad);
+  fs::copy(campaign(), bad, fs::copy_options::recursive);
+  std::ofstream(bad / "timing.csv", std::ios::binary)
+      << "index,wall_time_s,real_time_factor\n1,2\n";
+  EXPECT_EQ(run("'" + msh.string() + "' report '" + bad.string() + "'", so, se), 2);
+  EXPECT_TRUE(has(slurp(se), "timing.csv:2: 2 fields, the header has 3")) << slurp(se);
+}
