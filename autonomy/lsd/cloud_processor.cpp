@@ -20,7 +20,7 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 // A raw point counts as rock when it stands above the plane by more than this fraction of the
 // rock limit plus 2 sigma: voxel centroids sit below a rock's top, and one such point is enough
 // to refuse the site (design choice, tuned on the generated-terrain evaluation).
-constexpr double kRockFraction = 0.7;
+constexpr double kRockFraction = 0.5;
 
 /// PCL 1.13 seeds every SampleConsensusModel's sampler with 12345 (or the wall clock when
 /// random=true, which we never pass; sac_model.h) and has no setSeed: this subclass re-seeds the

@@ -20,7 +20,7 @@ struct PlaneFit {
   double inlier_fraction = 0.0;                            // [-]
   double threshold = 0.0;                                  // inlier distance used [m]
   int points = 0;                                          // points fitted [-]
-  int rock_points = 0;  // points above the plane by > 0.7 rock height + 2 sigma [-]
+  int rock_points = 0;  // points above the plane by > 0.5 rock height + 2 sigma [-]
 };
 
 /// The PCL side of LSD (the only translation unit that includes PCL): depth frame to a

@@ -11,7 +11,22 @@ namespace msh::autonomy::lsd {
 namespace {
 
 // Summed-area-table channels.
-enum Channel : int { kN, kX, kY, kZ, kXX, kXY, kYY, kXZ, kYZ, kZZ, kVar, kSpread, kChannels };
+enum Channel : int {
+  kN,
+  kX,
+  kY,
+  kZ,
+  kXX,
+  kXY,
+  kYY,
+  kXZ,
+  kYZ,
+  kZZ,
+  kVar,
+  kSpread,
+  kFine,
+  kChannels
+};
 
 double clamp01(double v) {
   return std::min(1.0, std::max(0.0, v));
@@ -140,6 +155,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
         row[kZZ] += z * z;
         row[kVar] += f.variance;
         row[kSpread] += f.intrinsic_std * f.intrinsic_std;
+        row[kFine] += f.level == 0 ? 1.0 : 0.0;
       }
       const double* up = sat(c + 1, r);
       double* dst = sat(c + 1, r + 1);
@@ -205,7 +221,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       grad_[2 * i + 1] = static_cast<float>(gb);
       plane_[i] = static_cast<float>(z0);
       has_plane_[i] = 1;
-      h.coverage = static_cast<float>(cnt / window_cells);
+      // Coverage counts the cells the finest layer observed: coarse fills give a plane, not the
+      // sampling density that small rocks need.
+      h.coverage = static_cast<float>(s[kFine] / window_cells);
       h.slope = static_cast<float>(std::atan(std::sqrt(ga * ga + gb * gb) * tan_unit));
       // Roughness of the terrain: the residual less what the cell-mean noise explains, plus the
       // spread inside the cells.

@@ -55,9 +55,9 @@ struct LsdParams {
   double ransac_threshold = 0.04;        // inlier distance to the plane [m]
   int ransac_max_iterations = 200;       // [-]
   unsigned ransac_seed = 12345U;         // fixed seed of the RANSAC sampler [-]
-  int final_check_min_points = 50;       // raw points needed within the footprint [-]
+  int final_check_min_points = 150;      // raw points within the footprint: ~40 per m^2 [-]
   double final_check_min_inliers = 0.9;  // inlier fraction [-]
-  int final_check_max_rock_points = 0;  // points above the plane by > 0.7 rock height + 2 sigma [-]
+  int final_check_max_rock_points = 0;  // points above the plane by > 0.5 rock height + 2 sigma [-]
 
   /// Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;
