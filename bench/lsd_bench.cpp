@@ -73,8 +73,8 @@ BENCHMARK(BM_LsdUpdate)->Unit(benchmark::kMicrosecond);
 
 void BM_LsdFinalCheck(benchmark::State& state) {
   LandingSiteManager lsm{LsdParams{}};
-  for (int i = 0; i < 8; ++i) {
-    lsm.update(frame_at(0.0, i));
+  for (int i = 0; i < 32; ++i) {
+    lsm.update(frame_at(0.5 * i, static_cast<std::int64_t>(i) * 100'000'000));
   }
   if (lsm.sites().empty()) {
     state.SkipWithError("no site to check");
