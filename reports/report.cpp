@@ -302,8 +302,9 @@ std::string section_table_i(const CampaignData& d) {
                     (n ? " — " + esc(mix_text(mix)) : "") + "\">";
     if (n == 0) return c + "<span class=\"n\">0</span></td>";
     c += "<span class=\"n\">" + std::to_string(n) + "</span>";
-    if (emerg) c += " <span class=\"emerg\">(" + std::to_string(emerg) + " emerg.)</span>";
-    return c + "<br>" + mini_bar(mix, n) + "</td>";
+    c += "<br>" + mini_bar(mix, n);
+    if (emerg) c += "<span class=\"emerg\">" + std::to_string(emerg) + " emergency</span>";
+    return c + "</td>";
   };
   h += "<table class=\"matrix\" id=\"table-i\"><thead><tr><th>Event</th>";
   for (const auto& s : sts)
@@ -382,7 +383,8 @@ std::string section_distance(const CampaignData& d) {
   spec.title = "Missions by flight distance and outcome";
   spec.x_label = "Flight distance [m]";
   spec.y_label = "Number of missions";
-  spec.width = 720;
+  spec.width = 600;
+  spec.height = 360;
   std::vector<std::size_t> used;
   for (std::size_t b = 0; b < bins.size(); ++b) {
     const bool edge = b == 0 || b + 1 == bins.size();
@@ -681,9 +683,10 @@ std::string section_trials(const CampaignData& d) {
 }
 
 std::string section_trial_view() {
-  return "<section id=\"trial-view\"><h2>Trial view</h2><div id=\"trial-view-body\"><p "
-         "class=\"empty\">Click a trial in the table (or a landing site on the map) to see its "
-         "trajectory, altitude, battery, FSM states and events here.</p></div></section>";
+  // An overlay the script fills and shows when the URL names a trial (#trial-K).
+  return "<div id=\"trial-backdrop\"></div><section id=\"trial-view\" aria-live=\"polite\">"
+         "<button type=\"button\" id=\"trial-close\" aria-label=\"close\">&times; close</button>"
+         "<div id=\"trial-view-body\"></div></section>";
 }
 
 std::string section_performance(const CampaignData& d) {
@@ -806,9 +809,9 @@ std::string trial_json(const CampaignData& d) {
         return a + "]";
       };
       j += ",\"s\":{\"n\":" + std::to_string(s.t.size());
-      j += arr("t", s.t, 2).substr(0) + arr("x", s.x, 2) + arr("y", s.y, 2) +
-           arr("ex", s.est_x, 2) + arr("ey", s.est_y, 2) + arr("z", s.z, 2) + arr("agl", s.agl, 2) +
-           arr("soc", s.soc, 4) + "}";
+      // Resolution well below a pixel of the views: 0.1 s, 0.1 m, 0.1% SoC.
+      j += arr("t", s.t, 1) + arr("x", s.x, 1) + arr("y", s.y, 1) + arr("ex", s.est_x, 1) +
+           arr("ey", s.est_y, 1) + arr("agl", s.agl, 1) + arr("soc", s.soc, 3) + "}";
       // FSM state segments from the full-rate series (run-length encoded).
       j += ",\"seg\":[";
       std::string prev;

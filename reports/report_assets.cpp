@@ -45,7 +45,7 @@ table.matrix th.row-head{text-align:left;font-weight:600;font-style:italic}
 table.matrix td .n{font-weight:700;font-size:15px}
 table.matrix td.zero{color:#c0c4cc}
 table.matrix td.total,table.matrix tfoot th{background:#f6f7f9;font-weight:700}
-table.matrix .emerg{color:#c2410c;font-size:12px}
+table.matrix .emerg{display:block;color:#c2410c;font-size:11px;line-height:1.2}
 table.matrix.small td,table.matrix.small th{padding:3px 7px;font-size:12px}
 .mini-bar{display:inline-block;margin-top:3px;border-radius:2px;background:#eee}
 .legend-row{color:var(--muted);font-size:12px}
@@ -81,6 +81,11 @@ svg .no-data{text-anchor:middle;fill:#9ca3af}
 svg .scale-bar text{text-anchor:middle;font-size:11px}
 svg.map circle.landing{stroke:#fff;stroke-width:1.5}
 svg.map a:hover circle{stroke:#000;stroke-width:2.5}
+#trial-backdrop{position:fixed;inset:0;background:rgba(15,23,42,.5);z-index:9;display:none}
+#trial-view{position:fixed;top:16px;left:24px;right:24px;bottom:16px;z-index:10;overflow:auto;margin:0;display:none;box-shadow:0 12px 48px rgba(0,0,0,.4)}
+body[data-trial-view] #trial-backdrop,body[data-trial-view] #trial-view{display:block}
+#trial-close{position:sticky;top:0;float:right;border:1px solid #cbd5e1;background:#fff;border-radius:6px;padding:4px 10px;font:inherit;cursor:pointer;z-index:2}
+#trial-close:hover{background:#f1f5f9}
 .trial-grid{display:grid;grid-template-columns:minmax(320px,560px) 1fr;gap:16px;align-items:start}
 .trial-charts{display:flex;flex-direction:column;gap:8px;min-width:0}
 .trial-head{display:flex;align-items:center;gap:12px;flex-wrap:wrap}
@@ -321,8 +326,8 @@ const char* const kReportJs = R"JS(
       }
     }
     path('x', 'y', { 'class': 'path-true', stroke: '#111827', 'stroke-width': 4, opacity: 0.35 });
-    path('x', 'y', { 'class': 'path-true', stroke: '#fde047', 'stroke-width': 2 });
-    path('ex', 'ey', { 'class': 'path-est', stroke: '#22d3ee', 'stroke-width': 1.6, 'stroke-dasharray': '5 4' });
+    path('x', 'y', { 'class': 'path-true', stroke: '#fde047', 'stroke-width': 2.5 });
+    path('ex', 'ey', { 'class': 'path-est', stroke: '#06b6d4', 'stroke-width': 2, 'stroke-dasharray': '6 4' });
     for (var i = 0; i < S.x.length; i++) {
       if (S.x[i] !== null && S.y[i] !== null) {
         var st = P(S.x[i], S.y[i]);
@@ -373,17 +378,16 @@ const char* const kReportJs = R"JS(
     while (box.firstChild) { box.removeChild(box.firstChild); }
     Array.prototype.forEach.call(document.querySelectorAll('#trials-table tr.selected'),
       function (r) { r.classList.remove('selected'); });
+    body.setAttribute('data-trial-view', String(k));
     if (!tr) { box.appendChild(h('p', { 'class': 'warn' }, 'There is no trial ' + k + ' in this campaign.')); return; }
     var row = document.getElementById('row-' + k);
     if (row) { row.classList.add('selected'); }
-    body.setAttribute('data-trial-view', String(k));
     var head = h('div', { 'class': 'trial-head' });
     head.appendChild(h('h3', null, 'Trial ' + k));
     head.appendChild(outcomeBadge(tr.outcome));
     var pos = DATA.order.indexOf(Number(k));
     if (pos > 0) { head.appendChild(h('a', { href: '#trial-' + DATA.order[pos - 1] }, '◀ previous')); }
     if (pos >= 0 && pos + 1 < DATA.order.length) { head.appendChild(h('a', { href: '#trial-' + DATA.order[pos + 1] }, 'next ▶')); }
-    head.appendChild(h('a', { href: '#trials' }, 'back to the table'));
     box.appendChild(head);
     var grid = h('div', { 'class': 'trial-grid' });
     var left = h('div'), right = h('div', { 'class': 'trial-charts' });
@@ -395,9 +399,8 @@ const char* const kReportJs = R"JS(
       leg.appendChild(h('span', null, '□ start  ● landing'));
       left.appendChild(leg);
       var markers = [{ t: tr.ti, label: 'event', color: '#dc2626' }, { t: tr.tf, label: 'fault', color: '#7c3aed' }];
-      right.appendChild(lineChart({ id: 'trial-alt', title: 'Altitude', ylabel: 'm', t: tr.s.t, tend: tr.tend,
-        markers: markers, series: [{ name: 'AGL', v: tr.s.agl, color: '#2563eb' },
-          { name: 'z (ENU)', v: tr.s.z, color: '#9ca3af', dash: '4 3' }] }));
+      right.appendChild(lineChart({ id: 'trial-alt', title: 'Height above ground', ylabel: 'AGL [m]', t: tr.s.t,
+        tend: tr.tend, ymin: 0, markers: markers, series: [{ name: 'AGL', v: tr.s.agl, color: '#2563eb' }] }));
       right.appendChild(lineChart({ id: 'trial-soc', title: 'Battery state of charge', ylabel: 'SoC', t: tr.s.t,
         tend: tr.tend, percent: true, ymin: 0, ymax: 1, markers: markers,
         series: [{ name: 'SoC', v: tr.s.soc, color: '#16a34a' }] }));
@@ -442,14 +445,26 @@ const char* const kReportJs = R"JS(
     box.appendChild(lists);
   }
 
-  function fromHash(scroll) {
-    var m = /^#trial-(-?\d+)$/.exec(location.hash);
-    if (!m) { return; }
-    renderTrial(m[1]);
-    if (scroll) { document.getElementById('trial-view').scrollIntoView(); }
+  function closeTrial() {
+    body.removeAttribute('data-trial-view');
+    if (/^#trial-/.test(location.hash)) {
+      try { history.replaceState(null, '', location.pathname + location.search + '#trials'); }
+      catch (e) { location.hash = 'trials'; }
+    }
   }
-  window.addEventListener('hashchange', function () { fromHash(true); });
-  fromHash(true);
+  function fromHash() {
+    var m = /^#trial-(-?\d+)$/.exec(location.hash);
+    if (!m) { body.removeAttribute('data-trial-view'); return; }
+    renderTrial(m[1]);
+    document.getElementById('trial-view').scrollTop = 0;
+  }
+  window.addEventListener('hashchange', fromHash);
+  document.getElementById('trial-close').addEventListener('click', closeTrial);
+  document.getElementById('trial-backdrop').addEventListener('click', closeTrial);
+  document.addEventListener('keydown', function (e) {
+    if (e.key === 'Escape' && body.hasAttribute('data-trial-view')) { closeTrial(); }
+  });
+  fromHash();
   body.setAttribute('data-js', 'ready');
 })();
 )JS";

@@ -23,11 +23,11 @@ std::string fmt_tick(double v) {
 /// Axes, y gridlines with ticks, axis titles and the chart title. Returns the y scale max.
 void draw_frame(std::string& s, const std::string& title, const std::string& x_label,
                 const std::string& y_label, double width, double height, double y_max,
-                double y_step) {
+                double y_step, double top = kMarginTop) {
   const double x0 = kMarginLeft;
   const double x1 = width - kMarginRight;
   const double y0 = height - kMarginBottom;
-  const double y1 = kMarginTop;
+  const double y1 = top;
   s += "<text class=\"chart-title\" x=\"" + svg_num(width / 2) + "\" y=\"20\">" +
        html_escape(title) + "</text>";
   for (double v = 0.0; v <= y_max + y_step * 1e-9; v += y_step) {
@@ -85,11 +85,12 @@ std::string svg_bar_chart(const BarChartSpec& spec) {
                   svg_num(height) + "\" width=\"" + svg_num(width) + "\" height=\"" +
                   svg_num(height) + "\" role=\"img\" aria-label=\"" + html_escape(spec.title) +
                   "\">";
-  draw_frame(s, spec.title, spec.x_label, spec.y_label, width, height, y_max, step);
+  constexpr double kTop = kMarginTop + 22;  // title + legend row
+  draw_frame(s, spec.title, spec.x_label, spec.y_label, width, height, y_max, step, kTop);
   const double x0 = kMarginLeft;
   const double x1 = width - kMarginRight;
   const double y0 = height - kMarginBottom;
-  const double y1 = kMarginTop;
+  const double y1 = kTop;
   const std::size_t nc = spec.categories.size();
   const std::size_t ns = std::max<std::size_t>(1, spec.series.size());
   const double group_w = nc ? (x1 - x0) / nc : (x1 - x0);
@@ -114,15 +115,19 @@ std::string svg_bar_chart(const BarChartSpec& spec) {
     s += "<text class=\"tick x-tick\" x=\"" + svg_num(x0 + group_w * (c + 0.5)) + "\" y=\"" +
          svg_num(y0 + 18) + "\">" + html_escape(spec.categories[c]) + "</text>";
   }
-  // Legend, top right.
-  double ly = kMarginTop + 4;
+  // Legend: one row under the title, centred.
+  double total_w = 0;
+  for (const BarSeries& ser : spec.series)
+    total_w += 30 + 7.0 * ser.name.size();
+  double lx = (width - total_w) / 2;
   for (const BarSeries& ser : spec.series) {
-    const double lx = x1 - 150;
-    s += "<rect class=\"legend-swatch\" x=\"" + svg_num(lx) + "\" y=\"" + svg_num(ly) +
-         "\" width=\"12\" height=\"12\" fill=\"" + html_escape(ser.color) + "\"/>";
-    s += "<text class=\"legend\" x=\"" + svg_num(lx + 18) + "\" y=\"" + svg_num(ly + 10) + "\">" +
-         html_escape(ser.name) + "</text>";
-    ly += 18;
+    s += "<rect class=\"legend-swatch\" x=\"" + svg_num(lx) +
+         "\" y=\"28\" width=\"12\" "
+         "height=\"12\" fill=\"" +
+         html_escape(ser.color) + "\"/>";
+    s += "<text class=\"legend\" x=\"" + svg_num(lx + 16) + "\" y=\"38\">" + html_escape(ser.name) +
+         "</text>";
+    lx += 30 + 7.0 * ser.name.size();
   }
   s += "</svg>";
   return s;
