@@ -20,31 +20,62 @@ void ControlNode::reset_children() {
     c->halt_node();
 }
 
-// --- Sequence ----------------------------------------------------------------------------
-NodeStatus SequenceNode::tick() {
-  if (status() == NodeStatus::kIdle) all_skipped_ = true;
+// --- Sequence / Fallback family --------------------------------------------------------------
+NodeStatus ControlNode::tick_in_order(std::size_t* current, bool* all_skipped, NodeStatus stop_on,
+                                      bool memory) {
+  const NodeStatus pass_on =
+      stop_on == NodeStatus::kFailure ? NodeStatus::kSuccess : NodeStatus::kFailure;
+  if (status() == NodeStatus::kIdle) *all_skipped = true;
   set_status(NodeStatus::kRunning);
-  while (current_ < child_count()) {
-    const NodeStatus s = child(current_)->execute_tick();
-    all_skipped_ = all_skipped_ && s == NodeStatus::kSkipped;
-    switch (s) {
-      case NodeStatus::kRunning:
-        return s;
-      case NodeStatus::kFailure:
+  while (*current < child_count()) {
+    const NodeStatus s = child(*current)->execute_tick();
+    *all_skipped = *all_skipped && s == NodeStatus::kSkipped;
+    if (s == NodeStatus::kRunning) return s;
+    if (s == stop_on) {
+      if (memory) {
+        // Keep *current: the next tick resumes at the stopping child (BT.CPP v4).
+        for (std::size_t i = *current; i < child_count(); ++i)
+          halt_child(i);
+      } else {
         reset_children();
-        current_ = 0;
-        return s;
-      case NodeStatus::kSuccess:
-      case NodeStatus::kSkipped:
-        ++current_;
-        break;
-      case NodeStatus::kIdle:
-        break;
+        *current = 0;
+      }
+      return s;
     }
+    ++*current;  // pass_on or Skipped: next child
   }
   reset_children();
-  current_ = 0;
-  return all_skipped_ ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+  *current = 0;
+  return *all_skipped ? NodeStatus::kSkipped : pass_on;
+}
+
+NodeStatus ControlNode::tick_reactive(NodeStatus stop_on) {
+  const NodeStatus pass_on =
+      stop_on == NodeStatus::kFailure ? NodeStatus::kSuccess : NodeStatus::kFailure;
+  bool all_skipped = true;
+  set_status(NodeStatus::kRunning);
+  for (std::size_t i = 0; i < child_count(); ++i) {
+    const NodeStatus s = child(i)->execute_tick();
+    all_skipped = all_skipped && s == NodeStatus::kSkipped;
+    if (s == NodeStatus::kRunning) {
+      // Earlier children restart from Idle next tick; a later running child is halted.
+      for (std::size_t j = 0; j < child_count(); ++j) {
+        if (j != i) halt_child(j);
+      }
+      return s;
+    }
+    if (s == stop_on) {
+      reset_children();
+      return s;
+    }
+    if (s == NodeStatus::kSkipped) halt_child(i);  // so that it can be skipped again
+  }
+  reset_children();
+  return all_skipped ? NodeStatus::kSkipped : pass_on;
+}
+
+NodeStatus SequenceNode::tick() {
+  return tick_in_order(&current_, &all_skipped_, NodeStatus::kFailure, false);
 }
 
 void SequenceNode::halt() {
@@ -52,32 +83,8 @@ void SequenceNode::halt() {
   ControlNode::halt();
 }
 
-// --- SequenceWithMemory --------------------------------------------------------------------
 NodeStatus SequenceWithMemoryNode::tick() {
-  if (status() == NodeStatus::kIdle) all_skipped_ = true;
-  set_status(NodeStatus::kRunning);
-  while (current_ < child_count()) {
-    const NodeStatus s = child(current_)->execute_tick();
-    all_skipped_ = all_skipped_ && s == NodeStatus::kSkipped;
-    switch (s) {
-      case NodeStatus::kRunning:
-        return s;
-      case NodeStatus::kFailure:
-        // Keep current_: the next tick resumes at the failed child (BT.CPP v4).
-        for (std::size_t i = current_; i < child_count(); ++i)
-          halt_child(i);
-        return s;
-      case NodeStatus::kSuccess:
-      case NodeStatus::kSkipped:
-        ++current_;
-        break;
-      case NodeStatus::kIdle:
-        break;
-    }
-  }
-  reset_children();
-  current_ = 0;
-  return all_skipped_ ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+  return tick_in_order(&current_, &all_skipped_, NodeStatus::kFailure, true);
 }
 
 void SequenceWithMemoryNode::halt() {
@@ -85,60 +92,12 @@ void SequenceWithMemoryNode::halt() {
   ControlNode::halt();
 }
 
-// --- ReactiveSequence ----------------------------------------------------------------------
 NodeStatus ReactiveSequenceNode::tick() {
-  bool all_skipped = true;
-  set_status(NodeStatus::kRunning);
-  for (std::size_t i = 0; i < child_count(); ++i) {
-    const NodeStatus s = child(i)->execute_tick();
-    all_skipped = all_skipped && s == NodeStatus::kSkipped;
-    switch (s) {
-      case NodeStatus::kRunning:
-        // Earlier children restart from Idle next tick; a later running child is halted.
-        for (std::size_t j = 0; j < child_count(); ++j) {
-          if (j != i) halt_child(j);
-        }
-        return s;
-      case NodeStatus::kFailure:
-        reset_children();
-        return s;
-      case NodeStatus::kSkipped:
-        halt_child(i);
-        break;
-      case NodeStatus::kSuccess:
-      case NodeStatus::kIdle:
-        break;
-    }
-  }
-  reset_children();
-  return all_skipped ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+  return tick_reactive(NodeStatus::kFailure);
 }
 
-// --- Fallback ------------------------------------------------------------------------------
 NodeStatus FallbackNode::tick() {
-  if (status() == NodeStatus::kIdle) all_skipped_ = true;
-  set_status(NodeStatus::kRunning);
-  while (current_ < child_count()) {
-    const NodeStatus s = child(current_)->execute_tick();
-    all_skipped_ = all_skipped_ && s == NodeStatus::kSkipped;
-    switch (s) {
-      case NodeStatus::kRunning:
-        return s;
-      case NodeStatus::kSuccess:
-        reset_children();
-        current_ = 0;
-        return s;
-      case NodeStatus::kFailure:
-      case NodeStatus::kSkipped:
-        ++current_;
-        break;
-      case NodeStatus::kIdle:
-        break;
-    }
-  }
-  reset_children();
-  current_ = 0;
-  return all_skipped_ ? NodeStatus::kSkipped : NodeStatus::kFailure;
+  return tick_in_order(&current_, &all_skipped_, NodeStatus::kSuccess, false);
 }
 
 void FallbackNode::halt() {
@@ -146,32 +105,8 @@ void FallbackNode::halt() {
   ControlNode::halt();
 }
 
-// --- ReactiveFallback ----------------------------------------------------------------------
 NodeStatus ReactiveFallbackNode::tick() {
-  bool all_skipped = true;
-  set_status(NodeStatus::kRunning);
-  for (std::size_t i = 0; i < child_count(); ++i) {
-    const NodeStatus s = child(i)->execute_tick();
-    all_skipped = all_skipped && s == NodeStatus::kSkipped;
-    switch (s) {
-      case NodeStatus::kRunning:
-        for (std::size_t j = 0; j < child_count(); ++j) {
-          if (j != i) halt_child(j);
-        }
-        return s;
-      case NodeStatus::kSuccess:
-        reset_children();
-        return s;
-      case NodeStatus::kSkipped:
-        halt_child(i);
-        break;
-      case NodeStatus::kFailure:
-      case NodeStatus::kIdle:
-        break;
-    }
-  }
-  reset_children();
-  return all_skipped ? NodeStatus::kSkipped : NodeStatus::kFailure;
+  return tick_reactive(NodeStatus::kSuccess);
 }
 
 // --- Parallel ------------------------------------------------------------------------------

@@ -27,6 +27,12 @@ class ControlNode : public TreeNode {
   [[nodiscard]] std::size_t child_count() const { return children_.size(); }
   /// Child i.
   [[nodiscard]] TreeNode* child(std::size_t i) const { return children_[i]; }
+  /// Sequence (`stop_on` Failure) / Fallback (`stop_on` Success) loop from *current; with
+  /// `memory` a stop keeps *current (SequenceWithMemory).
+  NodeStatus tick_in_order(std::size_t* current, bool* all_skipped, NodeStatus stop_on,
+                           bool memory);
+  /// ReactiveSequence (`stop_on` Failure) / ReactiveFallback (`stop_on` Success) tick.
+  NodeStatus tick_reactive(NodeStatus stop_on);
 
  private:
   std::vector<TreeNode*> children_;

@@ -53,7 +53,40 @@ NodeStatus ForceFailureNode::tick() {
   return s;
 }
 
-// --- RetryUntilSuccessful -------------------------------------------------------------------
+// --- RetryUntilSuccessful / Repeat -----------------------------------------------------------
+NodeStatus DecoratorNode::tick_looping(int limit, int* count, bool* all_skipped,
+                                       NodeStatus again_on) {
+  bool loop = *count < limit || limit == -1;
+  if (status() == NodeStatus::kIdle) *all_skipped = true;
+  set_status(NodeStatus::kRunning);
+  while (loop) {
+    const NodeStatus s = child()->execute_tick();
+    *all_skipped = *all_skipped && s == NodeStatus::kSkipped;
+    if (s == NodeStatus::kRunning) return s;
+    reset_child();
+    if (s == NodeStatus::kSkipped) return s;
+    if (s != again_on) {
+      *count = 0;
+      return s;
+    }
+    ++*count;
+    loop = *count < limit || limit == -1;
+    // Unbounded: yield between runs so that one tick can never loop forever.
+    if (limit == -1) return NodeStatus::kRunning;
+  }
+  *count = 0;
+  return *all_skipped ? NodeStatus::kSkipped : again_on;
+}
+
+NodeStatus DecoratorNode::tick_child_once(bool* started) {
+  const NodeStatus s = child()->execute_tick();
+  if (is_completed(s) || s == NodeStatus::kSkipped) {
+    *started = false;
+    reset_child();
+  }
+  return s;
+}
+
 PortsList RetryUntilSuccessfulNode::provided_ports() {
   return {input_port<int>("num_attempts", "attempts before failing (-1: forever)")};
 }
@@ -61,35 +94,7 @@ PortsList RetryUntilSuccessfulNode::provided_ports() {
 NodeStatus RetryUntilSuccessfulNode::tick() {
   int max_attempts = 0;
   if (!get_input("num_attempts", &max_attempts)) fail("num_attempts is not set");
-  bool loop = tries_ < max_attempts || max_attempts == -1;
-  if (status() == NodeStatus::kIdle) all_skipped_ = true;
-  set_status(NodeStatus::kRunning);
-  while (loop) {
-    const NodeStatus s = child()->execute_tick();
-    all_skipped_ = all_skipped_ && s == NodeStatus::kSkipped;
-    switch (s) {
-      case NodeStatus::kSuccess:
-        tries_ = 0;
-        reset_child();
-        return s;
-      case NodeStatus::kFailure:
-        ++tries_;
-        loop = tries_ < max_attempts || max_attempts == -1;
-        reset_child();
-        // Unbounded: yield between attempts so one tick can never loop forever.
-        if (max_attempts == -1) return NodeStatus::kRunning;
-        break;
-      case NodeStatus::kRunning:
-        return s;
-      case NodeStatus::kSkipped:
-        reset_child();
-        return s;
-      case NodeStatus::kIdle:
-        break;
-    }
-  }
-  tries_ = 0;
-  return all_skipped_ ? NodeStatus::kSkipped : NodeStatus::kFailure;
+  return tick_looping(max_attempts, &tries_, &all_skipped_, NodeStatus::kFailure);
 }
 
 void RetryUntilSuccessfulNode::halt() {
@@ -97,7 +102,6 @@ void RetryUntilSuccessfulNode::halt() {
   DecoratorNode::halt();
 }
 
-// --- Repeat ---------------------------------------------------------------------------------
 PortsList RepeatNode::provided_ports() {
   return {input_port<int>("num_cycles", "repetitions (-1: forever)")};
 }
@@ -105,34 +109,7 @@ PortsList RepeatNode::provided_ports() {
 NodeStatus RepeatNode::tick() {
   int cycles = 0;
   if (!get_input("num_cycles", &cycles)) fail("num_cycles is not set");
-  bool loop = repeats_ < cycles || cycles == -1;
-  if (status() == NodeStatus::kIdle) all_skipped_ = true;
-  set_status(NodeStatus::kRunning);
-  while (loop) {
-    const NodeStatus s = child()->execute_tick();
-    all_skipped_ = all_skipped_ && s == NodeStatus::kSkipped;
-    switch (s) {
-      case NodeStatus::kSuccess:
-        ++repeats_;
-        loop = repeats_ < cycles || cycles == -1;
-        reset_child();
-        if (cycles == -1) return NodeStatus::kRunning;
-        break;
-      case NodeStatus::kFailure:
-        repeats_ = 0;
-        reset_child();
-        return s;
-      case NodeStatus::kRunning:
-        return s;
-      case NodeStatus::kSkipped:
-        reset_child();
-        return s;
-      case NodeStatus::kIdle:
-        break;
-    }
-  }
-  repeats_ = 0;
-  return all_skipped_ ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+  return tick_looping(cycles, &repeats_, &all_skipped_, NodeStatus::kSuccess);
 }
 
 void RepeatNode::halt() {
@@ -163,12 +140,7 @@ NodeStatus TimeoutNode::tick() {
     reset_child();
     return NodeStatus::kFailure;
   }
-  const NodeStatus s = child()->execute_tick();
-  if (is_completed(s) || s == NodeStatus::kSkipped) {
-    started_ = false;
-    reset_child();
-  }
-  return s;
+  return tick_child_once(&started_);
 }
 
 void TimeoutNode::halt() {
@@ -193,12 +165,7 @@ NodeStatus DelayNode::tick() {
     set_status(NodeStatus::kRunning);
   }
   if (now() < until_) return NodeStatus::kRunning;
-  const NodeStatus s = child()->execute_tick();
-  if (is_completed(s) || s == NodeStatus::kSkipped) {
-    started_ = false;
-    reset_child();
-  }
-  return s;
+  return tick_child_once(&started_);
 }
 
 void DelayNode::halt() {

@@ -24,6 +24,12 @@ class DecoratorNode : public TreeNode {
   void reset_child();
   /// The child.
   [[nodiscard]] TreeNode* child() const { return child_[0]; }
+  /// Repeat (`again_on` Success) / RetryUntilSuccessful (`again_on` Failure): re-runs the child
+  /// while it returns `again_on`, up to `limit` times (-1: forever, yielding Running between
+  /// runs); *count is the runs so far.
+  NodeStatus tick_looping(int limit, int* count, bool* all_skipped, NodeStatus again_on);
+  /// Ticks the child; when it finishes or skips, resets it and clears *started.
+  NodeStatus tick_child_once(bool* started);
 
  private:
   std::array<TreeNode*, 1> child_{nullptr};
