@@ -145,6 +145,15 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
 
 VehicleSim::~VehicleSim() = default;
 
+double VehicleSim::density_at(double z) {
+  // The density changes by ~0.01 % per metre: re-evaluate the fit every 0.25 m of altitude.
+  if (std::fabs(z - density_z_) > 0.25) {
+    density_z_ = z;
+    density_ = mars_air(z + params_.site_elevation).density;
+  }
+  return density_;
+}
+
 void VehicleSim::emit(std::string_view name, std::string_view detail) {
   if (trace_ != nullptr) trace_->event(now_, "vehicle", name, detail);
 }
@@ -207,6 +216,16 @@ void VehicleSim::collide() {
   const dGeomID ground = terrain_ != nullptr ? o.terrain_geom->geom() : o.ground_plane;
   dContactGeom cg[kMaxContacts];
   for (dGeomID g : o.vehicle_geoms) {
+    // Per-shape cull: skip a shape whose bounding box is above the terrain under it (most
+    // rotor discs and the body, most of the time), so only the feet reach the narrow phase.
+    dReal aabb[6];
+    dGeomGetAABB(g, aabb);
+    const double half = 0.5 * std::max(aabb[1] - aabb[0], aabb[3] - aabb[2]);
+    const double under =
+        terrain_ != nullptr
+            ? terrain_->max_height_near(0.5 * (aabb[0] + aabb[1]), 0.5 * (aabb[2] + aabb[3]), half)
+            : ground_z_;
+    if (aabb[4] > under + 0.05) continue;
     const int n = dCollide(g, ground, kMaxContacts, cg, sizeof(dContactGeom));
     if (n <= 0) continue;
     contact_this_step_ = true;
@@ -237,7 +256,7 @@ void VehicleSim::crash(const std::string& reason) {
 
 void VehicleSim::check_contacts(const Eigen::Vector3d& v_before, double dt) {
   const auto& g = params_.gear;
-  const double tilt = tilt_of(truth_.q_WB);
+  const double tilt = contact_this_step_ ? tilt_of(truth_.q_WB) : 0.0;
   // A touchdown is the first contact after being clear of the ground for kAirborneMin;
   // contact flicker (gear bouncing, sliding feet) inside that window is the same contact.
   constexpr double kAirborneMin = 0.2;  // [s]
@@ -264,7 +283,7 @@ void VehicleSim::check_contacts(const Eigen::Vector3d& v_before, double dt) {
 void VehicleSim::step_physics(engine::SimTime dt_time) {
   const double dt = dt_time.seconds();
   if (!(dt > 0.0)) return;
-  rho_ = mars_air(truth_.p_W.z() + params_.site_elevation).density;
+  rho_ = density_at(truth_.p_W.z());
   wind_.step(dt);
   motors_.step(fc_->rotor_commands(), dt, rho_, speed_scale_, faults_, now_);
   battery_.step(motors_.output().electrical_power + params_.avionics_power, dt, faults_, now_);
@@ -289,7 +308,7 @@ void VehicleSim::step_controller(engine::SimTime now) {
   in.now = now;
   in.estimate = estimator_.estimate();
   in.battery = battery_.telemetry(faults_, now);
-  in.air_density = mars_air(in.estimate.p_W.z() + params_.site_elevation).density;
+  in.air_density = density_at(in.estimate.p_W.z());
   fc_->update(in);
   if (trace_ != nullptr) {
     for (const auto& e : fc_->take_events())

@@ -117,6 +117,7 @@ class VehicleSim {
   void check_contacts(const Eigen::Vector3d& v_before, double dt);
   void crash(const std::string& reason);
   void emit(std::string_view name, std::string_view detail);
+  double density_at(double z);
 
   VehicleParams params_;
   FaultTable faults_;
@@ -134,6 +135,8 @@ class VehicleSim {
   TruthState truth_;
   engine::SimTime now_;
   double rho_ = 0.0;
+  double density_z_ = -1e300;  // altitude of the cached density [m]
+  double density_ = 0.0;       // [kg/m^3]
   double speed_scale_ = 1.0;
   Eigen::Vector3d cyclic_B_ = Eigen::Vector3d::Zero();  // actual cyclic moment [N m]
   ContactStatus contact_;
