@@ -22,11 +22,11 @@ bool in_disc(double dx, double dy, double radius) {
 }
 }  // namespace
 
-HazardMap::HazardMap(const Terrain& terrain, const HazardLimits& limits)
-    : HazardMap(terrain.heightmap, terrain.rocks, limits) {}
+HazardMap::HazardMap(const Terrain& terrain, const HazardLimits& limits, Grid grid)
+    : HazardMap(terrain.heightmap, terrain.rocks, limits, grid) {}
 
 HazardMap::HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks,
-                     const HazardLimits& limits)
+                     const HazardLimits& limits, Grid grid)
     : heightmap_(heightmap), rocks_(rocks.begin(), rocks.end()), limits_(limits) {
   if (!positive(limits.max_slope_deg) || !positive(limits.max_roughness) ||
       !(std::isfinite(limits.clearance) && limits.clearance >= 0.0) ||
@@ -37,6 +37,7 @@ HazardMap::HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks,
   }
   if (heightmap_.cols() < 2) throw std::invalid_argument("HazardMap: empty heightmap");
   index_rocks();
+  if (grid == Grid::kOnDemand) return;
   // Every cell-centred footprint holds the same integer offsets, so the plane fit's normal
   // matrix is one constant (symmetric disc: diagonal); a cell is then two passes over them.
   const int cols = heightmap_.cols();
@@ -214,10 +215,22 @@ std::uint8_t HazardMap::flags_for(const HazardAssessment& a) const {
   return f;
 }
 
+HazardAssessment HazardMap::cell(int c, int r) const {
+  if (cells_.empty()) {
+    const Eigen::Vector2d xy = heightmap_.cell_center(c, r);
+    return assess(xy.x(), xy.y());
+  }
+  return cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(heightmap_.cols()) +
+                static_cast<std::size_t>(c)];
+}
+
 double HazardMap::safe_fraction() const {
-  const auto n = std::count_if(cells_.begin(), cells_.end(),
-                               [](const HazardAssessment& a) { return a.safe(); });
-  return static_cast<double>(n) / static_cast<double>(cells_.size());
+  std::int64_t n = 0;
+  for (int r = 0; r < heightmap_.rows(); ++r) {
+    for (int c = 0; c < heightmap_.cols(); ++c)
+      n += cell(c, r).safe() ? 1 : 0;
+  }
+  return static_cast<double>(n) / (static_cast<double>(heightmap_.cols()) * heightmap_.rows());
 }
 
 }  // namespace msh::terrain

@@ -45,9 +45,14 @@ class HazardMap {
  public:
   /// Computes the map for every cell of the heightmap. Throws std::invalid_argument for
   /// non-positive or non-finite limits.
-  HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks, const HazardLimits& limits);
+  /// Whether the per-cell grid is computed up front (images, statistics) or only assess() is
+  /// wanted (per-trial truth at a few touchdown points; cell() then computes on demand).
+  enum class Grid : std::uint8_t { kPrecompute, kOnDemand };
+
+  HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks, const HazardLimits& limits,
+            Grid grid = Grid::kPrecompute);
   /// Convenience: terrain.heightmap with terrain.rocks.
-  HazardMap(const Terrain& terrain, const HazardLimits& limits);
+  HazardMap(const Terrain& terrain, const HazardLimits& limits, Grid grid = Grid::kPrecompute);
 
   /// Exact assessment of the footprint centred at world (x, y) (not snapped to a cell). The
   /// footprint holds the cells whose centres lie within footprint_radius (at least one cell
@@ -57,13 +62,11 @@ class HazardMap {
   [[nodiscard]] bool is_safe(double x, double y) const { return assess(x, y).safe(); }
 
   /// Precomputed per-cell values (cell indices of the heightmap).
-  [[nodiscard]] const HazardAssessment& cell(int c, int r) const {
-    return cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(heightmap_.cols()) +
-                  static_cast<std::size_t>(c)];
-  }
+  /// Assessment of the footprint centred on heightmap cell (c, r) (equal to assess() there).
+  [[nodiscard]] HazardAssessment cell(int c, int r) const;
   [[nodiscard]] const Heightmap& heightmap() const { return heightmap_; }
   [[nodiscard]] const HazardLimits& limits() const { return limits_; }
-  /// Fraction of cells that are safe.
+  /// Fraction of cells that are safe (computes every cell if the grid is on demand).
   [[nodiscard]] double safe_fraction() const;
 
  private:

@@ -82,7 +82,7 @@ Image8 hazard_image(const HazardMap& hazard) {
   Image8 im = blank(hm, 3);
   for (int r = 0; r < hm.rows(); ++r) {
     for (int c = 0; c < hm.cols(); ++c) {
-      const HazardAssessment& a = hazard.cell(c, r);
+      const HazardAssessment a = hazard.cell(c, r);
       // BGR colours.
       std::uint8_t col[3] = {0, 200, 0};
       if (a.flags & kHazardOutside) {

@@ -101,12 +101,15 @@ TEST(HazardMap, PrecomputedCellsEqualThePointAssessment) {
   p.crater_density = 5000;
   const Terrain t = TerrainGenerator(p).generate(9);
   const HazardMap map(t, HazardLimits{});
+  const HazardMap lazy(t, HazardLimits{}, HazardMap::Grid::kOnDemand);
+  EXPECT_EQ(map.safe_fraction(), lazy.safe_fraction());
   int unsafe = 0;
   for (int r = 0; r < t.heightmap.rows(); r += 3) {
     for (int c = 0; c < t.heightmap.cols(); c += 3) {
       const Eigen::Vector2d xy = t.heightmap.cell_center(c, r);
       const HazardAssessment a = map.assess(xy.x(), xy.y());
-      const HazardAssessment& b = map.cell(c, r);
+      const HazardAssessment b = map.cell(c, r);
+      ASSERT_EQ(lazy.cell(c, r).flags, b.flags);
       ASSERT_EQ(a.flags, b.flags) << c << "," << r;
       ASSERT_NEAR(a.slope_deg, b.slope_deg, 1e-9);
       ASSERT_NEAR(a.roughness, b.roughness, 1e-9);
