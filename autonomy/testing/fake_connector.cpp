@@ -36,7 +36,7 @@ FakeConnector::FakeConnector(const FakeVehicleConfig& config) : config_(config) 
   tm_.estimate.confidence = 1.0;
   tm_.mode = FlightMode::kPosition;
   tm_.landed = LandedState::kOnGround;
-  tm_.battery = BatteryStatus{16.8, 0.0, 1.0, true};  // 4S Li-ion full charge [V]
+  tm_.battery = BatteryStatus{25.2, 0.0, 1.0, true};  // 6S Li-ion full, 6 x 4.2 V [V]
   tm_.link = LinkStatus{0.0, true};
   tm_.actuators.rotor_count = 4;
   setpoint_.p_W = tm_.estimate.p_W;

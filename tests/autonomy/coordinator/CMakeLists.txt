@@ -1,3 +1,6 @@
 msh_test(autonomy_fake_connector_test
   SOURCES fake_connector_test.cpp
   LIBS msh_autonomy_testing)
+msh_test(autonomy_coordinator_test
+  SOURCES coordinator_test.cpp
+  LIBS msh_autonomy_testing)
