@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/trace.hpp"
+#include "terrain/grid_dda.hpp"
 
 namespace msh::terrain {
 
@@ -19,6 +20,51 @@ struct OctreeTerrain::Impl {
   octomap::OcTree tree;
   Eigen::Vector3d bb_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d bb_max = Eigen::Vector3d::Zero();
+  // Acceleration for cast(): the top of the highest occupied voxel in each block of
+  // kBlock x kBlock voxel columns, so rays skip the empty space above the terrain.
+  static constexpr int kBlock = 4;
+  Eigen::Vector2d block_origin = Eigen::Vector2d::Zero();  // xy of block (0, 0)'s min corner
+  int block_cols = 0;
+  int block_rows = 0;
+  std::vector<float> block_top;
+
+  void init_blocks() {
+    const double s = kBlock * tree.getResolution();
+    block_origin = bb_min.head<2>();
+    block_cols = std::max(1, static_cast<int>(std::ceil((bb_max.x() - bb_min.x()) / s - 1e-9)));
+    block_rows = std::max(1, static_cast<int>(std::ceil((bb_max.y() - bb_min.y()) / s - 1e-9)));
+    block_top.assign(static_cast<std::size_t>(block_cols) * static_cast<std::size_t>(block_rows),
+                     -std::numeric_limits<float>::infinity());
+  }
+  // Raises the tops of the blocks under the xy square [x0, x1] x [y0, y1] to z_top.
+  void raise(double x0, double x1, double y0, double y1, double z_top) {
+    const double s = kBlock * tree.getResolution();
+    const double eps = 1e-6 * tree.getResolution();
+    const int i0 = std::clamp(static_cast<int>(std::floor((x0 + eps - block_origin.x()) / s)), 0,
+                              block_cols - 1);
+    const int i1 = std::clamp(static_cast<int>(std::floor((x1 - eps - block_origin.x()) / s)), 0,
+                              block_cols - 1);
+    const int j0 = std::clamp(static_cast<int>(std::floor((y0 + eps - block_origin.y()) / s)), 0,
+                              block_rows - 1);
+    const int j1 = std::clamp(static_cast<int>(std::floor((y1 - eps - block_origin.y()) / s)), 0,
+                              block_rows - 1);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        float& b = block_top[static_cast<std::size_t>(j) * static_cast<std::size_t>(block_cols) +
+                             static_cast<std::size_t>(i)];
+        b = std::max(b, static_cast<float>(z_top));
+      }
+    }
+  }
+  // From the tree itself (after loading a .bt): every occupied leaf raises its blocks.
+  void blocks_from_leaves() {
+    init_blocks();
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+      if (!tree.isNodeOccupied(*it)) continue;
+      const double h = 0.5 * it.getSize();
+      raise(it.getX() - h, it.getX() + h, it.getY() - h, it.getY() + h, it.getZ() + h);
+    }
+  }
 
   void update_bounds() {
     double x = 0;
@@ -109,6 +155,12 @@ std::unique_ptr<OctreeTerrain> OctreeTerrain::build(const Heightmap& hm, const O
   const octomap::key_type kx1 = tree.coordToKey(hi.x());
   const octomap::key_type ky0 = tree.coordToKey(lo.y());
   const octomap::key_type ky1 = tree.coordToKey(hi.y());
+  auto edge = [&](int k, double side) {
+    return tree.keyToCoord(static_cast<octomap::key_type>(k)) + side * 0.5 * res;
+  };
+  impl->bb_min = Eigen::Vector3d(edge(kx0, -1.0), edge(ky0, -1.0), 0.0);
+  impl->bb_max = Eigen::Vector3d(edge(kx1, 1.0), edge(ky1, 1.0), 0.0);
+  impl->init_blocks();  // block (i, j) holds key columns kx0 + kBlock i .., ky0 + kBlock j ..
   // Each voxel is set straight to the clamped "occupied" log-odds (a DEM is certain), lazily:
   // inner nodes are updated once at the end.
   const float occupied = tree.getClampingThresMaxLog();
@@ -137,6 +189,10 @@ std::unique_ptr<OctreeTerrain> OctreeTerrain::build(const Heightmap& hm, const O
                                                  static_cast<octomap::key_type>(kz)),
                               occupied, true);
           }
+          float& block = impl->block_top[static_cast<std::size_t>((ky - ky0) / Impl::kBlock) *
+                                             static_cast<std::size_t>(impl->block_cols) +
+                                         static_cast<std::size_t>((kx - kx0) / Impl::kBlock)];
+          block = std::max(block, static_cast<float>(edge(kz_top, 1.0)));
           kz_lo = std::min(kz_lo, kz_bot);
           kz_hi = std::max(kz_hi, kz_top);
         }
@@ -146,11 +202,8 @@ std::unique_ptr<OctreeTerrain> OctreeTerrain::build(const Heightmap& hm, const O
   tree.updateInnerOccupancy();
   tree.prune();
   // Bounds from the keys we set (OctoMap's getMetricMin/Max const walk the whole tree).
-  auto edge = [&](int k, double side) {
-    return tree.keyToCoord(static_cast<octomap::key_type>(k)) + side * 0.5 * res;
-  };
-  impl->bb_min = Eigen::Vector3d(edge(kx0, -1.0), edge(ky0, -1.0), edge(kz_lo, -1.0));
-  impl->bb_max = Eigen::Vector3d(edge(kx1, 1.0), edge(ky1, 1.0), edge(kz_hi, 1.0));
+  impl->bb_min.z() = edge(kz_lo, -1.0);
+  impl->bb_max.z() = edge(kz_hi, 1.0);
   return std::unique_ptr<OctreeTerrain>(new OctreeTerrain(std::move(impl)));
 }
 
@@ -183,6 +236,7 @@ std::unique_ptr<OctreeTerrain> OctreeTerrain::load_bt(const std::filesystem::pat
     throw std::runtime_error(path.string() + ": not a valid OctoMap binary (.bt) file");
   }
   impl->update_bounds();
+  impl->blocks_from_leaves();
   return std::unique_ptr<OctreeTerrain>(new OctreeTerrain(std::move(impl)));
 }
 
@@ -245,15 +299,33 @@ RayHit OctreeTerrain::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d&
     t1 = std::min(t1, tb);
   }
   if (t0 > t1) return none;
-  const double res = impl_->tree.getResolution();
+  // Skip the blocks whose highest voxel top lies below the ray over the whole block.
+  const Impl& m = *impl_;
+  const double bs = Impl::kBlock * m.tree.getResolution();
+  double t_start = -1.0;
+  detail::dda(
+      origin.head<2>(), d.head<2>(), m.block_origin, bs, m.block_cols, m.block_rows, t0, t1,
+      [&](int i, int j, double ta, double tb) {
+        const double zlow = std::min(origin.z() + d.z() * ta, origin.z() + d.z() * tb);
+        if (zlow >
+            m.block_top[static_cast<std::size_t>(j) * static_cast<std::size_t>(m.block_cols) +
+                        static_cast<std::size_t>(i)]) {
+          return false;
+        }
+        t_start = ta;
+        return true;
+      });
+  if (t_start < 0.0) return none;
+  t0 = t_start;
+  const double res = m.tree.getResolution();
   const Eigen::Vector3d start = origin + t0 * d;
   octomap::point3d end;
-  const bool hit = impl_->tree.castRay(
-      octomap::point3d(static_cast<float>(start.x()), static_cast<float>(start.y()),
-                       static_cast<float>(start.z())),
-      octomap::point3d(static_cast<float>(d.x()), static_cast<float>(d.y()),
-                       static_cast<float>(d.z())),
-      end, true, (t1 - t0) + res);
+  const bool hit =
+      m.tree.castRay(octomap::point3d(static_cast<float>(start.x()), static_cast<float>(start.y()),
+                                      static_cast<float>(start.z())),
+                     octomap::point3d(static_cast<float>(d.x()), static_cast<float>(d.y()),
+                                      static_cast<float>(d.z())),
+                     end, true, (t1 - t0) + res);
   if (!hit) return none;
   // Entry of the ray into the hit voxel (slab test on its box).
   const Eigen::Vector3d c(end.x(), end.y(), end.z());
