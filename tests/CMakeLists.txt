@@ -17,7 +17,12 @@ function(msh_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area engine autonomy terrain vehicle lsd scenarios montecarlo reports hardware integration apps)
+set(_msh_test_areas engine autonomy terrain vehicle lsd scenarios montecarlo reports hardware integration apps)
+if(MSH_HARDWARE_ONLY)
+  # Cross builds (preset aarch64) have only what msh-voxl2 needs.
+  set(_msh_test_areas engine autonomy lsd hardware)
+endif()
+foreach(area IN LISTS _msh_test_areas)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

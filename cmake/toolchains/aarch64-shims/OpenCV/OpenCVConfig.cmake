@@ -1,0 +1,32 @@
+# OpenCV 4.6 for the aarch64 cross build: libopencv-{core,imgproc}-dev:arm64 install the arm64
+# libraries and headers but not the CMake files (those come with the libopencv-dev meta
+# package, which cannot be co-installed). Provides OpenCV_INCLUDE_DIRS, OpenCV_LIBS and the
+# opencv_<module> targets for the modules that are there.
+set(OpenCV_VERSION 4.6.0)
+set(OpenCV_VERSION_MAJOR 4)
+set(_dir /usr/lib/aarch64-linux-gnu)
+set(OpenCV_INCLUDE_DIRS /usr/include/aarch64-linux-gnu/opencv4 /usr/include/opencv4)
+set(_wanted ${OpenCV_FIND_COMPONENTS})
+if(NOT _wanted)
+  set(_wanted core imgproc)
+endif()
+set(OpenCV_LIBS "")
+set(OpenCV_FOUND TRUE)
+foreach(_m IN LISTS _wanted)
+  set(_lib ${_dir}/libopencv_${_m}.so)
+  if(NOT EXISTS ${_lib})
+    set(OpenCV_FOUND FALSE)
+    set(OpenCV_NOT_FOUND_MESSAGE "missing ${_lib}: install libopencv-${_m}-dev:arm64 (scripts/install-cross.sh)")
+    return()
+  endif()
+  if(NOT TARGET opencv_${_m})
+    add_library(opencv_${_m} SHARED IMPORTED)
+    set_target_properties(opencv_${_m} PROPERTIES IMPORTED_LOCATION ${_lib}
+                          INTERFACE_INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")
+  endif()
+  list(APPEND OpenCV_LIBS opencv_${_m})
+  set(OpenCV_${_m}_FOUND TRUE)
+endforeach()
+if(opencv_imgproc IN_LIST OpenCV_LIBS)
+  set_property(TARGET opencv_imgproc APPEND PROPERTY INTERFACE_LINK_LIBRARIES opencv_core)
+endif()
