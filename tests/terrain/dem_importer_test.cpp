@@ -348,6 +348,16 @@ TEST_F(DemImport, Pds4RoundTrip) {
   EXPECT_EQ(t.heightmap.cell(5, 11 - 3), static_cast<float>(pattern(5, 3)));
 }
 
+TEST_F(DemImport, Isis3CubeRoundTrip) {
+  const double gt[6] = {-500.0, 2.0, 0.0, 700.0, 0.0, -2.0};
+  const fs::path p = write("ISIS3", "dtm.cub", 18, 14, gt, kMarsEqc, pattern);
+  DemInfo info;
+  const Terrain t = DemImporter().import(p, &info);
+  EXPECT_EQ(info.driver, "ISIS3");
+  EXPECT_DOUBLE_EQ(t.heightmap.resolution(), 2.0);
+  EXPECT_EQ(t.heightmap.cell(11, 13 - 6), static_cast<float>(pattern(11, 6)));
+}
+
 // Malformed inputs: every one a DemError naming the file, never a crash or partial result.
 TEST_F(DemImport, MalformedInputsAreClearErrors) {
   const double gt[6] = {0.0, 1.0, 0.0, 10.0, 0.0, -1.0};
