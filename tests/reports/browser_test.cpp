@@ -45,7 +45,10 @@ std::string chromium(const std::string& args, const fs::path& profile) {
 /// The fixture campaign and its report, written once into the artifacts directory.
 const fs::path& campaign() {
   static const fs::path dir = [] {
-    fs::path d = artifacts() / "campaign";
+    // One directory per test process (ctest may run these tests in parallel); the screenshot
+    // test's is the one to open by hand.
+    fs::path d = artifacts() / (std::string("campaign-") +
+                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(d);
     msh::reports::testing::write_fixture_campaign(d);
     msh::reports::write_report(d);
@@ -74,6 +77,7 @@ TEST(ReportInBrowser, ChartsTablesAndTrialViewAreInTheDom) {
   EXPECT_TRUE(has(dom, "data-js=\"ready\"")) << dom.substr(0, 400);
   EXPECT_TRUE(has(dom, "data-js-errors=\"0\""));
   EXPECT_FALSE(has(slurp(err), "Uncaught")) << slurp(err);
+  EXPECT_FALSE(has(slurp(err), "net::ERR_")) << slurp(err);  // nothing fetched
   // Charts and tables generated in C++.
   for (const char* id :
        {"id=\"chart-distance\"", "id=\"chart-latency\"", "id=\"chart-wall\"", "id=\"chart-rtf\"",
@@ -108,6 +112,58 @@ TEST(ReportInBrowser, ErrorTrialViewRendersEscapedText) {
   EXPECT_TRUE(has(dom, "data-trial-view=\"17\""));
   EXPECT_TRUE(has(dom, "&lt;script&gt;alert"));
   EXPECT_FALSE(has(dom, "<script>alert"));
+}
+
+/// A copy of the report with an extra script appended after the report's own (so it runs once
+/// the report's script set up the page), rendered with --dump-dom.
+std::string dom_with_script(const std::string& name, const std::string& script, std::string* log) {
+  std::string html = slurp(campaign() / "report.html");
+  const auto end = html.rfind("</body>");
+  html.insert(end, "<script>" + script + "</script>");
+  const fs::path page = artifacts() / (name + ".html");
+  std::ofstream(page, std::ios::binary) << html;
+  const fs::path out = artifacts() / (name + "-dom.html");
+  const fs::path err = artifacts() / (name + ".log");
+  const int rc =
+      run(chromium("--dump-dom 'file://" + page.string() + "'", artifacts() / ("profile-" + name)),
+          out, err);
+  *log = slurp(err);
+  EXPECT_EQ(rc, 0) << *log;
+  return slurp(out);
+}
+
+TEST(ReportInBrowser, HeaderClicksSortAndTheFilterHidesRows) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  // Column 13 is "Planned [m]" (the fixture's distances grow with the index), column 1 the
+  // outcome.
+  const std::string script = R"(
+    var t = document.getElementById('trials-table'), b = document.body;
+    var first = function () { return t.tBodies[0].rows[0].dataset.trial; };
+    var th = t.tHead.rows[0].cells[13];
+    th.click(); b.setAttribute('data-sort-asc', first());
+    th.click(); b.setAttribute('data-sort-desc', first() + ':' + th.getAttribute('aria-sort'));
+    t.tHead.rows[0].cells[1].click();
+    b.setAttribute('data-sort-outcome', t.tBodies[0].rows[0].cells[1].getAttribute('data-v'));
+    var f = document.getElementById('trial-filter');
+    f.value = 'crash'; f.dispatchEvent(new Event('input'));
+    b.setAttribute('data-filter-visible', Array.prototype.filter.call(t.tBodies[0].rows,
+      function (r) { return !r.hidden; }).map(function (r) { return r.dataset.trial; }).join(','));
+  )";
+  std::string log;
+  const std::string dom = dom_with_script("sort", script, &log);
+  EXPECT_TRUE(has(dom, "data-js-errors=\"0\"")) << log;
+  EXPECT_TRUE(has(dom, "data-sort-asc=\"0\""));
+  EXPECT_TRUE(has(dom, "data-sort-desc=\"29:descending\""));
+  EXPECT_TRUE(has(dom, "data-sort-outcome=\"completed\""));
+  EXPECT_TRUE(has(dom, "data-filter-visible=\"11\""));
+}
+
+TEST(ReportInBrowser, TheErrorDetectorCatchesAScriptError) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed";
+  std::string log;
+  const std::string dom = dom_with_script("broken", "noSuchFunction();", &log);
+  EXPECT_TRUE(has(dom, "data-js-errors=\"1\""));
+  EXPECT_TRUE(has(log, "Uncaught")) << log;
 }
 
 TEST(ReportInBrowser, Screenshots) {

@@ -36,7 +36,9 @@ struct Rendered {
 const Rendered& rendered() {
   static const Rendered r = [] {
     Rendered x;
-    x.dir = fresh_dir("campaign");
+    // One directory per test process: ctest runs tests in parallel processes.
+    x.dir = fresh_dir(std::string("campaign-") +
+                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
     x.fx = msh::reports::testing::write_fixture_campaign(x.dir);
     msh::reports::write_report(x.dir);
     x.html = slurp(x.dir / "report.html");
