@@ -116,6 +116,7 @@ struct Factory::Impl {
   std::vector<Rule> rules;
   Clock clock;
   std::string last_file = "<none>";
+  std::map<std::string, std::string> loaded_files;  // canonical path -> its main tree
 
   /// Per create_tree call.
   struct Build {
@@ -519,9 +520,17 @@ std::vector<std::string> Factory::registered_ids() const {
 void Factory::register_behavior_tree_from_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw LoadError(file.string(), 0, "cannot open the file");
+  // A file registered before (e.g. included by several trees) is not registered again.
+  std::error_code ec;
+  const std::string canonical = std::filesystem::weakly_canonical(file, ec).string();
+  if (const auto it = impl_->loaded_files.find(canonical); it != impl_->loaded_files.end()) {
+    main_tree_ = it->second;
+    return;
+  }
   std::ostringstream ss;
   ss << in.rdbuf();
   register_behavior_tree_from_text(ss.str(), file.string());
+  impl_->loaded_files.emplace(canonical, main_tree_);
 }
 
 void Factory::register_behavior_tree_from_text(std::string_view xml, const std::string& name) {
@@ -572,11 +581,6 @@ void Factory::register_behavior_tree_from_text(std::string_view xml, const std::
                      std::to_string(d.element->GetLineNum()) + ")");
       }
     }
-    if (const auto it = impl_->trees.find(id); it != impl_->trees.end()) {
-      error_at(name, c,
-               "BehaviorTree '" + std::string(id) + "' is already registered from " +
-                   it->second.file + ":" + std::to_string(it->second.element->GetLineNum()));
-    }
     if (const int n = count_children(c); n != 1) {
       error_at(name, c,
                "<BehaviorTree ID=\"" + std::string(id) + "\"> must have exactly 1 child, has " +
@@ -586,6 +590,13 @@ void Factory::register_behavior_tree_from_text(std::string_view xml, const std::
   }
   for (const auto& p : includes)
     register_behavior_tree_from_file(p);
+  for (const TreeDef& d : defs) {
+    if (const auto it = impl_->trees.find(d.id); it != impl_->trees.end()) {
+      error_at(name, d.element,
+               "BehaviorTree '" + d.id + "' is already registered from " + it->second.file + ":" +
+                   std::to_string(it->second.element->GetLineNum()));
+    }
+  }
   const char* main = root->Attribute("main_tree_to_execute");
   if (main != nullptr) {
     const bool here =

@@ -81,7 +81,9 @@ class Factory {
   /// Registered node IDs, sorted.
   [[nodiscard]] std::vector<std::string> registered_ids() const;
 
-  /// Parses an XML file and registers its <BehaviorTree>s (and follows <include path=..>).
+  /// Parses an XML file and registers its <BehaviorTree>s (and follows <include path=..>,
+  /// relative to the including file). Registering the same file again does nothing but make its
+  /// main tree main_tree_id() again.
   void register_behavior_tree_from_file(const std::filesystem::path& file);
   /// Parses XML text (`name` is the file name used in errors) and registers its trees.
   void register_behavior_tree_from_text(std::string_view xml, const std::string& name = "<string>");

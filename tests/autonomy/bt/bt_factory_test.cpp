@@ -280,3 +280,21 @@ TEST(BtPortsPtr, GetInputPtrDoesNotCopy) {
 
 }  // namespace
 }  // namespace msh::autonomy::bt
+
+namespace msh::autonomy::bt {
+namespace {
+
+TEST(BtFactoryFiles, SameFileTwiceIsRegisteredOnce) {
+  testing::ProbeFactory pf;
+  const std::string dir = std::string(MSH_SOURCE_DIR) + "/tests/data/bt/";
+  pf.factory.register_behavior_tree_from_file(dir + "groot2_land.xml");
+  EXPECT_EQ(pf.factory.main_tree_id(), "Land");
+  pf.factory.register_behavior_tree_from_file(dir + "groot2_included.xml");  // already included
+  EXPECT_EQ(pf.factory.main_tree_id(), "EmergencyDescend");
+  pf.factory.register_behavior_tree_from_file(dir + "../bt/groot2_land.xml");
+  EXPECT_EQ(pf.factory.main_tree_id(), "Land");
+  EXPECT_EQ(pf.factory.registered_behavior_trees().size(), 2U);
+}
+
+}  // namespace
+}  // namespace msh::autonomy::bt

@@ -81,6 +81,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"script_attribute.xml", 4, "scripting attribute '_skipIf' of 'AlwaysSuccess'"},
         BadFile{"missing_id.xml", 4, "<Action> needs an ID attribute"},
         BadFile{"unknown_root_child.xml", 5, "unexpected element <Behaviortree> in <root>"},
+        BadFile{"include_duplicate.xml", 3,
+                "BehaviorTree 'EmergencyDescend' is already registered from "},
         BadFile{"parallel_threshold_type.xml", 3,
                 "cannot parse '1.5' as int for port 'success_count' of node 'Parallel'"}));
 
