@@ -325,10 +325,13 @@ void VehicleParams::validate(const std::string& source) const {
 void apply_vehicle_overrides(VehicleParams* params, const YAML::Node& overrides,
                              const std::string& source) {
   if (!overrides || overrides.IsNull()) return;
+  // All or nothing: work on a copy, so a bad override leaves *params untouched.
+  VehicleParams merged = *params;
   MapReader r(overrides, source, "");
-  read_all(params, r);
+  read_all(&merged, r);
   r.finish();
-  params->validate(source);
+  merged.validate(source);
+  *params = std::move(merged);
 }
 
 VehicleParams load_vehicle_params(const std::string& path) {

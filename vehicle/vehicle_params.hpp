@@ -189,6 +189,7 @@ struct VehicleParams {
 VehicleParams load_vehicle_params(const std::string& path);
 /// Applies a YAML map of overrides (same schema, any subset) on top of params; `source` names
 /// the file the node came from in error messages. Lists (rotors, feet) are replaced whole.
+/// All or nothing: on error (ParamError) *params is left unchanged.
 void apply_vehicle_overrides(VehicleParams* params, const YAML::Node& overrides,
                              const std::string& source);
 /// Path of a preset shipped in vehicle/data ("ingenuity", "msh_hexacopter").

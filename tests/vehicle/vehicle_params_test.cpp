@@ -62,7 +62,9 @@ TEST(VehicleParams, OverridesMergeAndValidate) {
   EXPECT_EQ(p.battery.cells_parallel, 6);
   EXPECT_EQ(p.battery.cells_series, 12);  // untouched
   EXPECT_DOUBLE_EQ(p.rotor.radius, radius);
-  EXPECT_THROW(apply_vehicle_overrides(&p, YAML::Load("mass: -1"), "s.yaml"), ParamError);
+  EXPECT_THROW(apply_vehicle_overrides(&p, YAML::Load("mass: 30.0\nrotor: {radius: -1}"), "s.yaml"),
+               ParamError);
+  EXPECT_DOUBLE_EQ(p.mass, 28.0);  // all or nothing: the good key was not applied either
   try {
     apply_vehicle_overrides(&p, YAML::Load("battery:\n  cels: 3\n"), "s.yaml");
     FAIL();
