@@ -34,17 +34,56 @@ double fade(double t) {
   return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
 }
 
-double value_noise(std::uint64_t seed, double x, double y) {
+// Lattice values of one octave over the map, computed once (the same numbers lattice() gives).
+struct LatticeTable {
+  std::uint64_t seed = 0;
+  std::int64_t ix0 = 0;
+  std::int64_t iy0 = 0;
+  std::int64_t nx = 0;
+  std::int64_t ny = 0;
+  std::vector<double> v;
+
+  double at(std::int64_t ix, std::int64_t iy) const {
+    const std::int64_t i = ix - ix0;
+    const std::int64_t j = iy - iy0;
+    if (i < 0 || j < 0 || i >= nx || j >= ny) return lattice(seed, ix, iy);
+    return v[static_cast<std::size_t>(j * nx + i)];
+  }
+};
+
+LatticeTable lattice_table(std::uint64_t seed, double x0, double x1, double y0, double y1,
+                           std::int64_t limit) {
+  LatticeTable t;
+  t.seed = seed;
+  t.ix0 = static_cast<std::int64_t>(std::floor(x0)) - 1;
+  t.iy0 = static_cast<std::int64_t>(std::floor(y0)) - 1;
+  t.nx = static_cast<std::int64_t>(std::floor(x1)) + 3 - t.ix0;
+  t.ny = static_cast<std::int64_t>(std::floor(y1)) + 3 - t.iy0;
+  if (t.nx * t.ny > limit) {
+    t.nx = 0;  // too fine to be worth a table: lattice() on demand
+    t.ny = 0;
+    return t;
+  }
+  t.v.resize(static_cast<std::size_t>(t.nx * t.ny));
+  for (std::int64_t j = 0; j < t.ny; ++j) {
+    for (std::int64_t i = 0; i < t.nx; ++i) {
+      t.v[static_cast<std::size_t>(j * t.nx + i)] = lattice(seed, t.ix0 + i, t.iy0 + j);
+    }
+  }
+  return t;
+}
+
+double value_noise(const LatticeTable& table, double x, double y) {
   const double fx = std::floor(x);
   const double fy = std::floor(y);
   const auto ix = static_cast<std::int64_t>(fx);
   const auto iy = static_cast<std::int64_t>(fy);
   const double tx = fade(x - fx);
   const double ty = fade(y - fy);
-  const double v00 = lattice(seed, ix, iy);
-  const double v10 = lattice(seed, ix + 1, iy);
-  const double v01 = lattice(seed, ix, iy + 1);
-  const double v11 = lattice(seed, ix + 1, iy + 1);
+  const double v00 = table.at(ix, iy);
+  const double v10 = table.at(ix + 1, iy);
+  const double v01 = table.at(ix, iy + 1);
+  const double v11 = table.at(ix + 1, iy + 1);
   return (v00 * (1.0 - tx) + v10 * tx) * (1.0 - ty) + (v01 * (1.0 - tx) + v11 * tx) * ty;
 }
 
@@ -217,6 +256,14 @@ Terrain TerrainGenerator::generate(std::uint64_t seed) const {
     amp *= p.fbm_roughness;
     wl *= 0.5;
   }
+  std::vector<LatticeTable> tables;
+  const Eigen::Vector2d far = origin + Eigen::Vector2d(cols - 1, rows - 1) * p.resolution;
+  for (const Octave& o : octaves) {
+    tables.push_back(lattice_table(
+        o.seed, origin.x() * o.inv_wavelength + o.offset.x(),
+        far.x() * o.inv_wavelength + o.offset.x(), origin.y() * o.inv_wavelength + o.offset.y(),
+        far.y() * o.inv_wavelength + o.offset.y(), static_cast<std::int64_t>(cols) * rows));
+  }
   const double slope = std::tan(p.slope_deg * kDegToRad);
   // Downhill direction (clockwise from north) in ENU.
   const Eigen::Vector2d downhill(std::sin(p.slope_azimuth_deg * kDegToRad),
@@ -229,8 +276,9 @@ Terrain TerrainGenerator::generate(std::uint64_t seed) const {
       const Eigen::Vector2d xy = origin + Eigen::Vector2d(c, r) * p.resolution;
       const Eigen::Vector2d local = xy - p.center;
       double h = p.base_elevation - slope * downhill.dot(local);
-      for (const Octave& o : octaves) {
-        h += o.amplitude * value_noise(o.seed, xy.x() * o.inv_wavelength + o.offset.x(),
+      for (std::size_t k = 0; k < octaves.size(); ++k) {
+        const Octave& o = octaves[k];
+        h += o.amplitude * value_noise(tables[k], xy.x() * o.inv_wavelength + o.offset.x(),
                                        xy.y() * o.inv_wavelength + o.offset.y());
       }
       if (p.dune_amplitude > 0.0) h += p.dune_amplitude * std::sin(dune_k * dune_dir.dot(local));
