@@ -124,7 +124,9 @@ void BM_BtTickLandTree(benchmark::State& state) {
   global.set("site", Eigen::Vector3d(10.0, -4.0, 0.0));
   bt::Tree tree = factory.create_tree_from_text(kTree, global.scope());
   long changes = 0;
-  tree.add_status_observer([&changes](const bt::StatusChange&) { ++changes; });
+  if (state.range(0) != 0) {  // Arg(1): with a status observer attached (the trace's case)
+    tree.add_status_observer([&changes](const bt::StatusChange&) { ++changes; });
+  }
   tree.tick_once();  // FlyTo is now running; every further tick re-evaluates the conditions
 
   const long before = g_allocations.load();
@@ -140,6 +142,6 @@ void BM_BtTickLandTree(benchmark::State& state) {
   state.counters["status_changes_per_tick"] =
       static_cast<double>(changes) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_BtTickLandTree);
+BENCHMARK(BM_BtTickLandTree)->ArgName("observer")->Arg(0)->Arg(1);
 
 }  // namespace
