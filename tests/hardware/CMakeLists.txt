@@ -13,11 +13,17 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     MSH_HAVE_LIBFUZZER)
   unset(CMAKE_REQUIRED_FLAGS)
   if(MSH_HAVE_LIBFUZZER)
-    add_executable(fuzz_mavlink_parser fuzz_mavlink_parser.cpp)
+    # The codec is compiled into the target itself so that libFuzzer's coverage
+    # instrumentation sees the parser (msh_mavlink is built without it).
+    get_target_property(_mavlink_sources msh_mavlink SOURCES)
+    list(TRANSFORM _mavlink_sources PREPEND ${CMAKE_SOURCE_DIR}/hardware/)
+    add_executable(fuzz_mavlink_parser fuzz_mavlink_parser.cpp ${_mavlink_sources})
     target_compile_definitions(fuzz_mavlink_parser PRIVATE MSH_LIBFUZZER)
     target_compile_options(fuzz_mavlink_parser PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(fuzz_mavlink_parser PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(fuzz_mavlink_parser PRIVATE msh_mavlink msh_warnings)
+    target_include_directories(fuzz_mavlink_parser PRIVATE
+      $<TARGET_PROPERTY:msh_mavlink,INTERFACE_INCLUDE_DIRECTORIES>)
+    target_link_libraries(fuzz_mavlink_parser PRIVATE msh_warnings)
   endif()
 endif()
 
