@@ -1,7 +1,10 @@
 #include "vehicle/fault_table.hpp"
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
 
 namespace msh::vehicle {
 
@@ -119,6 +122,79 @@ const char* FaultTable::name(FaultType t) {
       return "offset";
   }
   return "?";
+}
+
+namespace {
+[[noreturn]] void fault_error(const std::string& source, const YAML::Node& n,
+                              const std::string& what) {
+  const YAML::Mark m = n.Mark();
+  throw std::invalid_argument(source + ":" + std::to_string(m.line + 1) + ":" +
+                              std::to_string(m.column + 1) + ": " + what);
+}
+}  // namespace
+
+FaultTable FaultTable::parse(const YAML::Node& list, const std::string& source) {
+  FaultTable table;
+  if (!list || list.IsNull()) return table;
+  if (!list.IsSequence()) fault_error(source, list, "faults must be a list");
+  static const std::set<std::string> kKeys = {"component", "type", "index",
+                                              "onset",     "end",  "magnitude"};
+  for (const auto& item : list) {
+    if (!item.IsMap()) fault_error(source, item, "a fault must be a map");
+    for (const auto& kv : item) {
+      if (!kKeys.contains(kv.first.as<std::string>())) {
+        fault_error(source, kv.first, "unknown fault key '" + kv.first.as<std::string>() + "'");
+      }
+    }
+    auto text = [&](const char* key) {
+      const YAML::Node v = item[key];
+      if (!v || !v.IsScalar()) fault_error(source, item, std::string("fault needs '") + key + "'");
+      return v;
+    };
+    auto number = [&](const YAML::Node& v, const char* key) {
+      try {
+        const double d = v.as<double>();
+        if (!std::isfinite(d)) throw YAML::Exception(v.Mark(), "");
+        return d;
+      } catch (const YAML::Exception&) {
+        fault_error(source, v, std::string("'") + key + "' must be a finite number");
+      }
+    };
+    Fault f;
+    const YAML::Node comp = text("component");
+    const YAML::Node type = text("type");
+    try {
+      f.component = parse_component(comp.as<std::string>());
+    } catch (const std::invalid_argument& e) {
+      fault_error(source, comp, e.what());
+    }
+    try {
+      f.type = parse_type(type.as<std::string>());
+    } catch (const std::invalid_argument& e) {
+      fault_error(source, type, e.what());
+    }
+    if (const YAML::Node idx = item["index"]) {
+      try {
+        f.index = idx.as<int>();
+      } catch (const YAML::Exception&) {
+        fault_error(source, idx, "'index' must be an integer");
+      }
+      if (f.index < 0) fault_error(source, idx, "'index' must be >= 0");
+    }
+    const double onset = number(text("onset"), "onset");
+    if (onset < 0.0) fault_error(source, item["onset"], "'onset' must be >= 0");
+    f.onset = engine::SimTime::from_seconds(onset);
+    if (const YAML::Node end = item["end"]) {
+      f.end = engine::SimTime::from_seconds(number(end, "end"));
+    }
+    if (const YAML::Node mag = item["magnitude"]) f.magnitude = number(mag, "magnitude");
+    try {
+      table.add(f);
+    } catch (const std::invalid_argument& e) {
+      fault_error(source, item, e.what());
+    }
+  }
+  return table;
 }
 
 }  // namespace msh::vehicle

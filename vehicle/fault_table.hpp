@@ -4,6 +4,10 @@
 
 #include "engine/sim_time.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace msh::vehicle {
 
 /// Component a fault applies to.
@@ -57,6 +61,13 @@ class FaultTable {
   static FaultType parse_type(const std::string& s);
   [[nodiscard]] static const char* name(FaultComponent c);
   [[nodiscard]] static const char* name(FaultType t);
+
+  /// Parses a YAML list of faults, e.g.
+  ///   - {component: rotor, type: off, index: 2, onset: 30.0, magnitude: 0.0}
+  ///   - {component: lrf, type: offset, onset: 12.5, end: 20.0, magnitude: 0.4}
+  /// (onset / end in seconds of simulation time; index only for rotors; end optional).
+  /// Errors throw std::invalid_argument as "source:line:col: what"; unknown keys are errors.
+  static FaultTable parse(const YAML::Node& list, const std::string& source);
 
  private:
   std::vector<Fault> faults_;

@@ -2,6 +2,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "sim_helpers.hpp"
 #include "vehicle/battery.hpp"
@@ -133,6 +134,45 @@ TEST(FaultTable, RotorLossStopsOnlyThatRotor) {
     m.step(cmd, 0.0025, 0.0187, 1.0, ft, SimTime::from_ns(2500000LL * k));
   EXPECT_NEAR(m.output().speed[3], 0.0, 1e-6);
   EXPECT_NEAR(m.output().speed[2], 250.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace msh::vehicle
+
+namespace msh::vehicle {
+namespace {
+
+TEST(FaultTable, ParsesYamlWithLocatedErrors) {
+  const auto t = FaultTable::parse(
+      YAML::Load("- {component: rotor, type: off, index: 2, onset: 30.0}\n"
+                 "- {component: lrf, type: offset, onset: 1.5, end: 4, magnitude: 0.4}\n"),
+      "s.yaml");
+  ASSERT_EQ(t.faults().size(), 2U);
+  EXPECT_EQ(t.faults()[0].index, 2);
+  EXPECT_EQ(t.faults()[0].onset, engine::SimTime::from_whole_seconds(30));
+  EXPECT_EQ(t.faults()[1].end, engine::SimTime::from_whole_seconds(4));
+  EXPECT_DOUBLE_EQ(t.faults()[1].magnitude, 0.4);
+  auto error_of = [](const std::string& text) {
+    try {
+      (void)FaultTable::parse(YAML::Load(text), "s.yaml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("- {component: rotr, type: off, onset: 1}")
+                .find("s.yaml:1:15: unknown fault component"),
+            std::string::npos);
+  EXPECT_NE(error_of("- {component: lrf, type: off, onset: 1, when: 3}")
+                .find("s.yaml:1:41: unknown fault key"),
+            std::string::npos);
+  EXPECT_NE(error_of("- {component: camera, type: offset, onset: 1}").find("not modelled"),
+            std::string::npos);
+  EXPECT_NE(error_of("- {component: lrf, type: off}").find("needs 'onset'"), std::string::npos);
+  EXPECT_NE(error_of("- {component: lrf, type: off, onset: soon}")
+                .find("'onset' must be a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of("{component: lrf}").find("must be a list"), std::string::npos);
 }
 
 }  // namespace
