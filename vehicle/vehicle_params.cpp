@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -21,11 +22,14 @@ std::string where(const std::string& source, const YAML::Mark& m) {
   throw ParamError(where(source, n.Mark()) + ": " + what);
 }
 
+/// Where each key path ("rotor.radius") was read, for locating validation errors.
+using MarkMap = std::map<std::string, YAML::Mark>;
+
 /// Reads the keys of one YAML map into fields; every key must be claimed by a handler.
 class MapReader {
  public:
-  MapReader(const YAML::Node& node, std::string source, std::string path)
-      : node_(node), source_(std::move(source)), path_(std::move(path)) {
+  MapReader(const YAML::Node& node, std::string source, std::string path, MarkMap* marks)
+      : node_(node), source_(std::move(source)), path_(std::move(path)), marks_(marks) {
     if (!node_.IsMap()) fail(source_, node_, "'" + path_ + "' must be a map");
   }
 
@@ -53,7 +57,7 @@ class MapReader {
   }
   void map(const std::string& key, const std::function<void(MapReader&)>& body) {
     claim(key, [&](const YAML::Node& v) {
-      MapReader sub(v, source_, qualified(key));
+      MapReader sub(v, source_, qualified(key), marks_);
       body(sub);
       sub.finish();
     });
@@ -104,12 +108,16 @@ class MapReader {
   void claim(const std::string& key, const std::function<void(const YAML::Node&)>& f) {
     claimed_.insert(key);
     const YAML::Node v = node_[key];
-    if (v) f(v);
+    if (v) {
+      if (marks_ != nullptr) (*marks_)[qualified(key)] = v.Mark();
+      f(v);
+    }
   }
   YAML::Node node_;
   std::string source_;
   std::string path_;
   std::set<std::string> claimed_;
+  MarkMap* marks_ = nullptr;
 };
 
 void read_all(VehicleParams* p, MapReader& r) {
@@ -135,7 +143,7 @@ void read_all(VehicleParams* p, MapReader& r) {
     p->rotors.clear();
     for (const auto& item : seq) {
       RotorPlacement rp;
-      MapReader m(item, r.source(), r.qualified("rotors[]"));
+      MapReader m(item, r.source(), r.qualified("rotors[]"), nullptr);
       m.vec3("position", &rp.position_B);
       m.integer("spin", &rp.spin);
       m.finish();
@@ -267,70 +275,110 @@ void read_all(VehicleParams* p, MapReader& r) {
   });
 }
 
-void require(bool ok, const std::string& source, const std::string& what) {
-  if (!ok) throw ParamError(source + ": " + what);
+/// Names the file, and the line:col of `path` (or of its enclosing map) when it was read.
+struct Locator {
+  const std::string& source;
+  const MarkMap* marks = nullptr;
+};
+
+void require(bool ok, const Locator& loc, const std::string& path, const std::string& what) {
+  if (ok) return;
+  if (loc.marks != nullptr) {
+    for (std::string p = path; !p.empty();) {
+      const auto it = loc.marks->find(p);
+      if (it != loc.marks->end()) throw ParamError(where(loc.source, it->second) + ": " + what);
+      const auto dot = p.rfind('.');
+      p = dot == std::string::npos ? std::string() : p.substr(0, dot);
+    }
+  }
+  throw ParamError(loc.source + ": " + what);
 }
+
+void validate_located(const VehicleParams& v, const Locator& loc);
 
 }  // namespace
 
 void VehicleParams::validate(const std::string& source) const {
-  require(mass > 0.0, source, "mass must be > 0");
-  require(inertia.minCoeff() > 0.0, source, "inertia must be > 0");
-  require(drag_area >= 0.0, source, "drag_area must be >= 0");
-  require(avionics_power >= 0.0, source, "avionics_power must be >= 0");
-  require(!rotors.empty() && rotors.size() <= 8, source, "need 1..8 rotors");
-  if (configuration == Configuration::kCoaxial) {
-    require(rotors.size() == 2, source, "a coaxial vehicle has exactly 2 rotors");
-    require(rotors[0].spin != rotors[1].spin, source, "coaxial rotors must counter-rotate");
+  validate_located(*this, Locator{source, nullptr});
+}
+
+namespace {
+void validate_located(const VehicleParams& v, const Locator& loc) {
+  const auto& [name, configuration, mass, inertia, drag_area, avionics_power, cyclic_m, cyclic_t,
+               site, rotors, rotor, battery, controller, estimator, lrf, camera, gear, wind] = v;
+  (void)name;
+  (void)cyclic_m;
+  (void)cyclic_t;
+  (void)site;
+  (void)controller;
+  require(mass > 0.0, loc, "mass", "mass must be > 0");
+  require(inertia.minCoeff() > 0.0, loc, "inertia", "inertia must be > 0");
+  require(drag_area >= 0.0, loc, "drag_area", "drag_area must be >= 0");
+  require(avionics_power >= 0.0, loc, "avionics_power", "avionics_power must be >= 0");
+  require(!rotors.empty() && rotors.size() <= 8, loc, "rotors", "need 1..8 rotors");
+  if (configuration == VehicleParams::Configuration::kCoaxial) {
+    require(rotors.size() == 2, loc, "rotors", "a coaxial vehicle has exactly 2 rotors");
+    require(rotors[0].spin != rotors[1].spin, loc, "rotors", "coaxial rotors must counter-rotate");
   } else {
-    require(rotors.size() >= 4, source, "a multirotor needs at least 4 rotors");
+    require(rotors.size() >= 4, loc, "rotors", "a multirotor needs at least 4 rotors");
   }
-  require(rotor.radius > 0.0 && rotor.solidity > 0.0 && rotor.thrust_coefficient > 0.0, source,
-          "rotor radius, solidity and thrust_coefficient must be > 0");
-  require(rotor.profile_drag_coefficient >= 0.0 && rotor.induced_power_factor >= 1.0, source,
+  require(rotor.radius > 0.0 && rotor.solidity > 0.0 && rotor.thrust_coefficient > 0.0, loc,
+          "rotor.radius", "rotor radius, solidity and thrust_coefficient must be > 0");
+  require(rotor.profile_drag_coefficient >= 0.0 && rotor.induced_power_factor >= 1.0, loc,
+          "rotor.profile_drag_coefficient",
           "rotor profile_drag_coefficient >= 0 and induced_power_factor >= 1 required");
-  require(rotor.motor_time_constant > 0.0, source, "rotor.motor_time_constant must be > 0");
+  require(rotor.motor_time_constant > 0.0, loc, "rotor.motor_time_constant",
+          "rotor.motor_time_constant must be > 0");
   require(rotor.min_speed >= 0.0 && rotor.idle_speed >= rotor.min_speed &&
               rotor.max_speed > rotor.idle_speed,
-          source, "rotor speeds must satisfy 0 <= min_speed <= idle_speed < max_speed");
-  require(rotor.motor_esc_efficiency > 0.0 && rotor.motor_esc_efficiency <= 1.0, source,
-          "rotor.motor_esc_efficiency must be in (0, 1]");
+          loc, "rotor.max_speed",
+          "rotor speeds must satisfy 0 <= min_speed <= idle_speed < max_speed");
+  require(rotor.motor_esc_efficiency > 0.0 && rotor.motor_esc_efficiency <= 1.0, loc,
+          "rotor.motor_esc_efficiency", "rotor.motor_esc_efficiency must be in (0, 1]");
   const auto& b = battery;
   require(b.capacity_ah > 0.0 && b.exp_capacity_ah > 0.0 &&
               b.exp_capacity_ah < b.nominal_capacity_ah && b.nominal_capacity_ah < b.capacity_ah,
-          source, "battery capacities must satisfy 0 < exp < nominal < capacity");
+          loc, "battery.capacity_ah",
+          "battery capacities must satisfy 0 < exp < nominal < capacity");
   require(b.full_voltage > b.exp_voltage && b.exp_voltage > b.nominal_voltage &&
               b.nominal_voltage > b.cutoff_voltage && b.cutoff_voltage > 0.0,
-          source, "battery voltages must satisfy full > exp > nominal > cutoff > 0");
-  require(b.resistance > 0.0 && b.filter_time_constant > 0.0 && b.nominal_current > 0.0, source,
+          loc, "battery.full_voltage",
+          "battery voltages must satisfy full > exp > nominal > cutoff > 0");
+  require(b.resistance > 0.0 && b.filter_time_constant > 0.0 && b.nominal_current > 0.0, loc,
+          "battery.resistance",
           "battery resistance, filter_time_constant, nominal_current must be > 0");
-  require(b.cells_series >= 1 && b.cells_parallel >= 1, source, "battery cell counts must be >= 1");
-  require(b.initial_soc > 0.0 && b.initial_soc <= 1.0, source, "battery.initial_soc in (0, 1]");
-  require(estimator.update_rate > 0.0, source, "estimator.update_rate must be > 0");
-  require(lrf.min_range >= 0.0 && lrf.max_range > lrf.min_range, source,
+  require(b.cells_series >= 1 && b.cells_parallel >= 1, loc, "battery.cells_series",
+          "battery cell counts must be >= 1");
+  require(b.initial_soc > 0.0 && b.initial_soc <= 1.0, loc, "battery.initial_soc",
+          "battery.initial_soc in (0, 1]");
+  require(estimator.update_rate > 0.0, loc, "estimator.update_rate",
+          "estimator.update_rate must be > 0");
+  require(lrf.min_range >= 0.0 && lrf.max_range > lrf.min_range, loc, "lrf.max_range",
           "lrf ranges must satisfy 0 <= min_range < max_range");
-  require(camera.width > 0 && camera.height > 0 && camera.fx > 0.0 && camera.fy > 0.0, source,
-          "camera width, height, fx, fy must be > 0");
-  require(camera.hole_probability >= 0.0 && camera.hole_probability <= 1.0, source,
-          "camera.hole_probability in [0, 1]");
-  require(lrf.dropout_probability >= 0.0 && lrf.dropout_probability <= 1.0, source,
-          "lrf.dropout_probability in [0, 1]");
-  require(gear.feet_B.size() >= 3, source, "gear needs at least 3 feet");
-  require(controller.offboard_loss_timeout > 0.0 && controller.offboard_min_rate > 0.0, source,
-          "controller offboard timeouts must be > 0");
-  require(wind.gust_sigma >= 0.0 && wind.gust_time_constant > 0.0, source,
+  require(camera.width > 0 && camera.height > 0 && camera.fx > 0.0 && camera.fy > 0.0, loc,
+          "camera.width", "camera width, height, fx, fy must be > 0");
+  require(camera.hole_probability >= 0.0 && camera.hole_probability <= 1.0, loc,
+          "camera.hole_probability", "camera.hole_probability in [0, 1]");
+  require(lrf.dropout_probability >= 0.0 && lrf.dropout_probability <= 1.0, loc,
+          "lrf.dropout_probability", "lrf.dropout_probability in [0, 1]");
+  require(gear.feet_B.size() >= 3, loc, "gear.feet", "gear needs at least 3 feet");
+  require(controller.offboard_loss_timeout > 0.0 && controller.offboard_min_rate > 0.0, loc,
+          "controller.offboard_loss_timeout", "controller offboard timeouts must be > 0");
+  require(wind.gust_sigma >= 0.0 && wind.gust_time_constant > 0.0, loc, "wind.gust_sigma",
           "wind.gust_sigma >= 0 and wind.gust_time_constant > 0 required");
 }
+}  // namespace
 
 void apply_vehicle_overrides(VehicleParams* params, const YAML::Node& overrides,
                              const std::string& source) {
   if (!overrides || overrides.IsNull()) return;
   // All or nothing: work on a copy, so a bad override leaves *params untouched.
   VehicleParams merged = *params;
-  MapReader r(overrides, source, "");
+  MarkMap marks;
+  MapReader r(overrides, source, "", &marks);
   read_all(&merged, r);
   r.finish();
-  merged.validate(source);
+  validate_located(merged, Locator{source, &marks});
   *params = std::move(merged);
 }
 

@@ -66,6 +66,13 @@ TEST(VehicleParams, OverridesMergeAndValidate) {
                ParamError);
   EXPECT_DOUBLE_EQ(p.mass, 28.0);  // all or nothing: the good key was not applied either
   try {
+    apply_vehicle_overrides(&p, YAML::Load("battery:\n  initial_soc: 1.5\n"), "s.yaml");
+    FAIL();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:2:16: battery.initial_soc"), std::string::npos)
+        << e.what();
+  }
+  try {
     apply_vehicle_overrides(&p, YAML::Load("battery:\n  cels: 3\n"), "s.yaml");
     FAIL();
   } catch (const ParamError& e) {
