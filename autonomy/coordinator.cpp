@@ -42,7 +42,11 @@ class Coordinator::Relay final : public fsm::FsmObserver {
  public:
   explicit Relay(Coordinator* c) : c_(c) {}
   void on_event(const fsm::TransitionRecord& r) override {
-    if (r.outcome == fsm::EventOutcome::kTransition) c_->transitions_.push_back(r);
+    // The log is bounded (a pathological re-entry loop must not grow memory without end);
+    // the observer still sees every record.
+    if (r.outcome == fsm::EventOutcome::kTransition &&
+        c_->transitions_.size() < kMaxRecordedTransitions)
+      c_->transitions_.push_back(r);
     if (c_->observer_ != nullptr) c_->observer_->on_transition(r);
   }
 

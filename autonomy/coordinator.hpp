@@ -120,7 +120,10 @@ class Coordinator {
   [[nodiscard]] const Healthguard& healthguard() const { return healthguard_; }
   /// The Landing Site Manager (nullptr when disabled).
   [[nodiscard]] lsd::LandingSiteManager* landing_site_manager() { return lsd_.get(); }
-  /// Every transition so far (outcome kTransition only), in order.
+  /// At most this many transitions are kept by transitions().
+  static constexpr std::size_t kMaxRecordedTransitions = 4096;
+  /// Every transition so far (outcome kTransition only), in order (the first
+  /// kMaxRecordedTransitions).
   [[nodiscard]] const std::vector<fsm::TransitionRecord>& transitions() const {
     return transitions_;
   }

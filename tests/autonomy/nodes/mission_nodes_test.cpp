@@ -1,0 +1,173 @@
+// Mission nodes on small trees over the FakeConnector: each node's contract.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "autonomy/bt/factory.hpp"
+#include "autonomy/lsd/landing_site.hpp"
+#include "autonomy/nodes/register_mission_nodes.hpp"
+#include "autonomy/testing/fake_connector.hpp"
+
+namespace msh::autonomy::nodes {
+namespace {
+
+constexpr TimeNs kMs = 1'000'000;
+
+struct Rig {
+  testing::FakeConnector vehicle;
+  GlobalBlackboard blackboard;
+  MissionPlan plan;
+  MissionContext ctx;
+  bt::Factory factory;
+  std::vector<Event> posted;
+  Rig() {
+    ctx.connector = &vehicle;
+    ctx.blackboard = &blackboard;
+    ctx.plan = &plan;
+    ctx.post_event = [this](const Event& e) { posted.push_back(e); };
+    register_mission_nodes(factory, &ctx);
+    factory.set_clock([this] { return vehicle.now(); });
+  }
+  bt::Tree tree(const std::string& body) {
+    const std::string id = "T" + std::to_string(trees++);
+    return factory.create_tree_from_text("<root BTCPP_format=\"4\" main_tree_to_execute=\"" + id +
+                                             "\"><BehaviorTree ID=\"" + id + "\">" + body +
+                                             "</BehaviorTree></root>",
+                                         blackboard.scope());
+  }
+  int trees = 0;
+  // Ticks at 20 Hz (advancing the vehicle) until the root ends or `limit` ticks.
+  bt::NodeStatus run(bt::Tree& t, int limit = 20000) {
+    bt::NodeStatus s = bt::NodeStatus::kRunning;
+    for (int i = 0; i < limit && s == bt::NodeStatus::kRunning; ++i) {
+      s = t.tick_once();
+      vehicle.advance(50 * kMs);
+    }
+    return s;
+  }
+};
+
+TEST(MissionNodes, HealthCheckFailsOnLowBatteryOrBadEstimate) {
+  Rig rig;
+  bt::Tree t = rig.tree("<HealthCheck min_soc=\"0.5\"/>");
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kSuccess);
+  rig.vehicle.mutable_telemetry().battery.state_of_charge = 0.4;
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kFailure);
+  rig.vehicle.mutable_telemetry().battery.state_of_charge = 0.9;
+  rig.vehicle.mutable_telemetry().estimate.confidence = 0.1;
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kFailure);
+}
+
+TEST(MissionNodes, TakeoffTimeoutFromDistanceAndSpeed) {
+  Rig rig;
+  bt::Tree t = rig.tree("<ComputeTakeoffTimeout altitude=\"12\" speed=\"2\" timeout_ms=\"{ms}\"/>");
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kSuccess);
+  // factor 2 * 12 m / 2 m/s + 5 s slack = 17 s.
+  EXPECT_EQ(t.blackboard()->get<unsigned>("ms"), 17000U);
+}
+
+TEST(MissionNodes, OffboardArmTakeoffClimbsToTheTarget) {
+  Rig rig;
+  bt::Tree t =
+      rig.tree("<Sequence><SetMode mode=\"Offboard\"/><Arm/><Takeoff altitude=\"4\"/></Sequence>");
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
+  EXPECT_TRUE(rig.vehicle.telemetry().armed);
+  EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.z(), 4.0, 0.35);
+  EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.x(), 0.0, 1e-9);  // lateral hold
+}
+
+TEST(MissionNodes, ArmRefusedFailsAfterTheModeTimeout) {
+  Rig rig;
+  rig.vehicle.set_refuse_arm(true);
+  bt::Tree t = rig.tree("<Arm/>");
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kFailure);
+  EXPECT_GE(rig.vehicle.now(), 3000 * kMs);  // mode_timeout_s = 3
+}
+
+TEST(MissionNodes, SelectLandingSiteClosestAndMostConfident) {
+  Rig rig;
+  lsd::LandingSite near;
+  near.id = 4;
+  near.position = {2.0, 0.0, 0.0};
+  near.confidence = 0.5;
+  lsd::LandingSite good;
+  good.id = 9;
+  good.position = {30.0, 0.0, 0.0};
+  good.confidence = 0.9;
+  rig.blackboard.set("landing_sites", std::vector<lsd::LandingSite>{good, near});
+  bt::Tree closest = rig.tree("<SelectLandingSite strategy=\"closest\" site_id=\"{id}\"/>");
+  EXPECT_EQ(closest.tick_once(), bt::NodeStatus::kSuccess);
+  EXPECT_EQ(closest.blackboard()->get<int>("id"), 4);
+  bt::Tree best = rig.tree("<SelectLandingSite strategy=\"most_confident\" site_id=\"{id}\"/>");
+  EXPECT_EQ(best.tick_once(), bt::NodeStatus::kSuccess);
+  EXPECT_EQ(best.blackboard()->get<int>("id"), 9);
+  rig.blackboard.set("landing_sites", std::vector<lsd::LandingSite>{});
+  bt::Tree none = rig.tree("<SelectLandingSite site_id=\"{id}\"/>");
+  EXPECT_EQ(none.tick_once(), bt::NodeStatus::kFailure);
+}
+
+TEST(MissionNodes, EmergencyDescendGoesDownAtTheCurrentPosition) {
+  Rig rig;
+  auto& tm = rig.vehicle.mutable_telemetry();
+  tm.estimate.p_W = {7.0, -3.0, 6.0};
+  tm.armed = true;
+  tm.landed = LandedState::kInAir;
+  bt::Tree t = rig.tree("<EmergencyDescend/>");
+  const TimeNs t0 = rig.vehicle.now();
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
+  EXPECT_EQ(rig.vehicle.telemetry().landed, LandedState::kOnGround);
+  EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.x(), 7.0, 1e-6);
+  EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.y(), -3.0, 1e-6);
+  // 6 m at 1.5 m/s is 4 s (+ the OFFBOARD switch): rapid, not AUTO.LAND's 0.7 m/s (8.6 s).
+  EXPECT_LT(rig.vehicle.now() - t0, 5000 * kMs);
+}
+
+TEST(MissionNodes, MissionLegsAndConditionalTasks) {
+  Rig rig;
+  Waypoint a;
+  a.p_W = {10.0, 0.0, 5.0};
+  a.speed_mps = 5.0;
+  a.acceptance_radius_m = 0.3;
+  Task gated;
+  gated.payload = ScienceTask{"extra", 30.0, std::nullopt};
+  gated.condition = Condition{"operator.approved", Condition::Op::kEq, true};
+  a.tasks.push_back(gated);
+  rig.plan.waypoints = {a};
+  auto& tm = rig.vehicle.mutable_telemetry();
+  tm.armed = true;
+  tm.landed = LandedState::kInAir;
+  tm.estimate.p_W = {0.0, 0.0, 5.0};
+  bt::Tree t = rig.tree(
+      "<Sequence><LoadMission/><SetMode mode=\"Offboard\"/>"
+      "<Repeat num_cycles=\"{@waypoint_count}\"><Sequence>"
+      "<FlyToWaypoint index=\"{@mission_index}\"/>"
+      "<ExecuteWaypointTasks index=\"{@mission_index}\"/>"
+      "<NextWaypoint index=\"{@mission_index}\"/></Sequence></Repeat>"
+      "<MissionComplete/></Sequence>");
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
+  const TimeNs unapproved = rig.vehicle.now();
+  EXPECT_LT(unapproved, 5000 * kMs);  // 10 m at 5 m/s, no 30 s observation
+  EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.x(), 10.0, 0.3);
+  EXPECT_EQ(rig.blackboard.get<int>("mission_index"), 1);
+
+  // Approved: the 30 s observation runs.
+  rig.blackboard.set("operator.approved", true);
+  rig.vehicle.mutable_telemetry().estimate.p_W = {0.0, 0.0, 5.0};
+  t.halt();
+  const TimeNs start = rig.vehicle.now();
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
+  EXPECT_GT(rig.vehicle.now() - start, 30'000 * kMs);
+}
+
+TEST(MissionNodes, PostEventRaisesAnInternalEvent) {
+  Rig rig;
+  bt::Tree t = rig.tree("<PostEvent event=\"LandingSiteSearchFailed\"/>");
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kSuccess);
+  ASSERT_EQ(rig.posted.size(), 1U);
+  EXPECT_EQ(rig.posted[0].name, "LandingSiteSearchFailed");
+  EXPECT_EQ(rig.posted[0].source, EventSource::kBehaviorTree);
+}
+
+}  // namespace
+}  // namespace msh::autonomy::nodes
