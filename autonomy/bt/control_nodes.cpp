@@ -109,6 +109,50 @@ NodeStatus ReactiveFallbackNode::tick() {
   return tick_reactive(NodeStatus::kSuccess);
 }
 
+// --- IfThenElse / WhileDoElse -----------------------------------------------------------------
+NodeStatus IfThenElseNode::tick() {
+  set_status(NodeStatus::kRunning);
+  if (branch_ == 0) {
+    const NodeStatus c = child(0)->execute_tick();
+    if (c == NodeStatus::kRunning) return c;
+    if (c == NodeStatus::kSuccess) {
+      branch_ = 1;
+    } else if (c == NodeStatus::kFailure && child_count() == 3) {
+      branch_ = 2;
+    } else {
+      reset_children();
+      return c;  // Failure without an else branch, or Skipped
+    }
+  }
+  const NodeStatus s = child(branch_)->execute_tick();
+  if (s == NodeStatus::kRunning) return s;
+  reset_children();
+  branch_ = 0;
+  return s;
+}
+
+void IfThenElseNode::halt() {
+  branch_ = 0;
+  ControlNode::halt();
+}
+
+NodeStatus WhileDoElseNode::tick() {
+  set_status(NodeStatus::kRunning);
+  const NodeStatus c = child(0)->execute_tick();
+  if (c == NodeStatus::kRunning) return c;
+  NodeStatus s = c;
+  if (c == NodeStatus::kSuccess) {
+    if (child_count() == 3) halt_child(2);
+    s = child(1)->execute_tick();
+  } else if (c == NodeStatus::kFailure && child_count() == 3) {
+    halt_child(1);
+    s = child(2)->execute_tick();
+  }
+  if (s == NodeStatus::kRunning) return s;
+  reset_children();
+  return s;
+}
+
 // --- Parallel ------------------------------------------------------------------------------
 PortsList ParallelNode::provided_ports() {
   return {input_port<int>("success_count", -1,

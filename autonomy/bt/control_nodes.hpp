@@ -97,6 +97,28 @@ class ReactiveFallbackNode final : public ControlNode {
   NodeStatus tick() override;
 };
 
+/// <IfThenElse>: 2 or 3 children. If the first succeeds tick the second, else the third (or
+/// fail when there is none); the branch taken runs to completion.
+class IfThenElseNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ private:
+  NodeStatus tick() override;
+  void halt() override;
+  std::size_t branch_ = 0;
+};
+
+/// <WhileDoElse>: 2 or 3 children. The condition (first) is re-ticked every tick; on Success the
+/// second runs (the third is halted), on Failure the third (or Failure) and the second is halted.
+class WhileDoElseNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ private:
+  NodeStatus tick() override;
+};
+
 /// <Parallel success_count="-1" failure_count="1">: ticks all unfinished children each tick;
 /// Success when success_count children succeeded, Failure when failure_count failed or success
 /// became impossible. Negative thresholds count from the number of children (-1 = all).

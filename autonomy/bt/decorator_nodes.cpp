@@ -193,6 +193,14 @@ NodeStatus RunOnceNode::tick() {
   return s;
 }
 
+// --- KeepRunningUntilFailure -----------------------------------------------------------------
+NodeStatus KeepRunningUntilFailureNode::tick() {
+  set_status(NodeStatus::kRunning);
+  const NodeStatus s = child()->execute_tick();
+  if (is_completed(s)) reset_child();
+  return s == NodeStatus::kSuccess ? NodeStatus::kRunning : s;
+}
+
 // --- SubTree --------------------------------------------------------------------------------
 NodeStatus SubTreeNode::tick() {
   if (status() == NodeStatus::kIdle) set_status(NodeStatus::kRunning);

@@ -136,6 +136,15 @@ class RunOnceNode final : public DecoratorNode {
   NodeStatus result_ = NodeStatus::kIdle;
 };
 
+/// <KeepRunningUntilFailure>: Running while the child succeeds; Failure when it fails.
+class KeepRunningUntilFailureNode final : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ private:
+  NodeStatus tick() override;
+};
+
 /// <SubTree ID="X">: the root of subtree X's instance, with its own blackboard scope.
 class SubTreeNode final : public DecoratorNode {
  public:

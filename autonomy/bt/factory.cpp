@@ -371,6 +371,12 @@ TreeNode* Factory::Impl::build_node(const XMLElement* e, const TreeDef& def,
     case NodeCategory::kSubTree:
       break;
   }
+  if (m.max_children > 0 && (static_cast<std::size_t>(n) < m.min_children ||
+                             static_cast<std::size_t>(n) > m.max_children)) {
+    error_at(def.file, e,
+             "node '" + id + "' must have " + std::to_string(m.min_children) + " to " +
+                 std::to_string(m.max_children) + " children, has " + std::to_string(n));
+  }
   const char* name_attr = e->Attribute("name");
   const std::string name = name_attr != nullptr ? name_attr : id;
 
@@ -441,6 +447,19 @@ Factory::Factory() : impl_(std::make_unique<Impl>()) {
   register_node_type<ForceSuccessNode>("ForceSuccess");
   register_node_type<ForceFailureNode>("ForceFailure");
   register_node_type<RunOnceNode>("RunOnce");
+  register_node_type<KeepRunningUntilFailureNode>("KeepRunningUntilFailure");
+  register_node_type<SleepNode>("Sleep");
+  set_leaf_outcomes("Sleep", {true, false});
+  for (const char* id : {"IfThenElse", "WhileDoElse"}) {
+    NodeManifest m{id, NodeCategory::kControl, {}, "2 or 3 children: condition, then, else", {}};
+    m.min_children = 2;
+    m.max_children = 3;
+    const bool ite = std::string_view(id) == "IfThenElse";
+    register_builder(std::move(m), [ite](const std::string& name, const NodeConfig& config) {
+      if (ite) return std::unique_ptr<TreeNode>(std::make_unique<IfThenElseNode>(name, config));
+      return std::unique_ptr<TreeNode>(std::make_unique<WhileDoElseNode>(name, config));
+    });
+  }
   NodeManifest ok{"AlwaysSuccess", NodeCategory::kAction, {}, "returns Success", {true, false}};
   register_builder(std::move(ok), [](const std::string& name, const NodeConfig& config) {
     return std::unique_ptr<TreeNode>(std::make_unique<AlwaysSuccessNode>(name, config));

@@ -29,6 +29,9 @@ struct NodeManifest {
   PortsList ports;
   std::string description;
   LeafOutcomes outcomes;  // leaves only (analyze_outcomes)
+  /// Allowed number of children (0, 0: the category's rule: leaf 0, decorator 1, control >= 1).
+  std::size_t min_children = 0;
+  std::size_t max_children = 0;
 };
 
 /// True when T declares `static PortsList provided_ports()`.
@@ -40,7 +43,8 @@ concept HasProvidedPorts = requires {
 /// Registers node types by ID and builds trees from BehaviorTree.CPP v4 XML. The built-in nodes
 /// (Sequence, ReactiveSequence, SequenceWithMemory, Fallback, ReactiveFallback, Parallel,
 /// Inverter, RetryUntilSuccessful, Repeat, Timeout, Delay, ForceSuccess, ForceFailure,
-/// RunOnce, AlwaysSuccess, AlwaysFailure, SubTree) are registered on construction.
+/// RunOnce, KeepRunningUntilFailure, IfThenElse, WhileDoElse, AlwaysSuccess, AlwaysFailure,
+/// Sleep, SubTree) are registered on construction.
 /// Every load/build problem throws LoadError("file:line: message").
 class Factory {
  public:

@@ -51,4 +51,23 @@ NodeStatus SimpleConditionNode::on_tick() {
   return functor_(*this);
 }
 
+PortsList SleepNode::provided_ports() {
+  return {input_port<unsigned>("msec", "sleep [ms] on the tree clock")};
+}
+
+NodeStatus SleepNode::on_start() {
+  unsigned msec = 0;
+  if (!get_input("msec", &msec)) fail("msec is not set");
+  if (msec == 0) return NodeStatus::kSuccess;
+  if (config().context == nullptr || !config().context->clock) {
+    fail("Sleep needs a clock: Tree::set_clock or Factory::set_clock");
+  }
+  until_ = now() + static_cast<TimeNs>(msec) * 1'000'000;
+  return NodeStatus::kRunning;
+}
+
+NodeStatus SleepNode::on_running() {
+  return now() >= until_ ? NodeStatus::kSuccess : NodeStatus::kRunning;
+}
+
 }  // namespace msh::autonomy::bt

@@ -100,4 +100,18 @@ class AlwaysFailureNode final : public SyncActionNode {
   NodeStatus on_tick() override { return NodeStatus::kFailure; }
 };
 
+/// <Sleep msec="T">: Running for T ms on the tree clock, then Success (msec 0: at once).
+class SleepNode final : public StatefulActionNode {
+ public:
+  using StatefulActionNode::StatefulActionNode;
+  /// Ports: msec (unsigned, required).
+  static PortsList provided_ports();
+
+ private:
+  NodeStatus on_start() override;
+  NodeStatus on_running() override;
+  void on_halted() override {}
+  TimeNs until_ = 0;
+};
+
 }  // namespace msh::autonomy::bt

@@ -114,6 +114,31 @@ TreeOutcomes analyze_parallel(const TreeNode& n) {
   return o;
 }
 
+/// IfThenElse / WhileDoElse: the condition's Success leads to the second child, its Failure to
+/// the third (or Failure when there are two children).
+TreeOutcomes analyze_if_then_else(const TreeNode& n) {
+  const auto kids = n.children();
+  const TreeOutcomes c = analyze(*kids[0]);
+  TreeOutcomes o;
+  if (c.can_run_forever) set_forever(&o, c);
+  auto take = [&o](const TreeOutcomes& b) {
+    o.can_succeed = o.can_succeed || b.can_succeed;
+    o.can_fail = o.can_fail || b.can_fail;
+    o.can_skip = o.can_skip || b.can_skip;
+    if (b.can_run_forever) set_forever(&o, b);
+  };
+  if (c.can_succeed) take(analyze(*kids[1]));
+  if (c.can_fail) {
+    if (kids.size() == 3) {
+      take(analyze(*kids[2]));
+    } else {
+      o.can_fail = true;
+    }
+  }
+  o.can_skip = o.can_skip || c.can_skip;
+  return o;
+}
+
 TreeOutcomes analyze(const TreeNode& n) {
   const std::string& id = n.registration_id();
   const auto kids = n.children();
@@ -132,6 +157,7 @@ TreeOutcomes analyze(const TreeNode& n) {
       }
       if (id == "Fallback" || id == "ReactiveFallback") return compose_ordered(n, false);
       if (id == "Parallel") return analyze_parallel(n);
+      if (id == "IfThenElse" || id == "WhileDoElse") return analyze_if_then_else(n);
       // Unknown control node: anything its children can do, plus either result.
       o.can_succeed = o.can_fail = true;
       for (const TreeNode* c : kids) {
@@ -177,6 +203,9 @@ TreeOutcomes analyze(const TreeNode& n) {
         set_forever(&o, n, "RetryUntilSuccessful num_attempts=-1 without a Timeout above");
       }
     }
+  } else if (id == "KeepRunningUntilFailure") {
+    o.can_succeed = false;
+    if (c.can_succeed) set_forever(&o, n, "KeepRunningUntilFailure whose child may always succeed");
   } else if (id == "RunOnce") {
     if (literal_int(n, "then_skip").value_or(1) != 0) o.can_skip = true;
   } else if (id != "Delay") {

@@ -216,6 +216,13 @@ INSTANTIATE_TEST_SUITE_P(
         OutcomeCase{"<Parallel><Repeat "
                     "num_cycles=\"-1\"><AlwaysSuccess/></Repeat><AlwaysSuccess/></Parallel>",
                     false, false, true, "/Parallel/Repeat"},
+        OutcomeCase{"<IfThenElse><Act/><AlwaysSuccess/></IfThenElse>", true, true, false, ""},
+        OutcomeCase{"<IfThenElse><AlwaysSuccess/><AlwaysSuccess/><AlwaysFailure/></IfThenElse>",
+                    true, false, false, ""},
+        OutcomeCase{"<WhileDoElse><Act/><KeepRunningUntilFailure><AlwaysSuccess/>"
+                    "</KeepRunningUntilFailure><AlwaysFailure/></WhileDoElse>",
+                    false, true, true, "/KeepRunningUntilFailure"},
+        OutcomeCase{"<Sleep msec=\"5\"/>", true, false, false, ""},
         OutcomeCase{"<Parallel success_count=\"2\" "
                     "failure_count=\"2\"><Act/><Act/><AlwaysFailure/></Parallel>",
                     true, true, false, ""}));

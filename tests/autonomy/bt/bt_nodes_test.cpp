@@ -350,3 +350,69 @@ TEST(BtNodesSkip, ReactiveSequenceSkipsMarkedCondition) {
 
 }  // namespace
 }  // namespace msh::autonomy::bt
+
+namespace msh::autonomy::bt {
+namespace {
+
+constexpr TimeNs kMsec = 1'000'000;
+
+TEST(BtNodesMore, IfThenElseRunsTheChosenBranchToCompletion) {
+  testing::ProbeFactory pf;
+  Tree t =
+      pf.build(R"(<IfThenElse><Cond name="C"/><Act name="Then"/><Act name="Else"/></IfThenElse>)");
+  pf.probes["Then"].start_result = NodeStatus::kRunning;
+  EXPECT_EQ(t.tick_once(), NodeStatus::kRunning);
+  pf.probes["C"].start_result = NodeStatus::kFailure;  // not re-evaluated while Then runs
+  pf.probes["Then"].running_result = NodeStatus::kFailure;
+  EXPECT_EQ(t.tick_once(), NodeStatus::kFailure);
+  EXPECT_EQ(pf.probes["C"].starts, 1);
+  EXPECT_EQ(t.tick_once(), NodeStatus::kSuccess);  // condition fails: the else branch
+  EXPECT_EQ(pf.probes["Else"].starts, 1);
+  Tree two = pf.build(R"(<IfThenElse><AlwaysFailure/><Act name="X"/></IfThenElse>)");
+  EXPECT_EQ(two.tick_once(), NodeStatus::kFailure);
+}
+
+TEST(BtNodesMore, WhileDoElseReEvaluatesAndHaltsTheOtherBranch) {
+  testing::ProbeFactory pf;
+  Tree t =
+      pf.build(R"(<WhileDoElse><Cond name="C"/><Act name="Do"/><Act name="Else"/></WhileDoElse>)");
+  pf.probes["Do"].start_result = NodeStatus::kRunning;
+  pf.probes["Else"].start_result = NodeStatus::kRunning;
+  EXPECT_EQ(t.tick_once(), NodeStatus::kRunning);
+  pf.probes["C"].start_result = NodeStatus::kFailure;
+  EXPECT_EQ(t.tick_once(), NodeStatus::kRunning);
+  EXPECT_EQ(pf.probes["Do"].halts, 1);
+  EXPECT_EQ(pf.probes["Else"].starts, 1);
+}
+
+TEST(BtNodesMore, KeepRunningUntilFailureAndSleep) {
+  testing::ProbeFactory pf;
+  Tree k = pf.build(R"(<KeepRunningUntilFailure><Act name="A"/></KeepRunningUntilFailure>)");
+  EXPECT_EQ(k.tick_once(), NodeStatus::kRunning);
+  EXPECT_EQ(k.tick_once(), NodeStatus::kRunning);
+  EXPECT_EQ(pf.probes["A"].starts, 2);
+  pf.probes["A"].start_result = NodeStatus::kFailure;
+  EXPECT_EQ(k.tick_once(), NodeStatus::kFailure);
+
+  Tree s = pf.build(R"(<Sleep msec="30"/>)");
+  pf.clock_ns = 0;
+  EXPECT_EQ(s.tick_once(), NodeStatus::kRunning);
+  pf.clock_ns = 29 * kMsec;
+  EXPECT_EQ(s.tick_once(), NodeStatus::kRunning);
+  pf.clock_ns = 30 * kMsec;
+  EXPECT_EQ(s.tick_once(), NodeStatus::kSuccess);
+}
+
+TEST(BtNodesMore, IfThenElseChildCountIsLoadError) {
+  testing::ProbeFactory pf;
+  try {
+    Tree t = pf.build(R"(<IfThenElse><AlwaysSuccess/></IfThenElse>)");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.message(), "node 'IfThenElse' must have 2 to 3 children, has 1");
+  }
+}
+
+}  // namespace
+}  // namespace msh::autonomy::bt
