@@ -130,7 +130,11 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
     }
     p.z() = h - lowest_foot + 1e-4;
   }
-  const Eigen::Quaterniond q(Eigen::AngleAxisd(config.start_yaw, Eigen::Vector3d::UnitZ()));
+  Eigen::Quaterniond q(Eigen::AngleAxisd(config.start_yaw, Eigen::Vector3d::UnitZ()));
+  if (!config.start_on_ground) {
+    q = q * Eigen::AngleAxisd(config.start_pitch, Eigen::Vector3d::UnitY()) *
+        Eigen::AngleAxisd(config.start_roll, Eigen::Vector3d::UnitX());
+  }
   dBodySetPosition(o.body, p.x(), p.y(), p.z());
   const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
   dBodySetQuaternion(o.body, dq);

@@ -28,7 +28,9 @@ struct VehicleSimConfig {
   std::uint64_t trial_index = 0;
   Eigen::Vector3d start_p_W = Eigen::Vector3d::Zero();  // xy, and z when not on the ground [m]
   double start_yaw = 0.0;                               // ENU heading [rad]
-  bool start_on_ground = true;                          // z from the terrain: feet resting on it
+  double start_roll = 0.0;      // about body x, when not on the ground [rad]
+  double start_pitch = 0.0;     // about body y, when not on the ground [rad]
+  bool start_on_ground = true;  // z from the terrain: feet resting on it
   /// Terrain contact geometry shared by the campaign; null = flat ground at ground_z.
   const OdeTerrain* terrain = nullptr;
   double ground_z = 0.0;  // [m], with terrain == nullptr

@@ -168,5 +168,29 @@ TEST(Crash, FreeFallImpactIsACrash) {
   EXPECT_FALSE(f.sim->fc().arm());
 }
 
+TEST(Crash, TiltedTouchdownIsACrash) {
+  // Dropped from 10 cm: a gentle 0.9 m/s contact, but 0.5 rad of tilt (> 0.35 limit).
+  auto c = config(preset("ingenuity"));
+  c.start_on_ground = false;
+  c.start_roll = 0.5;
+  c.start_p_W = Eigen::Vector3d(0, 0, 0.2 * std::cos(0.5) + 0.25 * std::sin(0.5) + 0.03 + 0.1);
+  Flyer f(c);
+  f.run(1.0);
+  EXPECT_TRUE(f.sim->contact().crashed);
+  EXPECT_EQ(f.sim->contact().crash_reason, "touchdown_tilt");
+  EXPECT_LT(-f.sim->contact().touchdown_v_W.z(), 1.5);
+  EXPECT_NEAR(f.sim->contact().touchdown_tilt, 0.5, 0.01);
+}
+
+TEST(Crash, LevelSlowTouchdownIsNot) {
+  auto c = config(preset("ingenuity"));
+  c.start_on_ground = false;
+  c.start_p_W = Eigen::Vector3d(0, 0, 0.2 + 0.03 + 0.1);
+  Flyer f(c);
+  f.run(1.0);
+  EXPECT_FALSE(f.sim->contact().crashed);
+  EXPECT_EQ(f.sim->contact().touchdowns, 1);
+}
+
 }  // namespace
 }  // namespace msh::vehicle
