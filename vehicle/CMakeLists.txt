@@ -1,8 +1,8 @@
 # msh_vehicle: ODE multirotor on Mars, rotor power, battery, PX4-like flight controller,
 # estimator model, LRF and camera models, faults as data. ODE stays private (pimpl).
 find_package(PkgConfig REQUIRED)
-# Debian's libode-dev is built in double precision (ode.pc: precision=dDOUBLE); we define it
-# explicitly so our dReal is the library's.
+# Debian's libode-dev is built in double precision (ode.pc: precision=dDOUBLE, and
+# ode/precision.h defaults to dDOUBLE); vehicle_sim.cpp static_asserts dReal == double.
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(yaml-cpp REQUIRED)
 msh_library(msh_vehicle vehicle
@@ -11,4 +11,3 @@ msh_library(msh_vehicle vehicle
           land_detector.cpp flight_controller.cpp ode_terrain.cpp vehicle_sim.cpp
   DEPS msh_engine msh_terrain Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::ODE yaml-cpp)
-target_compile_definitions(msh_vehicle PRIVATE dDOUBLE)

@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <type_traits>
 
 #include <ode/ode.h>
 
 #include "engine/rng.hpp"
 #include "vehicle/mars_atmosphere.hpp"
 #include "vehicle/ode_terrain.hpp"
+
+static_assert(std::is_same_v<dReal, double>,
+              "msh needs ODE built in double precision (pkg-config ode: precision=dDOUBLE)");
 
 namespace msh::vehicle {
 namespace {
