@@ -6,6 +6,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "hardware/mavlink/channel.hpp"
 #include "hardware/mavlink/messages.hpp"
@@ -67,6 +68,16 @@ TEST(Transport, UdpServerAnswersTheClientItHeard) {
   EXPECT_EQ(back, 1);
   EXPECT_EQ(companion.frames_sent(), 1U);
   EXPECT_EQ(sim.send_failures(), 1U);
+
+  // Sequence numbers run on per channel (and wrap at 256).
+  std::vector<std::uint8_t> seqs;
+  for (int i = 0; i < 3; ++i)
+    ASSERT_TRUE(companion.send(hb));
+  for (int i = 0; i < 100 && seqs.size() < 3; ++i) {
+    sim.poll([&](const Frame& f) { seqs.push_back(f.header.seq); });
+  }
+  EXPECT_EQ(seqs, (std::vector<std::uint8_t>{1, 2, 3}));
+  EXPECT_EQ(sim.stats().frames, 4U);
 }
 
 TEST(Transport, SerialOverAPseudoTerminal) {
