@@ -3,9 +3,9 @@
 // scored with the terrain's HazardMap. Prints precision and recall; asserts zero unsafe sites
 // among those selected for landing.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
-#include <set>
 #include <utility>
 #include <vector>
 
@@ -88,14 +88,24 @@ DepthFrame cast_frame(const terrain::RayCaster& caster, const Eigen::Vector3d& p
 Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& limits) {
   const terrain::Terrain world = terrain::TerrainGenerator(terrain_params(index))
                                      .generate(1000 + static_cast<std::uint64_t>(index));
-  const terrain::HazardMap truth(world, limits);
+  // assess() / is_safe() are exact and never read the precomputed grid: on demand skips it.
+  const terrain::HazardMap truth(world, limits, terrain::HazardMap::Grid::kOnDemand);
   const terrain::HeightmapRayCaster caster(world.heightmap);
   LandingSiteManager lsm(params);
   test::TestRng rng(77 + static_cast<std::uint64_t>(index));
   Score score;
   std::map<int, LandingSite> detected;  // every site ever offered, as last seen
-  std::set<std::pair<long, long>> observed;
-  std::set<std::pair<long, long>> marked_safe;
+  // Every LSD cell ever observed / ever marked safe, keyed by its world cell index, on a dense
+  // grid over the terrain grown by the map's extent (a std::set here cost a tenth of the test).
+  const double res = params.map_resolution;
+  const double reach = params.map_resolution * params.map_cells;
+  const long kx0 = std::lround(std::floor((world.heightmap.min_xy().x() - reach) / res));
+  const long ky0 = std::lround(std::floor((world.heightmap.min_xy().y() - reach) / res));
+  const long nx = std::lround(std::ceil((world.heightmap.max_xy().x() + reach) / res)) - kx0;
+  const long ny = std::lround(std::ceil((world.heightmap.max_xy().y() + reach) / res)) - ky0;
+  constexpr std::uint8_t kObserved = 1U;
+  constexpr std::uint8_t kMarkedSafe = 2U;
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(nx * ny), 0U);
   const double altitude = 10.0;
   const Eigen::Quaterniond q = test::tilted(M_PI / 4.0, 0.0);  // 45 deg down, looking east
   TimeNs stamp = 0;
@@ -115,12 +125,14 @@ Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& 
           continue;
         }
         const Eigen::Vector2d xy = g.centre(c, r);
-        const std::pair<long, long> key{std::lround(std::floor(xy.x() / g.resolution)),
-                                        std::lround(std::floor(xy.y() / g.resolution))};
-        observed.insert(key);
-        if (h.safe) {
-          marked_safe.insert(key);
+        const long kx = std::lround(std::floor(xy.x() / g.resolution)) - kx0;
+        const long ky = std::lround(std::floor(xy.y() / g.resolution)) - ky0;
+        if (kx < 0 || ky < 0 || kx >= nx || ky >= ny) {
+          ADD_FAILURE() << "LSD cell (" << xy.x() << ", " << xy.y() << ") beyond the tally grid";
+          continue;
         }
+        seen[static_cast<std::size_t>(ky * nx + kx)] |=
+            h.safe ? kObserved | kMarkedSafe : kObserved;
       }
     }
   }
@@ -131,11 +143,14 @@ Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& 
     }
   }
   // Recall of truly safe area among the observed cells (the footprint fully on the map).
-  const double res = params.map_resolution;
-  for (const auto& key : observed) {
-    const double cx = (static_cast<double>(key.first) + 0.5) * res;
-    const double cy = (static_cast<double>(key.second) + 0.5) * res;
-    const bool lsd_safe = marked_safe.count(key) > 0;
+  for (long i = 0; i < nx * ny; ++i) {
+    const std::uint8_t f = seen[static_cast<std::size_t>(i)];
+    if ((f & kObserved) == 0U) {
+      continue;
+    }
+    const double cx = (static_cast<double>(kx0 + i % nx) + 0.5) * res;
+    const double cy = (static_cast<double>(ky0 + i / nx) + 0.5) * res;
+    const bool lsd_safe = (f & kMarkedSafe) != 0U;
     const terrain::HazardAssessment a = truth.assess(cx, cy);
     if ((a.flags & terrain::kHazardOutside) != 0) {
       continue;
@@ -172,6 +187,19 @@ Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& 
             "roughness %.3f m, rock %.2f m, flags %u\n",
             index, pick->id, pick->position.x(), pick->position.y(), a.slope_deg, a.roughness,
             a.max_rock_height, static_cast<unsigned>(a.flags));
+        std::printf(
+            "    LSD: slope %.1f deg, roughness %.3f m, rock %.3f m, sigma %.3f m, conf %.2f, "
+            "%d detections; final check %d points, %d rock points, inliers %.2f\n",
+            pick->slope * 180.0 / M_PI, pick->roughness, pick->rock_height, pick->sigma,
+            pick->confidence, pick->detections, check.points, check.rock_points,
+            check.inlier_fraction);
+        for (const terrain::Rock& rk : world.rocks) {
+          const double d = (rk.center - pick->position.head<2>()).norm();
+          if (d < limits.footprint_radius + 0.5 * rk.diameter && rk.height > 0.05) {
+            std::printf("    rock at %.2f m from the centre: height %.3f m, diameter %.2f m\n", d,
+                        rk.height, rk.diameter);
+          }
+        }
       }
       break;
     }
