@@ -1,7 +1,7 @@
 // msh: the command-line front end of the simulator, the campaign runner and the tools.
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <exception>

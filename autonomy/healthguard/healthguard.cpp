@@ -33,7 +33,7 @@ struct MonitorDef {
 //    (Sony US18650VTC4 datasheet). Debounced 2 s because manoeuvres sag the pack briefly.
 //  - Current 40 A: above the pack's continuous rating a landing is due; 2 s debounce.
 //  - Estimator: 2 m 1-sigma position, confidence 0.3, 5-sigma normalised innovation.
-//  - Actuator: 20 % relative speed error for 0.3 s (a stuck or failing rotor).
+//  - Actuator: 20 % relative speed shortfall for 0.3 s (a failing or stuck rotor).
 //  - Link: 3 s = three missed HEARTBEATs at MAVLink's nominal 1 Hz rate (MAVLink heartbeat
 //    protocol, mavlink.io/en/services/heartbeat.html).
 //  - Altimeter residual 2 m over a 2 s window.
@@ -182,6 +182,8 @@ void HealthguardConfig::declare_parameters(ParameterServer* params) {
   }
   params->declare("healthguard.actuator.min_command", c.actuator_min_command, 0.001, 1.0e5,
                   "floor of |commanded| in the relative rotor speed error [rad/s]");
+  params->declare("healthguard.actuator.time_constant", c.actuator_time_constant, 0.0, 10.0,
+                  "first-order motor lag the measured rotor speed is compared against [s]");
   params->declare("healthguard.altimeter.window_s", c.altimeter_window_s, 0.01, 600.0,
                   "altimeter residual window [s]");
   params->declare("healthguard.altimeter.max_slope", c.altimeter_max_slope, 0.0, 100.0,
@@ -209,6 +211,7 @@ HealthguardConfig HealthguardConfig::from_params(const ParameterServer& params) 
     }
   }
   c.actuator_min_command = params.get<double>("healthguard.actuator.min_command");
+  c.actuator_time_constant = params.get<double>("healthguard.actuator.time_constant");
   c.altimeter_window_s = params.get<double>("healthguard.altimeter.window_s");
   c.altimeter_max_slope = params.get<double>("healthguard.altimeter.max_slope");
   c.altimeter_min_agl = params.get<double>("healthguard.altimeter.min_agl");
@@ -239,6 +242,8 @@ void Healthguard::reset() {
     first_value_[i] = 0.0;
   }
   detections_.clear();
+  expected_speed_.fill(0.0);
+  have_actuator_ = false;
   alt_count_ = 0;
   alt_head_ = 0;
 }
@@ -360,13 +365,23 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   update(MonitorId::kEstimatorConfidence, now, true, conf, out);
   update(MonitorId::kEstimatorInnovation, now, est.valid && !std::isnan(innov), innov, out);
 
-  // Actuators: worst relative speed error over the rotors.
+  // Actuators: worst relative speed error over the rotors, against the command passed through
+  // the motor's first-order lag (exact discretisation, alpha = 1 - exp(-dt / tau)).
   const int n = std::clamp(tm.actuators.rotor_count, 0, ActuatorStatus::kMaxRotors);
+  const double dt = have_actuator_ ? static_cast<double>(now - last_actuator_) * 1e-9 : 0.0;
+  const double tau = config_.actuator_time_constant;
+  const double alpha = (tau <= 0.0 || !have_actuator_) ? 1.0 : 1.0 - std::exp(-dt / tau);
+  last_actuator_ = now;
+  have_actuator_ = true;
   double worst = 0.0;
   for (int r = 0; r < n; ++r) {
     const auto ri = static_cast<std::size_t>(r);
-    const double cmd = tm.actuators.commanded[ri];
-    const double err = std::abs(tm.actuators.measured[ri] - cmd) /
+    expected_speed_[ri] += alpha * (tm.actuators.commanded[ri] - expected_speed_[ri]);
+    // Only a shortfall counts: a rotor that cannot reach its (lagged) command is losing thrust;
+    // one still turning faster than a falling command (spool-down at touchdown, a commanded
+    // deceleration) is not a failure.
+    const double cmd = expected_speed_[ri];
+    const double err = std::max(0.0, cmd - tm.actuators.measured[ri]) /
                        std::max(std::abs(cmd), config_.actuator_min_command);
     worst = std::isnan(err) ? std::numeric_limits<double>::infinity() : std::max(worst, err);
   }

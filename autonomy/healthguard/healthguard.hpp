@@ -99,9 +99,13 @@ struct MonitorConfig {
 struct HealthguardConfig {
   std::array<MonitorConfig, kMonitorCount> monitors{};
   double actuator_min_command = 50.0;  // floor of |cmd| in the relative speed error [rad/s]
-  double altimeter_window_s = 2.0;     // residual window W [s]
-  double altimeter_max_slope = 1.0;    // steepest terrain slope expected, tan(angle) [-]
-  double altimeter_min_agl = 0.5;      // LRF readings below this are not used [m]
+  // Motor response the error is measured against: the measured speed is compared with the
+  // command passed through a first-order lag of this time constant (0: the raw command), so a
+  // healthy motor that is still spinning up is not an actuator failure [s].
+  double actuator_time_constant = 0.0;
+  double altimeter_window_s = 2.0;   // residual window W [s]
+  double altimeter_max_slope = 1.0;  // steepest terrain slope expected, tan(angle) [-]
+  double altimeter_min_agl = 0.5;    // LRF readings below this are not used [m]
 
   /// The defaults (the same values declare_parameters declares).
   [[nodiscard]] static HealthguardConfig defaults();
@@ -185,6 +189,9 @@ class Healthguard {
   std::array<AltSample, kAltimeterSlots> alt_ring_{};
   std::size_t alt_count_ = 0;  // samples stored (<= kAltimeterSlots)
   std::size_t alt_head_ = 0;   // index of the newest sample
+  std::array<double, ActuatorStatus::kMaxRotors> expected_speed_{};  // lagged commands [rad/s]
+  TimeNs last_actuator_ = 0;
+  bool have_actuator_ = false;
 };
 
 }  // namespace msh::autonomy

@@ -243,7 +243,8 @@ class DescendBase : public MissionAction {
     Setpoint sp;
     sp.type = Setpoint::Type::kPositionXyVelocityZ;
     sp.p_W = xy_;
-    sp.v_W.z() = -(rapid_ ? cfg().emergency_descent_speed : cfg().descend_speed);
+    const bool fast = rapid_ && agl > cfg().emergency_flare_agl;
+    sp.v_W.z() = -(fast ? cfg().emergency_descent_speed : cfg().descend_speed);
     vehicle().send_setpoint(sp);
     if (tm().mode != FlightMode::kOffboard) {
       if (elapsed() > cfg().mode_timeout_s) return NodeStatus::kFailure;

@@ -19,6 +19,22 @@ const std::vector<lsd::LandingSite>* published_sites(const MissionContext& ctx) 
   return ctx.blackboard->get_ptr<std::vector<lsd::LandingSite>>(keys::kLandingSites);
 }
 
+/// Whether a published site may still be offered: the blackboard copy is refreshed once per
+/// Coordinator step, so a site the final check rejected this step is still listed there.
+bool usable(const MissionContext& ctx, const lsd::LandingSite& site) {
+  return ctx.landing_sites == nullptr || !ctx.landing_sites->is_rejected(site.id);
+}
+
+/// True if at least one published site is usable.
+bool any_usable(const MissionContext& ctx) {
+  const auto* sites = published_sites(ctx);
+  if (sites == nullptr) return false;
+  for (const auto& s : *sites) {
+    if (usable(ctx, s)) return true;
+  }
+  return false;
+}
+
 /// SelectLandingSite strategy="closest|most_confident": picks a site among those published
 /// (ties: lower id, as the Landing Site Manager) and writes its id and position; Failure when
 /// there is none.
@@ -44,12 +60,14 @@ class SelectLandingSite final : public bt::SyncActionNode {
     const lsd::LandingSite* best = nullptr;
     double best_key = std::numeric_limits<double>::infinity();
     for (const lsd::LandingSite& s : *sites) {
+      if (!usable(*ctx_, s)) continue;
       const double key = closest ? (s.position - p).head<2>().squaredNorm() : -s.confidence;
       if (best == nullptr || key < best_key || (key == best_key && s.id < best->id)) {
         best = &s;
         best_key = key;
       }
     }
+    if (best == nullptr) return NodeStatus::kFailure;
     set_output("site_id", best->id);
     set_output("site_position", best->position);
     return NodeStatus::kSuccess;
@@ -115,8 +133,7 @@ class LandingSiteSearch final : public MissionAction {
   }
   NodeStatus on_running() override {
     if (!tm().armed || tm().mode != FlightMode::kOffboard) return finish(false);
-    const auto* sites = published_sites(*ctx_);
-    if (sites != nullptr && !sites->empty()) return finish(true);
+    if (any_usable(*ctx_)) return finish(true);
     if (next_ >= points_.size()) return finish(false);
     if (fly_towards(points_[next_], cfg().search_speed) <= cfg().point_tolerance) ++next_;
     return NodeStatus::kRunning;

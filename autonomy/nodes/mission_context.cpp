@@ -31,6 +31,8 @@ void MissionNodeConfig::declare_parameters(ParameterServer* p) {
   p->declare(key("descend_to_agl"), d.descend_to_agl, 0.0, 20.0, "Descend stops at AGL [m]");
   p->declare(key("emergency_descent_speed"), d.emergency_descent_speed, 0.1, 5.0,
              "EmergencyDescend speed [m/s]");
+  p->declare(key("emergency_flare_agl"), d.emergency_flare_agl, 0.0, 100.0,
+             "EmergencyDescend slows to descend_speed below this AGL [m]");
   p->declare(key("landed_timeout_s"), d.landed_timeout_s, 1.0, 3600.0,
              "WaitLanded gives up after [s]");
   p->declare(key("search_altitude"), d.search_altitude, 1.0, 100.0,
@@ -56,6 +58,7 @@ MissionNodeConfig MissionNodeConfig::from_params(const ParameterServer& p) {
   c.descend_speed = d("descend_speed");
   c.descend_to_agl = d("descend_to_agl");
   c.emergency_descent_speed = d("emergency_descent_speed");
+  c.emergency_flare_agl = d("emergency_flare_agl");
   c.landed_timeout_s = d("landed_timeout_s");
   c.search_altitude = d("search_altitude");
   c.search_radius = d("search_radius");

@@ -28,12 +28,15 @@ struct MissionNodeConfig {
   double descend_speed = 0.7;            // Descend (takeoff abort) [m/s]
   double descend_to_agl = 1.0;           // Descend stops at this height above ground [m]
   double emergency_descent_speed = 1.5;  // EmergencyDescend [m/s]
-  double landed_timeout_s = 120.0;       // WaitLanded gives up after [s]
-  double search_altitude = 8.0;          // LandingSiteSearch (Land state) altitude [m]
-  double search_radius = 15.0;           // [m]
-  double search_spacing = 5.0;           // [m]
-  double search_speed = 2.0;             // [m/s]
-  double point_tolerance = 0.5;          // a pattern point / position is reached within [m]
+  // EmergencyDescend slows to descend_speed below this height, as PX4's land mode slows to
+  // MPC_LAND_SPEED below MPC_LAND_ALT2, so touchdown stays within the gear's impact limit [m].
+  double emergency_flare_agl = 4.0;
+  double landed_timeout_s = 120.0;  // WaitLanded gives up after [s]
+  double search_altitude = 8.0;     // LandingSiteSearch (Land state) altitude [m]
+  double search_radius = 15.0;      // [m]
+  double search_spacing = 5.0;      // [m]
+  double search_speed = 2.0;        // [m/s]
+  double point_tolerance = 0.5;     // a pattern point / position is reached within [m]
 
   /// Declares every `autonomy.nodes.*` parameter with its default and range.
   static void declare_parameters(ParameterServer* params);

@@ -219,6 +219,45 @@ TEST(Healthguard, ActuatorRotorSlowdown) {
   EXPECT_LT(a[0].measurement, 0.35);
 }
 
+// A healthy motor with a 0.1 s lag following a step in its command: the raw speed error is
+// above 20 % for longer than the debounce, the error against the lagged command is not.
+TEST(Healthguard, ActuatorLagOfAHealthyMotorIsNotAFailure) {
+  const auto healthy_motor = [](double t, VehicleTelemetry* tm) {
+    for (int r = 0; r < tm->actuators.rotor_count; ++r) {
+      const auto i = static_cast<std::size_t>(r);
+      const double cmd = t < 1.0 ? 250.0 : 400.0;
+      tm->actuators.commanded[i] = cmd;
+      tm->actuators.measured[i] = t < 1.0 ? 250.0 : 400.0 - 150.0 * std::exp(-(t - 1.0) / 0.1);
+    }
+  };
+  HealthguardConfig lagged = HealthguardConfig::defaults();
+  lagged.actuator_time_constant = 0.1;
+  Healthguard with_lag(lagged);
+  EXPECT_TRUE(named(run(&with_lag, 3.0, healthy_motor), events::kActuatorFailure).empty());
+  // Without the motor model a slow healthy motor trips: with a 0.8 s lag the raw error stays
+  // above 20 % for 0.8 ln(150 / 80) = 0.50 s, longer than the 0.3 s debounce.
+  const auto slow_motor = [](double t, VehicleTelemetry* tm) {
+    for (int r = 0; r < tm->actuators.rotor_count; ++r) {
+      const auto i = static_cast<std::size_t>(r);
+      tm->actuators.commanded[i] = t < 1.0 ? 250.0 : 400.0;
+      tm->actuators.measured[i] = t < 1.0 ? 250.0 : 400.0 - 150.0 * std::exp(-(t - 1.0) / 0.8);
+    }
+  };
+  Healthguard raw;
+  EXPECT_EQ(named(run(&raw, 3.0, slow_motor), events::kActuatorFailure).size(), 1U);
+  HealthguardConfig slow = HealthguardConfig::defaults();
+  slow.actuator_time_constant = 0.8;
+  Healthguard modelled(slow);
+  EXPECT_TRUE(named(run(&modelled, 3.0, slow_motor), events::kActuatorFailure).empty());
+  // A rotor that really stalls is still caught with the motor model on.
+  Healthguard stalled(lagged);
+  const auto ev = run(&stalled, 3.0, [&](double t, VehicleTelemetry* tm) {
+    healthy_motor(t, tm);
+    if (t >= 2.0) tm->actuators.measured[2] = 100.0;
+  });
+  EXPECT_EQ(named(ev, events::kActuatorFailure).size(), 1U);
+}
+
 TEST(Healthguard, ActuatorIdleRotorsOnTheGroundAreFine) {
   Healthguard hg;
   const auto ev = run(&hg, 2.0, [](double, VehicleTelemetry* tm) {

@@ -1,0 +1,81 @@
+// `msh replay`: re-run a trial from its scenario and seed (or from a campaign directory) and
+// check that the digest is the recorded one.
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+
+#include "montecarlo/campaign_spec.hpp"
+#include "msh/commands.hpp"
+#include "reports/csv.hpp"
+#include "scenarios/simulation.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReplayArgs {
+  std::string target;
+  std::uint64_t seed = 0;
+  std::string digest;
+  std::int64_t trial = -1;
+};
+
+int compare(const std::string& expected, const msh::scenarios::TrialRecord& r) {
+  std::printf("outcome %s, final state %s, digest %s\n", msh::scenarios::outcome_name(r.outcome),
+              r.final_state.c_str(), r.digest.c_str());
+  if (expected.empty()) return msh::app::kExitOk;
+  if (expected == r.digest) {
+    std::printf("digest matches the recorded %s\n", expected.c_str());
+    return msh::app::kExitOk;
+  }
+  std::printf("DIGEST MISMATCH: recorded %s, replay %s\n", expected.c_str(), r.digest.c_str());
+  return msh::app::kExitRunFailed;
+}
+
+std::function<int()> setup(CLI::App& sub) {
+  auto a = std::make_shared<ReplayArgs>();
+  sub.add_option("target", a->target, "scenario YAML, or a campaign directory")->required();
+  sub.add_option("--seed", a->seed, "trial seed (scenario mode)");
+  sub.add_option("--digest", a->digest, "expected digest (scenario mode)");
+  sub.add_option("--trial", a->trial, "trial index (campaign-directory mode)");
+  return [a] {
+    if (fs::is_directory(a->target)) {
+      if (a->trial < 0) throw msh::app::BadInput("replay of a campaign directory needs --trial K");
+      const fs::path dir = a->target;
+      const auto spec = msh::montecarlo::load_campaign_spec((dir / "campaign.yaml").string());
+      if (static_cast<std::uint64_t>(a->trial) >= spec.trials) {
+        throw msh::app::BadInput("--trial " + std::to_string(a->trial) + ": the campaign has " +
+                                 std::to_string(spec.trials) + " trials");
+      }
+      const auto trials = msh::reports::CsvReader::from_file(dir / "trials.csv");
+      std::string recorded;
+      for (std::size_t i = 0; i < trials.rows(); ++i) {
+        if (trials.get_int(i, "index") == a->trial) recorded = trials.get(i, "digest");
+      }
+      if (recorded.empty()) {
+        throw msh::app::BadInput((dir / "trials.csv").string() + ": trial " +
+                                 std::to_string(a->trial) + " has not finished");
+      }
+      const auto plan = msh::montecarlo::plan_trial(spec, static_cast<std::uint64_t>(a->trial));
+      const auto model = msh::scenarios::ScenarioModel::load(spec.scenario);
+      msh::scenarios::TrialRequest req;
+      req.index = plan.index;
+      req.seed = plan.seed;
+      req.overrides = plan.overrides;
+      return compare(recorded, msh::scenarios::run_trial(*model, req));
+    }
+    if (!fs::is_regular_file(a->target)) {
+      throw msh::app::BadInput(a->target + ": no such scenario file or campaign directory");
+    }
+    const auto model = msh::scenarios::ScenarioModel::load(a->target);
+    msh::scenarios::TrialRequest req;
+    req.seed = a->seed != 0 ? a->seed : model->spec().seed;
+    return compare(a->digest, msh::scenarios::run_trial(*model, req));
+  };
+}
+
+const msh::app::CommandRegistrar kRegistrar{
+    {"replay", "re-run a trial from its seed and check its digest", setup}};
+
+}  // namespace

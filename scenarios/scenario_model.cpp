@@ -1,0 +1,108 @@
+#include "scenarios/scenario_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "autonomy/coordinator.hpp"
+#include "autonomy/mission/mission_parser.hpp"
+#include "engine/rng.hpp"
+#include "scenarios/terrain_config.hpp"
+#include "scenarios/yaml_checker.hpp"
+#include "terrain/dem_importer.hpp"
+#include "vehicle/ode_terrain.hpp"
+
+namespace msh::scenarios {
+
+TerrainAssets::TerrainAssets() = default;
+TerrainAssets::TerrainAssets(TerrainAssets&&) noexcept = default;
+TerrainAssets& TerrainAssets::operator=(TerrainAssets&&) noexcept = default;
+TerrainAssets::~TerrainAssets() = default;
+
+namespace {
+
+// Landing hazard limits from the vehicle's landing gear: the footprint is the circle through
+// the outermost foot, the rock clearance is the belly's height above the ground when standing.
+terrain::HazardLimits limits_for(const vehicle::VehicleParams& v) {
+  terrain::HazardLimits l;
+  double reach = 0.0;
+  double lowest_foot = 0.0;
+  for (const auto& f : v.gear.feet_B) {
+    reach = std::max(reach, f.head<2>().norm());
+    lowest_foot = std::min(lowest_foot, f.z());
+  }
+  l.footprint_radius = std::max(0.3, reach + v.gear.foot_radius);
+  const double belly = -0.5 * v.gear.body_size.z();
+  l.clearance = std::max(0.05, belly - (lowest_foot - v.gear.foot_radius));
+  l.max_roughness = std::min(0.10, l.clearance);
+  l.max_slope_deg = 10.0;  // the paper's LSD slope limit for MSH-class vehicles
+  return l;
+}
+
+}  // namespace
+
+std::shared_ptr<const ScenarioModel> ScenarioModel::load(const std::string& scenario_path) {
+  std::shared_ptr<ScenarioModel> m(new ScenarioModel());
+  m->spec_ = load_scenario_spec(scenario_path);
+  const YamlChecker yc(scenario_path);
+  m->vehicle_ = vehicle::load_vehicle_params(m->spec_.vehicle_preset);
+  if (m->spec_.vehicle_overrides.IsMap()) {
+    vehicle::apply_vehicle_overrides(&m->vehicle_, m->spec_.vehicle_overrides, scenario_path);
+  }
+  m->plan_ = autonomy::MissionParser::load_file(m->spec_.mission_plan);
+  m->limits_ = limits_for(m->vehicle_);
+  m->params_ = std::make_unique<autonomy::ParameterServer>(
+      autonomy::Coordinator::default_parameters(m->spec_.autonomy_config));
+  if (m->spec_.autonomy_params.IsDefined() && !m->spec_.autonomy_params.IsNull()) {
+    if (!m->spec_.autonomy_params.IsMap())
+      yc.fail(m->spec_.autonomy_params, "params: expected a map");
+    YAML::Emitter out;
+    out << m->spec_.autonomy_params;
+    m->params_->load_yaml_string(out.c_str(), scenario_path + " (autonomy.params)");
+  }
+  if (m->spec_.terrain_generate.IsMap()) {
+    m->generator_ =
+        parse_generator_params(yc, m->spec_.terrain_generate, m->spec_.terrain_resolution_m);
+    // Validate now (the generator names the bad parameter), not in the first trial.
+    try {
+      const terrain::TerrainGenerator check(*m->generator_);
+      (void)check;
+    } catch (const std::invalid_argument& e) {
+      yc.fail(m->spec_.terrain_generate, std::string("terrain.generate: ") + e.what());
+    }
+  }
+  m->terrain_seed_ =
+      engine::derive_seed(m->spec_.seed, 0, static_cast<std::uint64_t>(engine::Stream::kTerrain));
+  // Build the scenario's own terrain eagerly: bad DEMs fail at load, and campaigns share it.
+  (void)m->terrain();
+  return m;
+}
+
+TerrainAssets ScenarioModel::build_terrain(std::uint64_t seed) const {
+  TerrainAssets a;
+  if (generator_) {
+    a.terrain = terrain::TerrainGenerator(*generator_).generate(seed);
+  } else {
+    terrain::DemImportOptions o;
+    o.resolution = spec_.terrain_resolution_m;
+    a.terrain = terrain::DemImporter(o).import(spec_.dem_file);
+  }
+  a.hazard = std::make_unique<terrain::HazardMap>(a.terrain, limits_);
+  a.caster = std::make_unique<terrain::HeightmapRayCaster>(a.terrain.heightmap);
+  a.ode = std::make_unique<vehicle::OdeTerrain>(a.terrain.heightmap);
+  a.home_W = {0.0, 0.0, a.terrain.heightmap.height_at(0.0, 0.0)};
+  return a;
+}
+
+std::shared_ptr<const TerrainAssets> ScenarioModel::terrain(
+    std::optional<std::uint64_t> seed) const {
+  // A DEM has no seed: every trial shares it.
+  const std::uint64_t key = (seed && generator_) ? *seed : terrain_seed_;
+  std::lock_guard lock(mu_);
+  auto it = cache_.find(key);
+  if (it != cache_.end()) return it->second;
+  auto assets = std::make_shared<const TerrainAssets>(build_terrain(key));
+  cache_.emplace(key, assets);
+  return assets;
+}
+
+}  // namespace msh::scenarios

@@ -1,0 +1,167 @@
+// Whole trials through the Simulation: final states, event injection in every state, physical
+// fault detection, determinism.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <thread>
+
+#include "scenarios/simulation.hpp"
+#include "scenarios/transition_oracle.hpp"
+
+namespace msh::scenarios {
+namespace {
+
+const std::string kData = std::string(MSH_SOURCE_DIR) + "/scenarios/data/";
+
+const ScenarioModel& arroyo() {
+  static const auto model = ScenarioModel::load(kData + "arroyo.yaml");
+  return *model;
+}
+
+TrialRecord run(const ScenarioModel& m, std::uint64_t seed, TrialOverrides o = {}) {
+  TrialRequest r;
+  r.seed = seed;
+  r.overrides = std::move(o);
+  return run_trial(m, r);
+}
+
+std::string describe(const TrialRecord& r) {
+  std::string s = std::string(outcome_name(r.outcome)) + " in " + r.final_state + " at " +
+                  std::to_string(r.sim_time_s) + " s";
+  if (!r.error.empty()) s += " (" + r.error + ")";
+  for (const auto& t : r.transition_rows)
+    s += "\n  " + t.from + " -> " + t.to + " on " + t.event;
+  for (const auto& e : r.events)
+    s += "\n  event " + e.name + " in " + e.state + ": " + e.detail;
+  return s;
+}
+
+TEST(Trial, ArroyoSquareCompletesAndLandsSafely) {
+  const TrialRecord r = run(arroyo(), 7);
+  EXPECT_EQ(r.outcome, Outcome::kCompleted) << describe(r);
+  EXPECT_EQ(r.final_state, "Terminate");
+  EXPECT_EQ(r.incorrect_transitions, 0) << describe(r);
+  EXPECT_EQ(r.landing_verdict, "safe");
+  EXPECT_DOUBLE_EQ(r.mission_completion, 1.0);
+  // 10 x 10 m square plus the way to the landing site.
+  EXPECT_GT(r.distance_flown_m, 38.0);
+  EXPECT_LT(r.distance_flown_m, 80.0);
+  EXPECT_GT(r.energy_used_wh, 1.0);
+}
+
+TEST(Trial, EveryShippedScenarioReachesAFinalState) {
+  for (const char* name : {"default.yaml", "long-range.yaml"}) {
+    const auto model = ScenarioModel::load(kData + name);
+    const TrialRecord r = run(*model, model->spec().seed);
+    EXPECT_NE(r.outcome, Outcome::kHung) << name << ": " << describe(r);
+    EXPECT_NE(r.outcome, Outcome::kError) << name << ": " << describe(r);
+    EXPECT_NE(r.outcome, Outcome::kCrash) << name << ": " << describe(r);
+    EXPECT_EQ(r.final_state, "Terminate") << name;
+    EXPECT_EQ(r.incorrect_transitions, 0) << name << ": " << describe(r);
+  }
+}
+
+struct Injection {
+  const char* state;
+  const char* event;
+};
+
+class EventInEveryState : public ::testing::TestWithParam<Injection> {};
+
+TEST_P(EventInEveryState, TakesTheTablesTransitionAndTerminates) {
+  const auto [state, event] = GetParam();
+  TrialOverrides o;
+  EventInjection e;
+  e.event = event;
+  e.trigger = EventInjection::Trigger::kOnState;
+  e.state = state;
+  e.delay_s = std::string(state) == "Mission" ? 8.0 : 0.0;
+  o.events.push_back(e);
+  const TrialRecord r = run(arroyo(), 7, o);
+  ASSERT_EQ(r.injected_event, event) << describe(r);
+  EXPECT_EQ(r.injected_state, state) << describe(r);
+  EXPECT_EQ(r.incorrect_transitions, 0) << describe(r);
+  EXPECT_EQ(r.final_state, "Terminate") << describe(r);
+  EXPECT_NE(r.outcome, Outcome::kCrash) << describe(r);
+  EXPECT_NE(r.outcome, Outcome::kHung) << describe(r);
+  // The transition taken right after the injection is the table's.
+  const TransitionOracle table(arroyo().spec().autonomy_config, 0);
+  const std::string want = table.expected(state, event);
+  if (!want.empty()) {
+    bool found = false;
+    for (const auto& t : r.transition_rows) {
+      if (t.from == state && t.event == event) {
+        EXPECT_EQ(t.to, want) << describe(r);
+        found = true;
+      }
+    }
+    EXPECT_TRUE(found) << "no " << state << " --" << event << "--> transition\n" << describe(r);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, EventInEveryState, ::testing::ValuesIn([] {
+      std::vector<Injection> v;
+      for (const char* s : {"Init", "PreChecks", "Takeoff", "Mission", "Land"}) {
+        for (const char* e :
+             {"BatteryLow", "BatteryCritical", "EmergencyBattery", "StateEstimatorFailure",
+              "ActuatorFailure", "LinkLost", "AltimeterInconsistent", "NoLandingSitesFound",
+              "LandingSiteCheckFailed"}) {
+          v.push_back({s, e});
+        }
+      }
+      return v;
+    }()),
+    [](const ::testing::TestParamInfo<Injection>& i) {
+      return std::string(i.param.state) + "_" + i.param.event;
+    });
+
+TEST(Trial, BatteryCapacityLossIsDetectedByTheHealthguard) {
+  TrialOverrides o;
+  FaultInjection f;
+  f.component = "battery";
+  f.type = "degraded";
+  f.magnitude = 0.75;  // three quarters of the capacity gone at onset
+  f.onset_s = 15.0;
+  o.faults.push_back(f);
+  const TrialRecord r = run(arroyo(), 7, o);
+  EXPECT_EQ(r.detected, 1) << describe(r);
+  // SoC debounce 1 s + one autonomy period.
+  EXPECT_LT(r.detection_latency_s, 3.0) << describe(r);
+  EXPECT_NE(r.outcome, Outcome::kCrash) << describe(r);
+  EXPECT_EQ(r.incorrect_transitions, 0) << describe(r);
+}
+
+TEST(Trial, EstimatorDivergenceIsDetectedByTheHealthguard) {
+  TrialOverrides o;
+  FaultInjection f;
+  f.component = "estimator";
+  f.type = "degraded";
+  f.magnitude = 2.0;  // drift 2 m/s
+  f.onset_s = 15.0;
+  o.faults.push_back(f);
+  const TrialRecord r = run(arroyo(), 7, o);
+  EXPECT_EQ(r.detected, 1) << describe(r);
+  EXPECT_LT(r.detection_latency_s, 10.0) << describe(r);
+  EXPECT_EQ(r.incorrect_transitions, 0) << describe(r);
+}
+
+TEST(Trial, SameSeedSameDigestDifferentSeedDifferentDigest) {
+  const TrialRecord a = run(arroyo(), 7);
+  const TrialRecord b = run(arroyo(), 7);
+  const TrialRecord c = run(arroyo(), 8);
+  EXPECT_EQ(a.digest, b.digest);
+  EXPECT_NE(a.digest, c.digest);
+  // And in two threads at once.
+  TrialRecord t1;
+  TrialRecord t2;
+  std::thread x([&] { t1 = run(arroyo(), 7); });
+  std::thread y([&] { t2 = run(arroyo(), 7); });
+  x.join();
+  y.join();
+  EXPECT_EQ(t1.digest, a.digest);
+  EXPECT_EQ(t2.digest, a.digest);
+}
+
+}  // namespace
+}  // namespace msh::scenarios
