@@ -54,12 +54,20 @@ struct VehicleSim::Ode {
   dGeomID ground_plane = nullptr;
   std::unique_ptr<OdeTerrain::Geom> terrain_geom;
   std::vector<dGeomID> vehicle_geoms;
+  // A world without its own threading implementation steps through ODE's process-wide default
+  // one, which is not safe when several trials step at once (seen: "ODE INTERNAL ERROR 1:
+  // current_job->m_dependencies_count != 0" with -j2). Each world gets a self-threaded one.
+  dThreadingImplementationID threading = nullptr;
 
   ~Ode() {
     terrain_geom.reset();
     if (contacts) dJointGroupDestroy(contacts);
     if (space) dSpaceDestroy(space);  // destroys the geoms still in it
-    if (world) dWorldDestroy(world);
+    if (world) {
+      dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+      dWorldDestroy(world);
+    }
+    if (threading) dThreadingFreeImplementation(threading);
   }
 };
 
@@ -80,6 +88,9 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
   ode_ = std::make_unique<Ode>();
   Ode& o = *ode_;
   o.world = dWorldCreate();
+  o.threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(o.world, dThreadingImplementationGetFunctions(o.threading),
+                                       o.threading);
   dWorldSetGravity(o.world, 0.0, 0.0, -kMarsGravity);
   dWorldSetAutoDisableFlag(o.world, 0);
   o.space = dSimpleSpaceCreate(nullptr);  // insertion-ordered: deterministic pair order
