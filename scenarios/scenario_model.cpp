@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <stdexcept>
 
 #include "autonomy/coordinator.hpp"
 #include "autonomy/mission/mission_parser.hpp"
@@ -36,6 +38,34 @@ terrain::HazardLimits limits_for(const vehicle::VehicleParams& v) {
   l.max_roughness = std::min(0.10, l.clearance);
   l.max_slope_deg = 10.0;  // the paper's LSD slope limit for MSH-class vehicles
   return l;
+}
+
+// The takeoff point: the safe spot nearest the map's origin whose whole neighbourhood (rotor
+// span) is safe ground, searched on rings of growing radius. A vehicle started on a rock or a
+// slope would strike its rotors before the autonomy even ran.
+Eigen::Vector3d safe_home(const terrain::Heightmap& hm, const terrain::HazardMap& hazard) {
+  constexpr double kNeighbourhood = 2.5;  // [m] ~ the hexacopter's rotor tips
+  auto ok = [&](double x, double y) {
+    if (!hazard.is_safe(x, y)) return false;
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * 0.25 * std::numbers::pi;
+      if (!hazard.is_safe(x + kNeighbourhood * std::cos(a), y + kNeighbourhood * std::sin(a))) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const double step = std::max(0.5, hm.resolution());
+  for (double r = 0.0; r <= 60.0; r += step) {
+    const int n = r == 0.0 ? 1 : static_cast<int>(std::ceil(2.0 * std::numbers::pi * r / step));
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / n;
+      const double x = r * std::cos(a);
+      const double y = r * std::sin(a);
+      if (ok(x, y)) return {x, y, hm.height_at(x, y)};
+    }
+  }
+  throw std::runtime_error("terrain: no safe takeoff spot within 60 m of the origin");
 }
 
 }  // namespace
@@ -89,7 +119,7 @@ TerrainAssets ScenarioModel::build_terrain(std::uint64_t seed) const {
   a.hazard = std::make_unique<terrain::HazardMap>(a.terrain, limits_);
   a.caster = std::make_unique<terrain::HeightmapRayCaster>(a.terrain.heightmap);
   a.ode = std::make_unique<vehicle::OdeTerrain>(a.terrain.heightmap);
-  a.home_W = {0.0, 0.0, a.terrain.heightmap.height_at(0.0, 0.0)};
+  a.home_W = safe_home(a.terrain.heightmap, *a.hazard);
   return a;
 }
 

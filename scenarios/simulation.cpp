@@ -168,7 +168,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
         vehicle::Fault vf;
         vf.component = vehicle::FaultTable::parse_component(f.component);
         vf.type = vehicle::FaultTable::parse_type(f.type);
-        vf.index = f.index;
+        vf.index = vf.component == vehicle::FaultComponent::kRotor ? f.index : -1;
         vf.onset = SimTime::from_seconds(f.onset_s);
         vf.magnitude = f.magnitude;
         cfg.faults.add(vf);

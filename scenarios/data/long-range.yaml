@@ -1,7 +1,7 @@
 # A 1.2 km mission, the longest of the paper's second campaign: battery margins matter.
 name: long-range
 description: 1.2 km out-and-back survey with science and a landing-site search
-seed: 11
+seed: 12
 terrain:
   resolution_m: 0.5
   generate:
