@@ -68,7 +68,7 @@ endfunction()
 # side never links the simulator.
 function(msh_check_dependency_rules)
   set(simulator msh_engine msh_terrain msh_vehicle msh_scenarios msh_montecarlo msh_reports)
-  foreach(t msh_autonomy msh_mavlink msh_hardware)
+  foreach(t msh_autonomy msh_mavlink msh_hardware msh-voxl2)
     if(TARGET ${t})
       _msh_collect_links(${t} links)
       foreach(bad IN LISTS simulator)

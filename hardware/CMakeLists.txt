@@ -23,3 +23,11 @@ if(TARGET msh_autonomy)
     SOURCES px4_mavlink_connector.cpp monotonic_clock.cpp
     DEPS msh_autonomy msh_mavlink)
 endif()
+
+# msh-voxl2: the hardware main (msh_autonomy + msh_hardware, nothing of the simulator).
+if(TARGET msh_hardware)
+  find_package(CLI11 REQUIRED)
+  add_executable(msh-voxl2 voxl2/main.cpp)
+  target_link_libraries(msh-voxl2 PRIVATE msh_hardware msh_autonomy CLI11::CLI11 msh_warnings)
+  set_target_properties(msh-voxl2 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

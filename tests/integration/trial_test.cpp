@@ -116,18 +116,18 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(i.param.state) + "_" + i.param.event;
     });
 
-TEST(Trial, BatteryCapacityLossIsDetectedByTheHealthguard) {
+TEST(Trial, BatteryCellLossIsDetectedByTheHealthguard) {
   TrialOverrides o;
   FaultInjection f;
   f.component = "battery";
-  f.type = "degraded";
-  f.magnitude = 0.75;  // three quarters of the capacity gone at onset
+  f.type = "off";
+  f.magnitude = 3;  // three of the twelve series cells lost: ~33 V under load, below 38.4 V
   f.onset_s = 15.0;
   o.faults.push_back(f);
   const TrialRecord r = run(arroyo(), 7, o);
   EXPECT_EQ(r.detected, 1) << describe(r);
-  // SoC debounce 1 s + one autonomy period.
-  EXPECT_LT(r.detection_latency_s, 3.0) << describe(r);
+  // Voltage monitor debounce 2 s + one autonomy period.
+  EXPECT_LT(r.detection_latency_s, 2.5) << describe(r);
   EXPECT_NE(r.outcome, Outcome::kCrash) << describe(r);
   EXPECT_EQ(r.incorrect_transitions, 0) << describe(r);
 }

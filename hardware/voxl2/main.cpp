@@ -1,0 +1,150 @@
+// msh-voxl2: the hardware main. The same autonomy objects as the simulator (Coordinator:
+// Healthguard, FSM + BTs, LSD), over the PX4 MAVLink Connector, stepped at its real-time rate
+// on CLOCK_MONOTONIC. Links msh_autonomy + msh_hardware and nothing of the simulator.
+//
+//   msh-voxl2 --config autonomy.yaml --mission plan.yaml [--link udpout:127.0.0.1:14540]
+//             [--rate 20] [--params overrides.yaml] [--set key=value ...] [--max-time S]
+//
+// Exit codes as msh: 0 the autonomy reached its final state, 1 it did not (time limit, signal),
+// 2 bad input. On SIGINT/SIGTERM while airborne it commands a landing (AUTO.LAND) and waits
+// for touchdown (at most 60 s) before exiting.
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "autonomy/coordinator.hpp"
+#include "autonomy/mission/mission_parser.hpp"
+#include "hardware/mavlink/transport.hpp"
+#include "hardware/monotonic_clock.hpp"
+#include "hardware/px4_mavlink_connector.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int /*sig*/) {
+  g_stop = true;
+}
+
+// Sleeps until the absolute monotonic time t [ns] (drift-free loop pacing).
+void sleep_until(msh::autonomy::TimeNs t) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(t / 1000000000);
+  ts.tv_nsec = static_cast<long>(t % 1000000000);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0 && !g_stop) {
+  }
+}
+
+// Prints transitions and health events as they happen (the vehicle's log).
+class Log final : public msh::autonomy::CoordinatorObserver {
+ public:
+  void on_transition(const msh::autonomy::fsm::TransitionRecord& r) override {
+    if (r.outcome != msh::autonomy::fsm::EventOutcome::kTransition) return;
+    std::printf("[%10.3f] %.*s -> %.*s on %.*s\n", static_cast<double>(r.time) * 1e-9,
+                static_cast<int>(r.from_name.size()), r.from_name.data(),
+                static_cast<int>(r.to_name.size()), r.to_name.data(),
+                static_cast<int>(r.event_name.size()), r.event_name.data());
+    std::fflush(stdout);
+  }
+  void on_event(const msh::autonomy::Event& e, bool known) override {
+    if (e.source == msh::autonomy::EventSource::kBehaviorTree) return;
+    std::printf("[%10.3f] event %s%s %s\n", static_cast<double>(e.stamp) * 1e-9, e.name.c_str(),
+                known ? "" : " (unknown, dropped)", e.detail.c_str());
+    std::fflush(stdout);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"msh-voxl2 - the msh autonomy on the VOXL2, flying a PX4 over MAVLink"};
+  std::string config;
+  std::string mission;
+  std::string link = "udpout:127.0.0.1:14540";
+  std::string params_file;
+  std::vector<std::string> overrides;
+  double rate_hz = 20.0;
+  double max_time_s = 0.0;
+  app.add_option("--config", config, "autonomy config (transition table + trees)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--mission", mission, "mission plan (our YAML/JSON or a QGC .plan)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--link", link, "udpout:HOST:PORT | udp:HOST:PORT | serial:DEVICE[:BAUD]");
+  app.add_option("--params", params_file, "parameter overrides (YAML)")->check(CLI::ExistingFile);
+  app.add_option("--set", overrides, "one parameter override key=value (repeatable)");
+  app.add_option("--rate", rate_hz, "control loop rate [Hz]")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--max-time", max_time_s, "stop after this many seconds (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  using msh::autonomy::Coordinator;
+  std::unique_ptr<msh::hardware::Px4MavlinkConnector> connector;
+  std::unique_ptr<Coordinator> coordinator;
+  Log log;
+  try {
+    msh::autonomy::ParameterServer params = Coordinator::default_parameters(config);
+    if (!params_file.empty()) params.load_yaml_file(params_file);
+    for (const auto& o : overrides)
+      params.apply_override(o);
+    msh::autonomy::MissionPlan plan = msh::autonomy::MissionParser::load_file(mission);
+    connector = std::make_unique<msh::hardware::Px4MavlinkConnector>(
+        msh::mavlink::open_transport(link), msh::hardware::monotonic_clock_ns);
+    coordinator = std::make_unique<Coordinator>(config, *connector, params, std::move(plan));
+    coordinator->set_observer(&log);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "msh-voxl2: %s\n", e.what());
+    return 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::printf("msh-voxl2: link %s, loop %.0f Hz\n", link.c_str(), rate_hz);
+  std::fflush(stdout);
+
+  const auto period = static_cast<msh::autonomy::TimeNs>(1e9 / rate_hz);
+  const msh::autonomy::TimeNs start = msh::hardware::monotonic_clock_ns();
+  msh::autonomy::TimeNs next = start;
+  int code = 1;
+  while (!g_stop) {
+    connector->spin_once();
+    coordinator->step(connector->now());
+    connector->spin_once();  // send what the step commanded without waiting a period
+    if (coordinator->finished()) {
+      code = 0;
+      break;
+    }
+    if (max_time_s > 0 && static_cast<double>(connector->now() - start) * 1e-9 > max_time_s) break;
+    next += period;
+    sleep_until(next);
+  }
+
+  // Stopped while airborne: hand the vehicle to PX4's land mode and wait for touchdown.
+  const auto& tm = connector->telemetry();
+  if (code != 0 && tm.armed && tm.landed != msh::autonomy::LandedState::kOnGround) {
+    std::printf("msh-voxl2: stopping in the air: commanding AUTO.LAND\n");
+    std::fflush(stdout);
+    g_stop = false;
+    const msh::autonomy::TimeNs deadline = connector->now() + 60'000'000'000LL;
+    connector->request_mode(msh::autonomy::FlightMode::kAutoLand);
+    while (!g_stop && connector->now() < deadline &&
+           connector->telemetry().landed != msh::autonomy::LandedState::kOnGround) {
+      connector->spin_once();
+      next = connector->now() + period;
+      sleep_until(next);
+    }
+  }
+  std::printf("msh-voxl2: %s in state %.*s\n", code == 0 ? "finished" : "stopped",
+              static_cast<int>(coordinator->current_state().size()),
+              coordinator->current_state().data());
+  return code;
+}
