@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include <pcl/common/transforms.h>
 #include <pcl/filters/voxel_grid.h>
@@ -160,6 +162,31 @@ PlaneFit CloudProcessor::fit_plane(std::span<const HeightSample> points) const {
     if (above >
         kRockFraction * params_.max_rock_height + 2.0 * static_cast<double>(points[i].sigma)) {
       ++fit.rock_points;
+    }
+  }
+  // Resolution margin (docs/lsd.md "Safety margins"): the points binned into cells as wide as
+  // the smallest hazardous rock; a cell's inverse-variance mean height above the plane reads
+  // only rock_read_fraction() of a rock at the limit, so a cell whose mean + k sigma (of that
+  // mean) exceeds rock_test_limit() may hold one. Cells on the plane's own xy (the tilt is
+  // below the slope limit, so the cell areas differ by < 2 %); ordered map: deterministic.
+  {
+    const double side = params_.max_rock_height / params_.rock_aspect;
+    const double limit = params_.rock_test_limit();
+    std::map<std::pair<long, long>, std::pair<double, double>> cells;  // (sum w, sum w z)
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const pcl::PointXYZ& q = cloud->points[i];
+      const double above = nrm.x() * q.x + nrm.y() * q.y + nrm.z() * q.z + d_local;
+      const double sig = std::max(1e-6, static_cast<double>(points[i].sigma));
+      const double w = 1.0 / (sig * sig);
+      auto& c = cells[{std::lround(std::floor((static_cast<double>(q.x) + mean.x()) / side)),
+                       std::lround(std::floor((static_cast<double>(q.y) + mean.y()) / side))}];
+      c.first += w;
+      c.second += w * above;
+    }
+    for (const auto& [key, c] : cells) {
+      const double value = c.second / c.first + params_.hazard_sigma_margin / std::sqrt(c.first);
+      fit.max_cell_height = std::max(fit.max_cell_height, value);
+      fit.rock_cells += value > limit ? 1 : 0;
     }
   }
   fit.coefficients = Eigen::Vector4d(nrm.x(), nrm.y(), nrm.z(), d_local - nrm.dot(mean));

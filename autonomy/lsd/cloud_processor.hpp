@@ -21,6 +21,10 @@ struct PlaneFit {
   double threshold = 0.0;                                  // inlier distance used [m]
   int points = 0;                                          // points fitted [-]
   int rock_points = 0;  // points above the plane by > 0.5 rock height + 2 sigma [-]
+  // Rock-sized cells (side max_rock_height / rock_aspect) whose inverse-variance mean height
+  // above the plane + hazard_sigma_margin sigma of that mean exceeds rock_test_limit() [-].
+  int rock_cells = 0;
+  double max_cell_height = 0.0;  // largest such cell mean + k sigma [m]
 };
 
 /// The PCL side of LSD (the only translation unit that includes PCL): depth frame to a

@@ -25,6 +25,25 @@ double ElevationCell::intrinsic_variance() const {
   return std::max(0.0, m2 - static_cast<double>(count - 1)) / sum_w;
 }
 
+double ElevationCell::mean_error_variance(int min_count) const {
+  if (sum_w <= 0.0) {
+    return 0.0;
+  }
+  const double declared = 1.0 / sum_w;
+  if (count < std::max(2, min_count)) {
+    return declared;
+  }
+  return std::max(declared, m2 / (sum_w * static_cast<double>(count - 1)));
+}
+
+double ElevationCell::significant_spread(int min_count) const {
+  if (count < std::max(2, min_count) || sum_w <= 0.0) {
+    return 0.0;
+  }
+  const double dof = static_cast<double>(count - 1);
+  return std::max(0.0, m2 - dof - 2.0 * std::sqrt(2.0 * dof)) / sum_w;
+}
+
 ElevationMap::ElevationMap(const LsdParams& params)
     : params_(params), cells_(params.map_cells), levels_(params.map_levels) {
   layers_.assign(static_cast<std::size_t>(levels_),
@@ -163,6 +182,10 @@ void ElevationMap::fuse(std::vector<FusedCell>* out) const {
         f.intrinsic_std = std::sqrt(spread);
         // A coarse cell says little about where inside it the height is: its spread counts.
         f.variance = e.variance_of_mean() + (l > 0 ? spread : 0.0);
+        f.mean_sigma =
+            std::sqrt(e.mean_error_variance(params_.min_cell_points_spread) +
+                      params_.min_mean_sigma * params_.min_mean_sigma + (l > 0 ? spread : 0.0));
+        f.rock_spread = std::sqrt(e.significant_spread(params_.min_cell_points_spread_rock));
         f.level = l;
         // The mean was measured at the source cell's centroid. Centres from the shared map
         // centre: fine (c + 0.5 - half) r0, coarse (lc + 0.5 - half) res.

@@ -32,6 +32,14 @@ struct ElevationCell {
   /// Spread of the terrain inside the cell with the expected measurement-noise part removed
   /// [m^2]: for pure noise E[m2] = count - 1.
   [[nodiscard]] double intrinsic_variance() const;
+  /// Squared standard error of the mean height [m^2]: the larger of 1/sum(w) and the
+  /// empirical m2 / (sum(w) (count - 1)) (sigma / sqrt(n) of the points actually seen), the
+  /// latter only from min_count points on.
+  [[nodiscard]] double mean_error_variance(int min_count) const;
+  /// Spread of the terrain inside the cell [m^2] counted only above what pure noise reaches at
+  /// 2 sigma (m2 - (n - 1) - 2 sqrt(2 (n - 1)), chi-square with n - 1 dof), from min_count
+  /// points on (fewer: 0): noise alone must not read as a rock.
+  [[nodiscard]] double significant_spread(int min_count) const;
 };
 
 /// A cell of the finest layer after multi-resolution fusion: its own data when observed, else
@@ -40,9 +48,15 @@ struct FusedCell {
   double mean = 0.0;           // [m]
   double variance = 0.0;       // uncertainty of the height of this cell [m^2]
   double intrinsic_std = 0.0;  // terrain spread inside the (source) cell [m]
-  double dx = 0.0;             // where the mean was measured, from this cell's centre [m]
-  double dy = 0.0;             // [m]
-  int level = -1;              // layer the value came from, -1 = unobserved
+  // Standard error of `mean` for the rock / step tests [m]: ElevationCell::mean_error_variance
+  // plus min_mean_sigma^2 (and, for coarse fills, their spread), square-rooted.
+  double mean_sigma = 0.0;
+  // Terrain spread inside the cell that the noise cannot explain at 2 sigma of its chi-square
+  // (ElevationCell::significant_spread) [m]: a rock narrower than the cell.
+  double rock_spread = 0.0;
+  double dx = 0.0;  // where the mean was measured, from this cell's centre [m]
+  double dy = 0.0;  // [m]
+  int level = -1;   // layer the value came from, -1 = unobserved
 };
 
 /// Local, robot-centred, rolling, multi-resolution elevation map in the manner of JPL's LSD

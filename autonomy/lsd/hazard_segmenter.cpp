@@ -80,7 +80,7 @@ float HazardSegmenter::confidence(const HazardCell& h) const {
   const double c_slope = clamp01(1.0 - static_cast<double>(h.slope) / params_.max_slope);
   const double c_rough =
       clamp01(1.0 - std::max((static_cast<double>(h.roughness) + k) / params_.max_roughness,
-                             (static_cast<double>(h.rock) + k) / params_.max_rock_height));
+                             (static_cast<double>(h.rock) + k) / params_.rock_test_limit()));
   const double c_unc =
       std::min(clamp01(1.0 - static_cast<double>(h.sigma) / params_.max_height_sigma),
                clamp01(static_cast<double>(h.coverage)));
@@ -236,8 +236,13 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       if (f.level >= 0) {
         const double z = f.mean - z_ref;
         const double at = z0 + ga * (f.dx / res) + gb * (f.dy / res);
-        top_[i] = static_cast<float>(std::max(0.0, z + 2.0 * f.intrinsic_std - at));
-        bottom_[i] = static_cast<float>(std::max(0.0, at - (z - 2.0 * f.intrinsic_std)));
+        // The cell's mean height + k standard errors of that mean (not of its points: a cell of
+        // 20 points with 3 cm noise knows its mean to 0.7 cm) + 2 x the in-cell spread noise
+        // cannot explain (a rock narrower than the cell); the resolution margin is in
+        // LsdParams::rock_test_limit. The k sigma is per cell, so the safe test adds none.
+        const double e = params_.hazard_sigma_margin * f.mean_sigma + 2.0 * f.rock_spread;
+        top_[i] = static_cast<float>(std::max(0.0, z + e - at));
+        bottom_[i] = static_cast<float>(std::max(0.0, at - (z - e)));
       }
     }
   }
@@ -261,6 +266,8 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   // never safe.
   mask_.assign(un * un, 0);
   const double k = params_.hazard_sigma_margin;
+  // Rocks are tested against the limit less the resolution margin (LsdParams::rock_test_limit).
+  const double rock_limit = params_.rock_test_limit();
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
@@ -274,8 +281,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
           static_cast<double>(h.slope) + std::atan(k * sig / params_.footprint_radius) <=
               params_.max_slope &&
           static_cast<double>(h.roughness) + k * sig <= params_.max_roughness &&
-          static_cast<double>(h.rock) + k * sig <= params_.max_rock_height &&
-          sig <= params_.max_height_sigma;
+          static_cast<double>(h.rock) <= rock_limit && sig <= params_.max_height_sigma;
       const bool inner = r >= rad && c >= rad && r < n - rad && c < n - rad;
       h.safe_terrain = safe;
       h.safe = safe && inner;
@@ -337,7 +343,8 @@ double HazardSegmenter::footprint_deviation(const Eigen::Vector2d& xy) const {
       }
       const double at = z0 + ga * (u + f.dx / resolution_) + gb * (v + f.dy / resolution_);
       const double z = f.mean - z_ref_;
-      worst = std::max({worst, z + 2.0 * f.intrinsic_std - at, at - (z - 2.0 * f.intrinsic_std)});
+      const double e = params_.hazard_sigma_margin * f.mean_sigma + 2.0 * f.rock_spread;
+      worst = std::max({worst, z + e - at, at - (z - e)});
     }
   }
   return worst;
@@ -399,8 +406,7 @@ std::vector<SiteCandidate> HazardSegmenter::candidates(const HazardGrid& grid) c
       }
     }
     const HazardCell& h = grid.data[b.index];
-    if (spaced &&
-        footprint_deviation(xy) + params_.hazard_sigma_margin * h.sigma > params_.max_rock_height) {
+    if (spaced && footprint_deviation(xy) > params_.rock_test_limit()) {
       spaced = false;
     }
     if (spaced) {

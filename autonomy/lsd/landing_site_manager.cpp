@@ -22,6 +22,38 @@ double xy_distance2(const Eigen::Vector3d& a, const Eigen::Vector2d& b) {
   return (a.head<2>() - b).squaredNorm();
 }
 
+/// Fraction of the footprint's rock-sized cells that hold at least one raw point. The cells are
+/// as wide as the smallest hazardous rock (max_rock_height / rock_aspect, 0.2 m by default) and
+/// count when their centre lies in the footprint: a rock at the clearance height can only hide
+/// in an empty one (safety margin of the final check, docs/lsd.md).
+double sampled_fraction_of(const LsdParams& p, const std::vector<HeightSample>& points,
+                           const Eigen::Vector2d& xy) {
+  const double side = p.max_rock_height / p.rock_aspect;
+  const int half = static_cast<int>(std::ceil(p.footprint_radius / side));
+  const int width = 2 * half + 1;
+  std::vector<unsigned char> hit(static_cast<std::size_t>(width * width), 0);
+  for (const HeightSample& s : points) {
+    const int c = static_cast<int>(std::lround((static_cast<double>(s.p_W.x()) - xy.x()) / side));
+    const int r = static_cast<int>(std::lround((static_cast<double>(s.p_W.y()) - xy.y()) / side));
+    if (std::abs(c) <= half && std::abs(r) <= half) {
+      hit[static_cast<std::size_t>((r + half) * width + (c + half))] = 1;
+    }
+  }
+  int inside = 0;
+  int sampled = 0;
+  const double r2 = p.footprint_radius * p.footprint_radius;
+  for (int r = -half; r <= half; ++r) {
+    for (int c = -half; c <= half; ++c) {
+      if ((c * c + r * r) * side * side > r2) {
+        continue;
+      }
+      ++inside;
+      sampled += hit[static_cast<std::size_t>((r + half) * width + (c + half))];
+    }
+  }
+  return inside > 0 ? static_cast<double>(sampled) / inside : 0.0;
+}
+
 }  // namespace
 
 struct LandingSiteManager::Impl {
@@ -84,7 +116,7 @@ void LandingSiteManager::update(const DepthFrame& frame) {
           s.position.head<2>(), std::max(params_.full_clearance, s.clearance));
       const double deviation = m.segmenter.footprint_deviation(s.position.head<2>());
       if (!h->safe || hazard_clearance < params_.min_clearance ||
-          deviation + params_.hazard_sigma_margin * h->sigma > params_.max_rock_height) {
+          deviation > params_.rock_test_limit()) {
         m.site_points.erase(s.id);
         continue;
       }
@@ -248,12 +280,17 @@ FinalCheckResult LandingSiteManager::final_check(int id, TimeNs now, Event* even
     }
   }
   result.points = static_cast<int>(footprint.size());
+  const double sampled = sampled_fraction_of(params_, footprint, xy);
   std::ostringstream why;
   double measurement = 0.0;
   if (result.points < params_.final_check_min_points) {
     why << "too few raw points in the footprint (" << result.points << " < "
         << params_.final_check_min_points << ")";
     measurement = result.points;
+  } else if (sampled < params_.min_coverage) {
+    why << "raw points sample " << sampled << " of the footprint's rock-sized cells < "
+        << params_.min_coverage;
+    measurement = sampled;
   } else {
     const PlaneFit fit = m.clouds.fit_plane(footprint);
     result.slope = fit.slope;
@@ -268,9 +305,14 @@ FinalCheckResult LandingSiteManager::final_check(int id, TimeNs now, Event* even
     } else if (fit.inlier_fraction < params_.final_check_min_inliers) {
       why << "plane inliers " << fit.inlier_fraction << " < " << params_.final_check_min_inliers;
       measurement = fit.inlier_fraction;
+    } else if (fit.rock_cells > 0) {
+      why << fit.rock_cells << " rock-sized cells whose mean height above the plane + "
+          << params_.hazard_sigma_margin << " sigma exceeds " << params_.rock_test_limit()
+          << " m (max " << fit.max_cell_height << " m)";
+      measurement = fit.max_cell_height;
     } else if (fit.rock_points > params_.final_check_max_rock_points) {
-      why << fit.rock_points << " points above the plane by more than " << params_.max_rock_height
-          << " m + 3 sigma";
+      why << fit.rock_points << " points above the plane by more than "
+          << 0.5 * params_.max_rock_height << " m + 2 sigma";
       measurement = fit.rock_points;
     }
   }

@@ -1,5 +1,6 @@
 #include "autonomy/lsd/lsd_params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -41,6 +42,22 @@ void at_least(const char* field, long long value, long long min) {
 
 }  // namespace
 
+double LsdParams::rock_read_fraction() const {
+  // Mean of z = h sqrt(1 - (r/a)^2) over the disc r <= rho, divided by h:
+  // (2 / rho^2) int_0^rho sqrt(1 - (r/a)^2) r dr = (2/3) (1 - (1 - s^2)^1.5) / s^2, s = rho / a.
+  const double a = max_rock_height / (2.0 * rock_aspect);
+  const double s = std::min(1.0, 0.5 * map_resolution / a);
+  if (s < 1e-6) {
+    return 1.0;  // cells much finer than the rock read its top
+  }
+  const double s2 = s * s;
+  return (2.0 / 3.0) * (1.0 - std::pow(1.0 - s2, 1.5)) / s2;
+}
+
+double LsdParams::rock_test_limit() const {
+  return rock_read_fraction() * max_rock_height;
+}
+
 void LsdParams::validate() const {
   positive("footprint_radius", footprint_radius);
   if (!std::isfinite(max_slope) || max_slope <= 0.0 || max_slope >= M_PI / 2.0) {
@@ -53,6 +70,7 @@ void LsdParams::validate() const {
   }
   positive("max_height_sigma", max_height_sigma);
   non_negative("hazard_sigma_margin", hazard_sigma_margin);
+  positive("rock_aspect", rock_aspect);
   non_negative("min_clearance", min_clearance);
   positive("voxel_leaf", voxel_leaf);
   positive("map_resolution", map_resolution);
@@ -88,6 +106,9 @@ void LsdParams::validate() const {
   }
   positive("level_sigma_ratio", level_sigma_ratio);
   at_least("min_cell_points", min_cell_points, 1);
+  at_least("min_cell_points_spread", min_cell_points_spread, 2);
+  at_least("min_cell_points_spread_rock", min_cell_points_spread_rock, 2);
+  non_negative("min_mean_sigma", min_mean_sigma);
   at_least("max_candidates_per_update", max_candidates_per_update, 1);
   positive("site_separation", site_separation);
   positive("full_clearance", full_clearance);

@@ -19,7 +19,10 @@ struct LsdParams {
   double min_coverage = 0.8;               // fraction of footprint cells observed [-]
   double max_height_sigma = 0.10;          // max 1-sigma height uncertainty over the footprint [m]
   double hazard_sigma_margin = 2.0;        // rock / roughness are tested at value + k*sigma [-]
-  double min_clearance = 1.0;              // distance from a site to the nearest unsafe cell [m]
+  // Height / diameter of rocks, for the resolution margin of the rock test (rock_test_limit()):
+  // 0.5, the Mars rock shape of Golombek & Rapp 1997 that terrain::TerrainGenerator also uses.
+  double rock_aspect = 0.5;    // [-]
+  double min_clearance = 1.0;  // distance from a site to the nearest unsafe cell [m]
 
   // --- mapping ---
   double voxel_leaf = 0.10;        // voxel-grid leaf in the camera frame [m]
@@ -32,6 +35,12 @@ struct LsdParams {
   double max_point_sigma = 0.30;   // points noisier than this are dropped [m]
   double level_sigma_ratio = 0.5;  // a point enters layer l if sigma <= ratio * cell size [-]
   int min_cell_points = 1;         // points for a cell to count as observed [-]
+  // Standard error of a cell's mean height (rock / step tests, docs/lsd.md "Hazards"): the
+  // empirical sigma / sqrt(n) of the points counts from this many points on (fewer: the
+  // points' own sigma only) [-]
+  int min_cell_points_spread = 10;
+  int min_cell_points_spread_rock = 3;  // points for a cell's significant spread to count [-]
+  double min_mean_sigma = 0.002;        // floor added (in quadrature) to that standard error [m]
 
   // --- candidate sites and confidence ---
   int max_candidates_per_update = 16;  // new candidates considered per frame [-]
@@ -58,6 +67,17 @@ struct LsdParams {
   int final_check_min_points = 150;      // raw points within the footprint: ~40 per m^2 [-]
   double final_check_min_inliers = 0.9;  // inlier fraction [-]
   int final_check_max_rock_points = 0;  // points above the plane by > 0.5 rock height + 2 sigma [-]
+
+  /// The limit LSD's own rock / step tests use [m]: max_rock_height times the fraction of a
+  /// limit-height rock's height a map cell reads (safety margin, docs/lsd.md "Safety margins").
+  /// A rock of height h = max_rock_height is a half-ellipsoid z = h sqrt(1 - (r/a)^2) of radius
+  /// a = h / (2 rock_aspect); a fine cell averages it over (about) its inscribed disc of radius
+  /// rho = map_resolution / 2, which reads the disc mean (2/3) h (1 - (1 - s^2)^1.5) / s^2,
+  /// s = min(1, rho / a). With the defaults (h 0.10 m, aspect 0.5, cells 0.20 m): s = 1, the
+  /// map reads 2/3 h, so LSD refuses steps above 0.0667 m (value + k sigma).
+  [[nodiscard]] double rock_test_limit() const;
+  /// The fraction rock_test_limit() / max_rock_height, in [2/3, 1] [-].
+  [[nodiscard]] double rock_read_fraction() const;
 
   /// Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;

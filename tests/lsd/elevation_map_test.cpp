@@ -29,6 +29,29 @@ TEST(ElevationCell, PureNoiseHasNoIntrinsicSpread) {
   EXPECT_EQ(c.intrinsic_variance(), 0.0);
 }
 
+TEST(ElevationCell, MeanErrorAndSignificantSpreadMatchClosedForm) {
+  // Ten heights +-0.03 m declared at sigma 0.01 m (w = 1e4): sum w = 1e5, m2 = 10 * 1e4 * 9e-4
+  // = 90. Standard error of the mean: declared 1 / 1e5, empirical 90 / (1e5 * 9) = 1e-4
+  // (0.03 * sqrt(10 / 9) / sqrt(10)), used from min_count points on.
+  ElevationCell c;
+  for (int i = 0; i < 10; ++i) {
+    c.add(i % 2 == 0 ? 0.03 : -0.03, 1e4);
+  }
+  EXPECT_NEAR(c.mean_error_variance(10), 1e-4, 1e-12);
+  EXPECT_NEAR(c.mean_error_variance(11), 1e-5, 1e-15);
+  // Significant spread: (90 - 9 - 2 sqrt(18)) / 1e5.
+  EXPECT_NEAR(c.significant_spread(3), (81.0 - 2.0 * std::sqrt(18.0)) / 1e5, 1e-12);
+  EXPECT_EQ(c.significant_spread(11), 0.0);
+  // Heights +-0.01 m at sigma 0.01 m are pure noise (m2 = 10 < 9 + 2 sqrt(18)): no spread, and
+  // the standard error stays near the declared 1e-5.
+  ElevationCell n;
+  for (int i = 0; i < 10; ++i) {
+    n.add(i % 2 == 0 ? 0.01 : -0.01, 1e4);
+  }
+  EXPECT_EQ(n.significant_spread(3), 0.0);
+  EXPECT_NEAR(n.mean_error_variance(10), 10.0 / 9.0 * 1e-5, 1e-15);
+}
+
 TEST(ElevationMap, PointsGoToTheLayersTheirSigmaAllows) {
   LsdParams p;  // 0.2 m fine cells, 3 layers, level_sigma_ratio 0.5
   ElevationMap map(p);
