@@ -125,7 +125,16 @@ TEST(Sitl, FliesOffboardClimbEastAndLandsThroughTheConnector) {
   autonomy::Setpoint sp;
   sp.type = autonomy::Setpoint::Type::kPosition;
   sp.p_W = Eigen::Vector3d(10.0, 0.0, 10.0);
+  sp.yaw = 0.5;  // ENU heading: 0.5 rad north of east (NED yaw pi/2 - 0.5 on the wire)
   ASSERT_TRUE(rig.conn.send_setpoint(sp));
+  // On the way: the companion's velocity (ODOMETRY's body-FRD velocity rotated back to the
+  // ENU world) matches the truth, east-going.
+  ASSERT_TRUE(rig.spin(30.0, [&] { return rig.local().x() > 5.0; }));
+  const Eigen::Vector3d v_truth = rig.sitl.vehicle().truth().v_W;
+  EXPECT_GT(v_truth.x(), 0.5);
+  EXPECT_NEAR(rig.tm().estimate.v_W.x(), v_truth.x(), 0.2);
+  EXPECT_NEAR(rig.tm().estimate.v_W.y(), v_truth.y(), 0.2);
+  EXPECT_NEAR(rig.tm().estimate.v_W.z(), v_truth.z(), 0.2);
   ASSERT_TRUE(rig.spin(30.0, [&] { return std::fabs(rig.local().x() - 10.0) < 0.3; }))
       << "at " << rig.local().transpose() << events_of(rig.sitl.trace());
   rig.spin_for(3.0);
@@ -134,6 +143,13 @@ TEST(Sitl, FliesOffboardClimbEastAndLandsThroughTheConnector) {
   EXPECT_NEAR(rig.local().z(), 10.0, 0.5);
   EXPECT_NEAR(rig.tm().estimate.p_W.x(), 10.0, 0.5);  // and the companion sees it east too
   EXPECT_NEAR(rig.tm().estimate.p_W.y(), 0.0, 0.5);
+  // The heading went out as NED yaw and came back (ODOMETRY q) as the same ENU heading.
+  const auto yaw = [](const Eigen::Quaterniond& q) {
+    return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                      1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+  };
+  EXPECT_NEAR(yaw(rig.sitl.vehicle().truth().q_WB), 0.5, 0.05);
+  EXPECT_NEAR(yaw(rig.tm().estimate.q_WB), 0.5, 0.05);
 
   // AUTO.LAND, then PX4's auto-disarm after landing.
   ASSERT_TRUE(rig.conn.request_mode(FlightMode::kAutoLand));

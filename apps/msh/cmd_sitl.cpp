@@ -1,0 +1,130 @@
+// `msh sitl SCENARIO --mavlink udp:127.0.0.1:PORT [--speed X] [--duration S] [--link-kill-at S]
+//  [--seed N] [--out FILE] [--trace FILE] [--allow-remote]`: the scenario's vehicle as a PX4-like
+// MAVLink endpoint for an external companion (msh-voxl2), until SIGINT/SIGTERM or --duration;
+// prints the ground-truth verdict as one JSON line at the end.
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "hardware/mavlink/transport.hpp"
+#include "msh/commands.hpp"
+#include "scenarios/sitl_endpoint.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};  // set by SIGINT / SIGTERM (lock-free: async-signal-safe)
+
+extern "C" void on_signal(int /*signal*/) {
+  g_stop.store(true);
+}
+
+struct SitlArgs {
+  std::string scenario;
+  std::string mavlink = "udpin:127.0.0.1:14540";
+  double speed = 1.0;
+  double duration = 0.0;
+  std::optional<double> link_kill_at;
+  std::optional<std::uint64_t> seed;
+  std::string out;
+  std::string trace;
+  bool allow_remote = false;
+  bool samples = false;
+};
+
+void write_text(const fs::path& path, const std::string& text) {
+  // Atomic: temp + rename, so a reader never sees a partial verdict.
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw msh::app::BadInput("--out/--trace '" + path.string() + "': cannot write");
+    f << text;
+    if (!f) throw std::runtime_error("'" + path.string() + "': write failed");
+  }
+  fs::rename(tmp, path);
+}
+
+std::function<int()> setup(CLI::App& sub) {
+  auto a = std::make_shared<SitlArgs>();
+  sub.add_option("scenario", a->scenario, "scenario YAML")->required()->check(CLI::ExistingFile);
+  sub.add_option("--mavlink", a->mavlink,
+                 "listen here: udp:HOST:PORT or udpin:HOST:PORT (loopback unless --allow-remote)")
+      ->capture_default_str();
+  sub.add_flag("--allow-remote", a->allow_remote, "allow a non-loopback listen address");
+  sub.add_option("--speed", a->speed,
+                 "simulation time per wall-clock time (1 = real time; 0 = as fast as possible)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  sub.add_option("--duration", a->duration, "stop after S seconds of simulation time (0: never)")
+      ->check(CLI::Range(0.0, 1e9));
+  sub.add_option("--link-kill-at", a->link_kill_at,
+                 "from S seconds of simulation time on, no MAVLink traffic in either direction")
+      ->check(CLI::Range(0.0, 1e9));
+  sub.add_option("--seed", a->seed, "vehicle RNG seed (default: the scenario's seed)");
+  sub.add_option("--out", a->out, "also write the verdict JSON here");
+  sub.add_option("--trace", a->trace, "write the trace (FC events, commands, touchdowns) as CSV");
+  sub.add_flag("--samples", a->samples, "sample the vehicle state into the trace");
+  return [a] {
+    msh::scenarios::SitlConfig cfg;
+    cfg.mavlink_url = a->mavlink;
+    cfg.allow_remote = a->allow_remote;
+    cfg.link_kill_at_s = a->link_kill_at;
+    cfg.seed = a->seed;
+    cfg.record_samples = a->samples;
+    try {
+      msh::scenarios::check_sitl_url(cfg.mavlink_url, cfg.allow_remote);
+    } catch (const std::invalid_argument& e) {
+      throw msh::app::BadInput(e.what());
+    }
+    std::shared_ptr<const msh::scenarios::ScenarioModel> model;
+    try {
+      model = msh::scenarios::ScenarioModel::load(a->scenario);
+    } catch (const std::exception& e) {
+      throw msh::app::BadInput(e.what());
+    }
+    std::unique_ptr<msh::scenarios::SitlEndpoint> sitl;
+    try {
+      sitl = std::make_unique<msh::scenarios::SitlEndpoint>(model, cfg);
+    } catch (const msh::mavlink::TransportError& e) {
+      throw msh::app::BadInput(e.what());
+    } catch (const std::invalid_argument& e) {
+      throw msh::app::BadInput(e.what());
+    }
+    g_stop.store(false);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    std::printf("msh sitl: %s listening on %s (port %u), speed %gx%s\n", model->spec().name.c_str(),
+                sitl->describe().c_str(), static_cast<unsigned>(sitl->local_port()), a->speed,
+                a->speed == 0.0 ? " (as fast as possible)" : "");
+    std::fflush(stdout);
+    sitl->run(a->speed, a->duration, g_stop);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    const msh::scenarios::SitlVerdict v = sitl->finish();
+    const std::string json = v.to_json();
+    std::printf("%s\n", json.c_str());
+    std::fflush(stdout);
+    if (!a->out.empty()) write_text(a->out, json + "\n");
+    if (!a->trace.empty()) {
+      std::ostringstream csv;
+      sitl->trace().write_csv(csv);
+      write_text(a->trace, csv.str());
+    }
+    return static_cast<int>(msh::app::kExitOk);
+  };
+}
+
+const msh::app::CommandRegistrar kRegistrar{
+    {"sitl", "expose a simulated vehicle as a PX4-like MAVLink endpoint", setup}};
+
+}  // namespace
