@@ -158,6 +158,12 @@ void Coordinator::step(TimeNs now) {
       next_tick_ += bt_period_;
     const std::uint64_t epoch = fsm_->epoch();
     const fsm::TickResult r = fsm_->tick(now);
+    // Events the tree's nodes raised through the Landing Site Manager during this tick (a
+    // failed final check) compete with the tree's own outcome by priority, in this step.
+    if (lsd_) {
+      for (const Event& e : lsd_->take_events())
+        queue(e, fsm::Fsm::kAnyEpoch);
+    }
     if (r.completed && !fsm_->finished()) {
       Event outcome;
       outcome.name = r.status == fsm::StateStatus::kSuccess ? events::kSuccess : events::kFailure;

@@ -12,6 +12,7 @@
 #include "reports/csv.hpp"
 #include "reports/report.hpp"
 #include "scenarios/simulation.hpp"
+#include "terrain/terrain_images.hpp"
 
 namespace {
 
@@ -86,6 +87,18 @@ std::function<int()> setup(CLI::App& sub) {
     const auto run = msh::montecarlo::run_campaign(spec, trial, o);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
+    // The base terrain's hillshade and its extent, for the report's maps.
+    {
+      const auto& hm = model->terrain()->terrain.heightmap;
+      msh::terrain::write_png(msh::terrain::hillshade(hm), o.out / "terrain.png");
+      const double h = 0.5 * hm.resolution();
+      char json[256];
+      std::snprintf(json, sizeof json,
+                    "{\"min_x\": %.3f, \"min_y\": %.3f, \"max_x\": %.3f, \"max_y\": %.3f}\n",
+                    hm.min_xy().x() - h, hm.min_xy().y() - h, hm.max_xy().x() + h,
+                    hm.max_xy().y() + h);
+      msh::reports::atomic_write_file(o.out / "terrain.json", json);
+    }
     if (!a->no_report) msh::reports::write_report(o.out, o.out / "report.html");
     // Outcome counts from the directory (so a resumed campaign counts all its trials).
     const auto rows = msh::reports::CsvReader::from_file(o.out / "trials.csv");

@@ -110,7 +110,7 @@ TEST(MissionNodes, SelectLandingSiteClosestAndMostConfident) {
 TEST(MissionNodes, EmergencyDescendGoesDownAtTheCurrentPosition) {
   Rig rig;
   auto& tm = rig.vehicle.mutable_telemetry();
-  tm.estimate.p_W = {7.0, -3.0, 6.0};
+  tm.estimate.p_W = {7.0, -3.0, 20.0};
   tm.armed = true;
   tm.landed = LandedState::kInAir;
   bt::Tree t = rig.tree("<EmergencyDescend/>");
@@ -119,8 +119,11 @@ TEST(MissionNodes, EmergencyDescendGoesDownAtTheCurrentPosition) {
   EXPECT_EQ(rig.vehicle.telemetry().landed, LandedState::kOnGround);
   EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.x(), 7.0, 1e-6);
   EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.y(), -3.0, 1e-6);
-  // 6 m at 1.5 m/s is 4 s (+ the OFFBOARD switch): rapid, not AUTO.LAND's 0.7 m/s (8.6 s).
-  EXPECT_LT(rig.vehicle.now() - t0, 5000 * kMs);
+  // 16 m at 1.5 m/s down to the 4 m flare height, then 4 m at 0.7 m/s: 10.7 + 5.7 = 16.4 s
+  // (+ the OFFBOARD switch) — rapid, not AUTO.LAND's 0.7 m/s all the way (28.6 s), and not a
+  // 1.5 m/s touchdown either (13.3 s).
+  EXPECT_LT(rig.vehicle.now() - t0, 18000 * kMs);
+  EXPECT_GT(rig.vehicle.now() - t0, 15500 * kMs);
 }
 
 TEST(MissionNodes, MissionLegsAndConditionalTasks) {
