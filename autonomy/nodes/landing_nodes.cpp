@@ -44,6 +44,8 @@ class SelectLandingSite final : public bt::SyncActionNode {
       : bt::SyncActionNode(name, config), ctx_(ctx) {}
   static PortsList provided_ports() {
     return {bt::input_port<std::string>("strategy", "closest", "closest | most_confident"),
+            bt::input_port<double>("max_distance", 1e9,
+                                   "only sites within this horizontal distance [m]"),
             bt::output_port<int>("site_id", "chosen site id"),
             bt::output_port<Eigen::Vector3d>("site_position", "chosen site, world ENU [m]")};
   }
@@ -57,10 +59,13 @@ class SelectLandingSite final : public bt::SyncActionNode {
     const auto* sites = published_sites(*ctx_);
     if (sites == nullptr || sites->empty()) return NodeStatus::kFailure;
     const Eigen::Vector3d p = ctx_->connector->telemetry().estimate.p_W;
+    double max_distance = 1e9;
+    get_input("max_distance", &max_distance);
     const lsd::LandingSite* best = nullptr;
     double best_key = std::numeric_limits<double>::infinity();
     for (const lsd::LandingSite& s : *sites) {
       if (!usable(*ctx_, s)) continue;
+      if ((s.position - p).head<2>().norm() > max_distance) continue;
       const double key = closest ? (s.position - p).head<2>().squaredNorm() : -s.confidence;
       if (best == nullptr || key < best_key || (key == best_key && s.id < best->id)) {
         best = &s;

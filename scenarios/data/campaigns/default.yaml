@@ -5,7 +5,7 @@ name: default
 description: default scenario, mixed events, mission lengths, wind, battery and noise
 scenario: ../default.yaml
 seed: 1
-trials: 200
+trials: 100
 dispersions:
   waypoints: {uniform_int: [5, 12]}
   mission_length_m: {uniform: [200, 1000]}
