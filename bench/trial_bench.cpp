@@ -19,6 +19,7 @@ void trial(benchmark::State& state, const char* scenario) {
     const auto r = msh::scenarios::run_trial(*model, req);
     sim_s += r.sim_time_s;
     outcome = msh::scenarios::outcome_name(r.outcome);
+    if (!r.error.empty()) outcome += ": " + r.error;
   }
   state.counters["sim_s_per_trial"] = sim_s / static_cast<double>(state.iterations());
   // Simulated seconds per second of (CPU) time: the real-time factor on one core.
