@@ -421,6 +421,12 @@ struct SitlEndpoint::Impl {
                        [this](SimTime now) {
                          vehicle->step_controller(now);
                          forward_events(now);
+                         // A mode or arming change goes out at once (an extra HEARTBEAT), so
+                         // the companion does not wait up to a heartbeat period to see it.
+                         const auto& fc = vehicle->fc();
+                         if (fc.mode() != sent_mode || fc.armed() != sent_armed) {
+                           send_heartbeat(now);
+                         }
                        });
     sched.add_periodic("lrf", Period::hz(r.lrf_hz), kPhaseSensors, [this](SimTime now) {
       send_distance(now, vehicle->sample_lrf(*terrain->caster));
@@ -639,6 +645,8 @@ struct SitlEndpoint::Impl {
                        : fc.armed()               ? ml::mav_state::kActive
                                                   : ml::mav_state::kStandby;
     send(now, hb);
+    sent_mode = fc.mode();
+    sent_armed = fc.armed();
   }
 
   void send_status(SimTime now) {
@@ -841,6 +849,8 @@ struct SitlEndpoint::Impl {
   bool first_physics = true;
   std::size_t forwarded = 0;
   bool peer_heard = false;
+  FlightMode sent_mode = FlightMode::kUnknown;  // in the latest HEARTBEAT
+  bool sent_armed = false;
   bool last_lrf_valid = false;
   bool took_off = false;
   double max_agl = 0.0;

@@ -71,7 +71,8 @@ struct SitlVerdict {
 ///
 /// Owns one VehicleSim on an engine::Scheduler with the scenario's physics / controller / LRF
 /// rates, and one MAVLink channel to one companion. Per PX4's MAVLink "onboard" stream set it
-/// sends HEARTBEAT (MAV_AUTOPILOT_PX4, base_mode with the armed flag, custom mode main/sub),
+/// sends HEARTBEAT (MAV_AUTOPILOT_PX4, base_mode with the armed flag, custom mode main/sub; at
+/// heartbeat_hz and at once on a mode or arming change),
 /// SYS_STATUS, BATTERY_STATUS, EXTENDED_SYS_STATE (status_hz), ATTITUDE, LOCAL_POSITION_NED,
 /// ODOMETRY with covariance (state_hz; only while the estimate is valid, as PX4 does),
 /// DISTANCE_SENSOR (each LRF sample) and STATUSTEXT (each FC event); it answers COMMAND_LONG
