@@ -479,6 +479,7 @@ struct SitlEndpoint::Impl {
     const auto& recs = trace.records();
     for (; forwarded < recs.size(); ++forwarded) {
       const auto& r = recs[forwarded];
+      if (r.kind != engine::Trace::Kind::kEvent) continue;
       if (r.source != "fc" && r.source != "vehicle") continue;
       ml::StatusText st;
       st.severity = r.name == "crash"                              ? ml::mav_severity::kCritical
