@@ -83,12 +83,17 @@ bool TransitionOracle::on_transition(std::int64_t t_ns, const std::string& from,
     if (ok) why = "'" + event + "' was never received in " + from;
     ok = false;
   }
-  // The transition resolves every event received in `from` up to now: the one it used, and
-  // those of the same instant that lower priority lost to.
-  pending_.erase(
-      std::remove_if(pending_.begin(), pending_.end(),
-                     [&](const Pending& p) { return p.state == from && p.t_ns <= t_ns; }),
-      pending_.end());
+  // A transition to another state resolves every event received in `from` up to now: the one
+  // it used, and those that lost to it by priority. A re-entry (to == from) only uses its own
+  // event: the others still apply to the re-entered state.
+  if (to != from) {
+    pending_.erase(
+        std::remove_if(pending_.begin(), pending_.end(),
+                       [&](const Pending& p) { return p.state == from && p.t_ns <= t_ns; }),
+        pending_.end());
+  } else if (used != pending_.end()) {
+    pending_.erase(used);
+  }
   if (!ok) {
     ++incorrect_;
     findings_.push_back("t=" + std::to_string(t_ns) + " ns " + from + " -> " + to + " on '" +

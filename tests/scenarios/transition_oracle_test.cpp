@@ -76,6 +76,22 @@ TEST(TransitionOracle, LowerPriorityEventOfTheSameInstantIsNotMissed) {
   EXPECT_EQ(o.incorrect(), 0);
 }
 
+TEST(TransitionOracle, TwoReEntriesOnTwoEventsOfTheSameInstantAreBothCorrect) {
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / "msh_oracle_reentry.yaml";
+  std::ofstream(p) << "states:\n  L:\n    initial: true\n    tree: l.xml\n"
+                      "    transitions: {CheckFailed: L, Success: T}\n"
+                      "  T:\n    final: true\n    tree: t.xml\n";
+  TransitionOracle o(p.string(), 2 * kTick);
+  o.on_event(kTick, "L", "CheckFailed");
+  o.on_event(kTick, "L", "CheckFailed");
+  EXPECT_TRUE(o.on_transition(kTick, "L", "L", "CheckFailed"));
+  EXPECT_TRUE(o.on_transition(kTick, "L", "L", "CheckFailed"));
+  // A third re-entry has no event left behind it.
+  EXPECT_FALSE(o.on_transition(kTick, "L", "L", "CheckFailed"));
+  EXPECT_EQ(o.incorrect(), 1);
+}
+
 TEST(TransitionOracle, ShippedTableIsReadable) {
   TransitionOracle o(std::string(MSH_SOURCE_DIR) + "/autonomy/data/autonomy.yaml", kTick);
   EXPECT_EQ(o.expected("Mission", "BatteryCritical"), "EmergencyLand");
