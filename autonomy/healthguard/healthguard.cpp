@@ -244,6 +244,8 @@ void Healthguard::reset() {
   detections_.clear();
   expected_speed_.fill(0.0);
   have_actuator_ = false;
+  seen_estimate_ = false;
+  seen_link_ = false;
   alt_count_ = 0;
   alt_head_ = 0;
 }
@@ -362,7 +364,10 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   const double innov = est.innovation;
   update(MonitorId::kEstimatorSigma, now, est.valid && !std::isnan(sigma), sigma, out);
   const double conf = est.valid && std::isfinite(est.confidence) ? est.confidence : 0.0;
-  update(MonitorId::kEstimatorConfidence, now, true, conf, out);
+  // Before the first valid estimate (the estimator is still initialising, or its first message
+  // has not arrived over the link) there is nothing to lose: judge confidence from then on.
+  seen_estimate_ = seen_estimate_ || est.valid;
+  update(MonitorId::kEstimatorConfidence, now, seen_estimate_, conf, out);
   update(MonitorId::kEstimatorInnovation, now, est.valid && !std::isnan(innov), innov, out);
 
   // Actuators: worst relative speed error over the rotors, against the command passed through
@@ -390,7 +395,9 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   // Link.
   const double age =
       tm.link.connected ? tm.link.heartbeat_age : std::numeric_limits<double>::infinity();
-  update(MonitorId::kLinkHeartbeatAge, now, !std::isnan(age), age, out);
+  // Likewise the link is only judged once it has been up (the first heartbeat).
+  seen_link_ = seen_link_ || tm.link.connected;
+  update(MonitorId::kLinkHeartbeatAge, now, seen_link_ && !std::isnan(age), age, out);
 
   // Altimeter consistency.
   bool alt_valid = false;

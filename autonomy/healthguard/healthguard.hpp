@@ -192,6 +192,8 @@ class Healthguard {
   std::array<double, ActuatorStatus::kMaxRotors> expected_speed_{};  // lagged commands [rad/s]
   TimeNs last_actuator_ = 0;
   bool have_actuator_ = false;
+  bool seen_estimate_ = false;  // a valid estimate has arrived at least once
+  bool seen_link_ = false;      // the link has been up at least once
 };
 
 }  // namespace msh::autonomy

@@ -172,6 +172,23 @@ TEST(Healthguard, InvalidEstimateCountsAsLostConfidence) {
   EXPECT_NE(f[0].detail.find("estimator.confidence"), std::string::npos);
 }
 
+// At start-up over a real link the first heartbeat and the first estimate take a moment: no
+// LinkLost or StateEstimatorFailure before they were ever up; losing them afterwards still is.
+TEST(Healthguard, NothingToLoseBeforeTheLinkAndEstimateWereEverUp) {
+  Healthguard hg;
+  const auto ev = run(&hg, 6.0, [](double t, VehicleTelemetry* tm) {
+    if (t < 2.0) {  // nothing received yet
+      tm->estimate.valid = false;
+      tm->link.connected = false;
+    }
+    if (t >= 4.0) tm->estimate.valid = false;  // a real loss
+  });
+  const auto f = named(ev, events::kStateEstimatorFailure);
+  ASSERT_EQ(f.size(), 1U);
+  EXPECT_GE(static_cast<double>(f[0].stamp) / 1e9, 4.0);
+  EXPECT_TRUE(named(ev, events::kLinkLost).empty());
+}
+
 TEST(Healthguard, VoltageSagAndOvercurrent) {
   Healthguard hg;  // voltage trip 19.8 V, current trip 40 A, both debounce 2 s
   const auto ev = run(&hg, 10.0, [](double t, VehicleTelemetry* tm) {
