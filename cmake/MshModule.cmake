@@ -14,6 +14,11 @@ add_library(msh_warnings INTERFACE)
 target_compile_options(msh_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 target_include_directories(msh_warnings INTERFACE ${CMAKE_BINARY_DIR}/generated)
+# GCC's -Wmaybe-uninitialized is unreliable with -fsanitize (false positives inside libstdc++'s
+# std::regex and std::function): keep it an error in normal builds, off in sanitizer builds.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(msh_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 
 # msh_include_root(<target> <name> <relpath>): make `#include "<relpath>/..."` resolve for
 # <target> and whoever links it, and nothing else of the source tree.
