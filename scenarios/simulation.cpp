@@ -91,6 +91,11 @@ class Simulation final : public autonomy::CoordinatorObserver {
 
   // --- CoordinatorObserver ---
   void on_transition(const autonomy::fsm::TransitionRecord& r) override {
+    if (r.outcome == autonomy::fsm::EventOutcome::kStale) {
+      // A BT outcome of a state instance that was already left (re-entered in the same step):
+      // the FSM drops it by design, so the oracle must not expect its transition.
+      oracle_.on_dropped(r.time, state_, std::string(r.event_name));
+    }
     if (r.outcome != autonomy::fsm::EventOutcome::kTransition) {
       trace_->event(SimTime::from_ns(r.time), "fsm", "self", std::string(r.event_name));
       return;

@@ -102,6 +102,14 @@ bool TransitionOracle::on_transition(std::int64_t t_ns, const std::string& from,
   return ok;
 }
 
+void TransitionOracle::on_dropped(std::int64_t t_ns, const std::string& state,
+                                  const std::string& event) {
+  const auto it = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& p) {
+    return p.state == state && p.event == event && p.t_ns <= t_ns;
+  });
+  if (it != pending_.end()) pending_.erase(it);
+}
+
 void TransitionOracle::finish() {
   settle_before(INT64_MAX);
 }

@@ -25,6 +25,9 @@ class TransitionOracle {
   /// The FSM went from `from` to `to` on `event`; returns whether that was correct.
   bool on_transition(std::int64_t t_ns, const std::string& from, const std::string& to,
                      const std::string& event);
+  /// The FSM dropped `event` as stale (a BT outcome of an instance of `state` already left):
+  /// it causes no transition. Only BT outcomes can be stale.
+  void on_dropped(std::int64_t t_ns, const std::string& state, const std::string& event);
   /// Closes the books at the end of the trial (missed transitions are counted here too).
   void finish();
 

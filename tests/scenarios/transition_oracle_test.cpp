@@ -92,6 +92,14 @@ TEST(TransitionOracle, TwoReEntriesOnTwoEventsOfTheSameInstantAreBothCorrect) {
   EXPECT_EQ(o.incorrect(), 1);
 }
 
+TEST(TransitionOracle, AStaleOutcomeTheFsmDroppedIsNotMissed) {
+  TransitionOracle o(table_file(), 2 * kTick);
+  o.on_event(kTick, "A", "Success");
+  o.on_dropped(kTick, "A", "Success");
+  o.finish();
+  EXPECT_EQ(o.incorrect(), 0);
+}
+
 TEST(TransitionOracle, ShippedTableIsReadable) {
   TransitionOracle o(std::string(MSH_SOURCE_DIR) + "/autonomy/data/autonomy.yaml", kTick);
   EXPECT_EQ(o.expected("Mission", "BatteryCritical"), "EmergencyLand");

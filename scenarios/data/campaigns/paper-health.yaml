@@ -19,6 +19,7 @@ dispersions:
     onset_s: {uniform: [20, 200]}
     kinds:
       - {component: battery, type: degraded, magnitude: {uniform: [0.3, 0.6]}}
-      - {component: rotor, type: degraded, index_count: 6, magnitude: {uniform: [0.5, 0.9]}}
+      # thrust loss of one of six rotors, within what the hexacopter's allocation can absorb
+      - {component: rotor, type: degraded, index_count: 6, magnitude: {uniform: [0.15, 0.35]}}
       - {component: estimator, type: degraded, magnitude: {uniform: [0.5, 2.0]}}
       - {component: lrf, type: offset, magnitude: {uniform: [3, 8]}}
