@@ -109,7 +109,11 @@ struct BadCase {
 class BadCampaign : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadCampaign, GivesAClearError) {
-  const fs::path dir = fs::temp_directory_path() / "msh_bad_campaign";
+  // One directory per test case: ctest runs the cases in parallel processes.
+  const fs::path dir = fs::temp_directory_path() /
+                       ("msh_bad_campaign_" +
+                        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())
+                            .substr(std::string("GivesAClearError/").size()));
   fs::create_directories(dir);
   std::ofstream(dir / "s.yaml") << "x: 1\n";
   const fs::path file = dir / "c.yaml";

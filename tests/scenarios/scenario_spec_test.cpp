@@ -13,7 +13,11 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / "msh_scenario_spec";
+  // One directory per test: ctest runs the cases in parallel processes.
+  std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  for (char& c : name)
+    c = (c == '/') ? '_' : c;
+  const fs::path d = fs::temp_directory_path() / ("msh_scenario_spec_" + name);
   fs::create_directories(d);
   for (const char* f : {"v.yaml", "plan.yaml", "autonomy.yaml", "dem.tif"})
     std::ofstream(d / f) << "x: 1\n";
