@@ -14,7 +14,9 @@ autonomy:
     min_soc: 0.3                  # HealthCheck (PreChecks asks 0.5 in its tree) [-]
     min_confidence: 0.5           # [-]
     descend_speed: 0.7            # takeoff abort descent (PX4 MPC_LAND_SPEED 0.7) [m/s]
-    emergency_descent_speed: 1.5  # rapid descent (PX4 MPC_Z_VEL_MAX_DN 1.5) [m/s]
+    # Rapid descent, kept 20 % under the MSH gear's 1.5 m/s impact limit (vehicle preset) so a
+    # late flare (a range finder reading high) still touches down intact [m/s].
+    emergency_descent_speed: 1.2
     search_altitude: 8.0          # landing-site search, lower than cruise [m]
     search_radius: 15.0           # [m]
     search_spacing: 5.0           # [m]

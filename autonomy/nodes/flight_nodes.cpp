@@ -50,6 +50,31 @@ class HealthCheck final : public bt::ConditionNode {
   MissionContext* ctx_;
 };
 
+/// True when the position estimate can be navigated on: valid and at least `min_confidence`.
+bool position_trusted(const VehicleTelemetry& t, double min_confidence) {
+  return t.estimate.valid && t.estimate.confidence >= min_confidence;
+}
+
+/// PositionTrusted [min_confidence]: the position estimate is valid and confident enough to
+/// fly to a place (a fallback landing site) on it.
+class PositionTrusted final : public bt::ConditionNode {
+ public:
+  PositionTrusted(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
+      : bt::ConditionNode(name, config), ctx_(ctx) {}
+  static PortsList provided_ports() {
+    return {bt::optional_input_port<double>("min_confidence", "minimum estimator confidence")};
+  }
+
+ private:
+  NodeStatus on_tick() override {
+    double min_conf = ctx_->config.min_confidence;
+    get_input("min_confidence", &min_conf);
+    return position_trusted(ctx_->connector->telemetry(), min_conf) ? NodeStatus::kSuccess
+                                                                    : NodeStatus::kFailure;
+  }
+  MissionContext* ctx_;
+};
+
 /// IsLanded: the land detector reports on-ground.
 class IsLanded final : public bt::ConditionNode {
  public:
@@ -223,7 +248,10 @@ class Takeoff final : public MissionAction {
 };
 
 /// Vertical descent at the current xy at `speed` down to `to_agl` above ground (Success), or
-/// until landed. `rapid` selects the emergency speed.
+/// until landed. `rapid` selects the emergency speed. While the position estimate is not
+/// trusted (position_trusted) the descent holds zero horizontal velocity instead of the xy
+/// position: holding a diverging position estimate would chase its drift into the ground
+/// (PX4's position-loss "Descend" behaves alike). Once untrusted it stays so for this descent.
 class DescendBase : public MissionAction {
  public:
   DescendBase(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx,
@@ -233,6 +261,7 @@ class DescendBase : public MissionAction {
  private:
   NodeStatus on_start() override {
     xy_ = tm().estimate.p_W;
+    untrusted_ = false;
     start_clock();
     return on_running();
   }
@@ -240,8 +269,9 @@ class DescendBase : public MissionAction {
     if (tm().landed == LandedState::kOnGround) return NodeStatus::kSuccess;
     const double agl = tm().range.valid ? tm().range.agl : tm().estimate.p_W.z();
     if (!rapid_ && agl <= cfg().descend_to_agl) return NodeStatus::kSuccess;
+    untrusted_ = untrusted_ || !position_trusted(tm(), cfg().min_confidence);
     Setpoint sp;
-    sp.type = Setpoint::Type::kPositionXyVelocityZ;
+    sp.type = untrusted_ ? Setpoint::Type::kVelocity : Setpoint::Type::kPositionXyVelocityZ;
     sp.p_W = xy_;
     const bool fast = rapid_ && agl > cfg().emergency_flare_agl;
     sp.v_W.z() = -(fast ? cfg().emergency_descent_speed : cfg().descend_speed);
@@ -255,6 +285,7 @@ class DescendBase : public MissionAction {
   }
   void on_halted() override {}
   bool rapid_;
+  bool untrusted_ = false;
   Eigen::Vector3d xy_ = Eigen::Vector3d::Zero();
 };
 
@@ -344,6 +375,7 @@ class FlyToPosition final : public MissionAction {
 void register_flight_nodes(bt::Factory& f, MissionContext* ctx) {
   f.register_node_type<HealthCheck>("HealthCheck", ctx);
   f.register_node_type<IsLanded>("IsLanded", ctx);
+  f.register_node_type<PositionTrusted>("PositionTrusted", ctx);
   f.register_node_type<WaitUntilReady>("WaitUntilReady", ctx);
   f.register_node_type<SetMode>("SetMode", ctx);
   f.register_node_type<Arm>("Arm", ctx);

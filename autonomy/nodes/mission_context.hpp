@@ -27,7 +27,7 @@ struct MissionNodeConfig {
   double min_confidence = 0.5;           // HealthCheck: estimator confidence at least [-]
   double descend_speed = 0.7;            // Descend (takeoff abort) [m/s]
   double descend_to_agl = 1.0;           // Descend stops at this height above ground [m]
-  double emergency_descent_speed = 1.5;  // EmergencyDescend [m/s]
+  double emergency_descent_speed = 1.2;  // EmergencyDescend, under the gear limit [m/s]
   // EmergencyDescend slows to descend_speed below this height, as PX4's land mode slows to
   // MPC_LAND_SPEED below MPC_LAND_ALT2, so touchdown stays within the gear's impact limit [m].
   double emergency_flare_agl = 4.0;

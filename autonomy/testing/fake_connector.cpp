@@ -89,6 +89,7 @@ bool FakeConnector::disarm() {
 bool FakeConnector::send_setpoint(const Setpoint& setpoint) {
   ++setpoint_count_;
   if (!tm_.link.connected) return false;
+  received_ = setpoint;
   last_setpoint_ = now_;
   // PX4 keeps the latest one; it is followed in OFFBOARD only (other modes hold position).
   if (tm_.mode == FlightMode::kOffboard)

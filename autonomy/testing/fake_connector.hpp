@@ -59,6 +59,8 @@ class FakeConnector final : public Connector {
   [[nodiscard]] const std::vector<std::string>& command_log() const { return log_; }
   /// Number of setpoints received.
   [[nodiscard]] long setpoints() const { return setpoint_count_; }
+  /// The latest setpoint received (in any mode).
+  [[nodiscard]] const Setpoint& last_setpoint() const { return received_; }
   /// The configuration.
   [[nodiscard]] const FakeVehicleConfig& config() const { return config_; }
 
@@ -76,6 +78,7 @@ class FakeConnector final : public Connector {
   VehicleTelemetry tm_;
   TimeNs now_ = 0;
   Setpoint setpoint_;           // what the vehicle follows
+  Setpoint received_;           // latest setpoint received
   Setpoint offboard_setpoint_;  // latest setpoint received outside OFFBOARD
   TimeNs last_setpoint_ = -1;
   TimeNs landed_since_ = -1;

@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- EmergencyLand: rapid descent. If the Landing Site Manager holds a fallback site within
-     15 m (the paper's "continuously detect and maintain fallback landing sites"), fly there at
-     the current altitude first and descend onto it; otherwise descend at the current position
+     15 m (the paper's "continuously detect and maintain fallback landing sites") and the
+     position estimate can still be flown on, fly there at the current altitude first and
+     descend onto it; otherwise descend at the current position
      (OFFBOARD velocity control); if OFFBOARD is not available, PX4's AUTO.LAND. Then disarm.
      15 m at 5 m/s costs ~3 s: small against the descent itself. -->
 <root BTCPP_format="4" main_tree_to_execute="EmergencyLand">
@@ -9,6 +10,7 @@
     <Sequence>
       <Fallback>
         <Sequence name="NearbyFallbackSite">
+          <PositionTrusted/>
           <SelectLandingSite strategy="closest" max_distance="15" site_id="{site_id}" site_position="{site_position}"/>
           <FlyToPosition position="{site_position}" keep_altitude="true" speed="5"/>
           <EmergencyDescend/>

@@ -37,6 +37,14 @@ struct Rig {
                                          blackboard.scope());
   }
   int trees = 0;
+  // Armed and flying at p_W; returns the telemetry for further scripting.
+  VehicleTelemetry& airborne_at(const Eigen::Vector3d& p_W) {
+    auto& tm = vehicle.mutable_telemetry();
+    tm.estimate.p_W = p_W;
+    tm.armed = true;
+    tm.landed = LandedState::kInAir;
+    return tm;
+  }
   // Ticks at 20 Hz (advancing the vehicle) until the root ends or `limit` ticks.
   bt::NodeStatus run(bt::Tree& t, int limit = 20000) {
     bt::NodeStatus s = bt::NodeStatus::kRunning;
@@ -109,21 +117,52 @@ TEST(MissionNodes, SelectLandingSiteClosestAndMostConfident) {
 
 TEST(MissionNodes, EmergencyDescendGoesDownAtTheCurrentPosition) {
   Rig rig;
-  auto& tm = rig.vehicle.mutable_telemetry();
-  tm.estimate.p_W = {7.0, -3.0, 20.0};
-  tm.armed = true;
-  tm.landed = LandedState::kInAir;
+  rig.airborne_at({7.0, -3.0, 20.0});
   bt::Tree t = rig.tree("<EmergencyDescend/>");
   const TimeNs t0 = rig.vehicle.now();
   EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
   EXPECT_EQ(rig.vehicle.telemetry().landed, LandedState::kOnGround);
   EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.x(), 7.0, 1e-6);
   EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.y(), -3.0, 1e-6);
-  // 16 m at 1.5 m/s down to the 4 m flare height, then 4 m at 0.7 m/s: 10.7 + 5.7 = 16.4 s
+  // 16 m at 1.2 m/s down to the 4 m flare height, then 4 m at 0.7 m/s: 13.3 + 5.7 = 19.0 s
   // (+ the OFFBOARD switch) — rapid, not AUTO.LAND's 0.7 m/s all the way (28.6 s), and not a
-  // 1.5 m/s touchdown either (13.3 s).
-  EXPECT_LT(rig.vehicle.now() - t0, 18000 * kMs);
-  EXPECT_GT(rig.vehicle.now() - t0, 15500 * kMs);
+  // 1.2 m/s touchdown either (16.7 s).
+  EXPECT_LT(rig.vehicle.now() - t0, 20500 * kMs);
+  EXPECT_GT(rig.vehicle.now() - t0, 18000 * kMs);
+}
+
+TEST(MissionNodes, EmergencyDescendHoldsVelocityWhenThePositionIsNotTrusted) {
+  Rig rig;
+  auto& tm = rig.airborne_at({7.0, -3.0, 20.0});
+  bt::Tree t = rig.tree("<EmergencyDescend/>");
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kRunning);
+  EXPECT_EQ(rig.vehicle.last_setpoint().type, Setpoint::Type::kPositionXyVelocityZ);
+  // The estimator diverges (confidence below HealthCheck's 0.5): zero horizontal velocity,
+  // and it stays so even when the confidence reads well again.
+  tm.estimate.confidence = 0.2;
+  rig.vehicle.advance(50 * kMs);
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kRunning);
+  const Setpoint& sp = rig.vehicle.last_setpoint();
+  EXPECT_EQ(sp.type, Setpoint::Type::kVelocity);
+  EXPECT_EQ(sp.v_W.head<2>().norm(), 0.0);
+  EXPECT_LT(sp.v_W.z(), -1.0);
+  tm.estimate.confidence = 0.9;
+  rig.vehicle.advance(50 * kMs);
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kRunning);
+  EXPECT_EQ(rig.vehicle.last_setpoint().type, Setpoint::Type::kVelocity);
+}
+
+TEST(MissionNodes, PositionTrustedFollowsValidityAndConfidence) {
+  Rig rig;
+  auto& tm = rig.vehicle.mutable_telemetry();
+  bt::Tree t = rig.tree("<PositionTrusted min_confidence=\"0.6\"/>");
+  tm.estimate.confidence = 0.7;
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kSuccess);
+  tm.estimate.confidence = 0.5;
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kFailure);
+  tm.estimate.confidence = 0.9;
+  tm.estimate.valid = false;
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kFailure);
 }
 
 TEST(MissionNodes, MissionLegsAndConditionalTasks) {
