@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
-<!-- Land (paper, Fig. FSM-BT): land at the closest identified site; if there is none (or it
-     fails its final check), fly a search pattern at lower altitude until a site is found
+<!-- Land (paper, Fig. FSM-BT): land at the closest identified site within 50 m (10 s at the
+     5 m/s transit speed: a Land after BatteryLow has about 35 s of hover before the pack's
+     loaded voltage reaches BatteryCritical); if there is none (or it fails its final check), fly a search pattern at lower altitude until a site is found
      (two attempts, then LandingSiteSearchFailed), then land at the most confident site. If
      both branches fail the tree fails (-> EmergencyLand). -->
 <root BTCPP_format="4" main_tree_to_execute="Land">
@@ -9,7 +10,7 @@
       <SetMode mode="Offboard"/>
       <Fallback name="LandAtSite">
         <Sequence name="LandAtClosestSite">
-          <SelectLandingSite strategy="closest" site_id="{site_id}" site_position="{site_position}"/>
+          <SelectLandingSite strategy="closest" max_distance="50" site_id="{site_id}" site_position="{site_position}"/>
           <FinalSiteCheck site_id="{site_id}"/>
           <SubTree ID="TouchDown" site_position="{site_position}"/>
         </Sequence>
@@ -33,7 +34,7 @@
 
   <BehaviorTree ID="TouchDown">
     <Sequence>
-      <FlyToPosition position="{site_position}" keep_altitude="true"/>
+      <FlyToPosition position="{site_position}" keep_altitude="true" speed="5"/>
       <Land/>
       <WaitLanded/>
     </Sequence>
