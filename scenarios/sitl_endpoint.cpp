@@ -332,6 +332,7 @@ std::string SitlVerdict::to_json() const {
   dbl("max_agl_m", max_agl_m);
   dbl("distance_m", distance_m);
   boolean("link_killed", link_killed);
+  boolean("link_restored", link_restored);
   u64("frames_sent", frames_sent);
   u64("frames_received", frames_received);
   u64("bad_frames", bad_frames);
@@ -363,6 +364,9 @@ struct SitlEndpoint::Impl {
     if (config.link_kill_at_s && !(*config.link_kill_at_s >= 0.0)) {
       throw std::invalid_argument("sitl: link kill time must be >= 0 s");
     }
+    if (config.link_kill_for_s && !(*config.link_kill_for_s > 0.0)) {
+      throw std::invalid_argument("sitl: link kill duration must be > 0 s");
+    }
     link_kill_at =
         config.link_kill_at_s ? SimTime::from_seconds(*config.link_kill_at_s) : SimTime::max();
     build_vehicle();
@@ -386,7 +390,9 @@ struct SitlEndpoint::Impl {
     cfg.start_p_W = terrain->home_W;
     cfg.start_on_ground = true;
     cfg.terrain = terrain->ode.get();
-    for (const auto& f : spec.faults) {
+    std::vector<FaultInjection> faults = spec.faults;
+    faults.insert(faults.end(), config.faults.begin(), config.faults.end());
+    for (const auto& f : faults) {
       if (f.component == "link") {
         if (!config.link_kill_at_s) link_kill_at = SimTime::from_seconds(f.onset_s);
         continue;
@@ -394,7 +400,7 @@ struct SitlEndpoint::Impl {
       vehicle::Fault vf;
       vf.component = vehicle::FaultTable::parse_component(f.component);
       vf.type = vehicle::FaultTable::parse_type(f.type);
-      vf.index = f.index;
+      vf.index = vf.component == vehicle::FaultComponent::kRotor ? f.index : -1;  // as Simulation
       vf.onset = SimTime::from_seconds(f.onset_s);
       vf.magnitude = f.magnitude;
       cfg.faults.add(vf);
@@ -443,13 +449,23 @@ struct SitlEndpoint::Impl {
     }
   }
 
+  // Dead from link_kill_at for link_kill_for_s (or for good); the first instant of each phase
+  // leaves a trace event.
   [[nodiscard]] bool link_up(SimTime now) {
     if (now < link_kill_at) return true;
     if (!link_killed) {
       link_killed = true;
       trace.event(now, "sitl", "link_kill", "");
+      if (config.link_kill_for_s) {
+        link_restore_at = now + SimTime::from_seconds(*config.link_kill_for_s);
+      }
     }
-    return false;
+    if (now < link_restore_at) return false;
+    if (!link_restored) {
+      link_restored = true;
+      trace.event(now, "sitl", "link_restore", "");
+    }
+    return true;
   }
 
   template <class M>
@@ -814,6 +830,7 @@ struct SitlEndpoint::Impl {
     v.max_agl_m = max_agl;
     v.distance_m = distance;
     v.link_killed = link_killed;
+    v.link_restored = link_restored;
     v.frames_sent = channel.frames_sent();
     v.frames_received = frames_received;
     const auto& st = channel.stats();
@@ -845,7 +862,9 @@ struct SitlEndpoint::Impl {
   ml::Channel channel;
   std::unique_ptr<vehicle::VehicleSim> vehicle;
   SimTime link_kill_at = SimTime::max();
+  SimTime link_restore_at = SimTime::max();
   bool link_killed = false;
+  bool link_restored = false;
   SimTime last_physics;
   bool first_physics = true;
   std::size_t forwarded = 0;

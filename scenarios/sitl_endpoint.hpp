@@ -4,12 +4,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "engine/sim_time.hpp"
 #include "engine/trace.hpp"
 #include "scenarios/scenario_model.hpp"
+#include "scenarios/scenario_spec.hpp"
 
 namespace msh::mavlink {
 class Transport;
@@ -29,6 +31,12 @@ struct SitlConfig {
   /// Link kill: from this simulation time on nothing is sent and everything received is
   /// dropped (the companion's link-loss path; the FC's offboard-loss failsafe follows).
   std::optional<double> link_kill_at_s;
+  /// How long the killed link stays dead [s of simulation time]; unset: for good. When it
+  /// comes back, traffic flows again both ways (a link outage rather than a loss).
+  std::optional<double> link_kill_for_s;
+  /// Physical faults injected in addition to the scenario's own `faults:` (onset in seconds
+  /// of simulation time; `link` faults act as link_kill_at_s when that is unset).
+  std::vector<FaultInjection> faults;
   std::uint8_t system_id = 1;      // the vehicle (PX4 default MAV_SYS_ID)
   std::uint8_t component_id = 1;   // MAV_COMP_ID_AUTOPILOT1
   int heartbeat_hz = 1;            // MAVLink heartbeat: 1 Hz
@@ -56,6 +64,7 @@ struct SitlVerdict {
   double max_agl_m = 0.0;                                     // [m]
   double distance_m = 0.0;                                    // horizontal, truth [m]
   bool link_killed = false;
+  bool link_restored = false;  // a killed link came back (SitlConfig::link_kill_for_s)
   std::uint64_t frames_sent = 0;
   std::uint64_t frames_received = 0;
   std::uint64_t bad_frames = 0;  // parser: bad CRC, length or header, unknown message ids

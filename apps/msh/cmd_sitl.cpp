@@ -1,11 +1,13 @@
 // `msh sitl SCENARIO --mavlink udp:127.0.0.1:PORT [--speed X] [--duration S] [--link-kill-at S]
-//  [--seed N] [--out FILE] [--trace FILE] [--allow-remote]`: the scenario's vehicle as a PX4-like
+//  [--link-kill-for S] [--fault SPEC ...] [--seed N] [--out FILE] [--trace FILE] [--allow-remote]`:
+//  the scenario's vehicle as a PX4-like
 // MAVLink endpoint for an external companion (msh-voxl2), until SIGINT/SIGTERM or --duration;
 // prints the ground-truth verdict as one JSON line at the end.
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +16,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hardware/mavlink/transport.hpp"
 #include "msh/commands.hpp"
@@ -35,12 +38,57 @@ struct SitlArgs {
   double speed = 1.0;
   double duration = 0.0;
   std::optional<double> link_kill_at;
+  std::optional<double> link_kill_for;
+  std::vector<std::string> faults;
   std::optional<std::uint64_t> seed;
   std::string out;
   std::string trace;
   bool allow_remote = false;
   bool samples = false;
 };
+
+// Parses --fault COMPONENT:TYPE:MAGNITUDE:ONSET_S[:INDEX], e.g. "battery:off:3:25" (three
+// series cells lost at 25 s); the components, types and magnitudes of a scenario's `faults:`.
+msh::scenarios::FaultInjection parse_fault(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  for (std::string p; std::getline(ss, p, ':');)
+    parts.push_back(p);
+  const std::string where = "--fault '" + text + "': ";
+  if (parts.size() != 4 && parts.size() != 5) {
+    throw msh::app::BadInput(where + "expected COMPONENT:TYPE:MAGNITUDE:ONSET_S[:INDEX]");
+  }
+  const auto number = [&](const std::string& s, const char* what) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != s.size() || !std::isfinite(v)) {
+      throw msh::app::BadInput(where + what + " '" + s + "' is not a number");
+    }
+    return v;
+  };
+  msh::scenarios::FaultInjection f;
+  f.component = parts[0];
+  f.type = parts[1];
+  if (!msh::scenarios::fault_supported(f.component, f.type)) {
+    throw msh::app::BadInput(where + "fault " + f.component + "." + f.type + " is not modelled");
+  }
+  f.magnitude = number(parts[2], "magnitude");
+  f.onset_s = number(parts[3], "onset");
+  if (f.onset_s < 0.0) throw msh::app::BadInput(where + "onset must be >= 0 s");
+  if (parts.size() == 5) {
+    const double i = number(parts[4], "index");
+    if (i < 0 || i > 64 || i != std::floor(i)) {
+      throw msh::app::BadInput(where + "index must be an integer in 0..64");
+    }
+    f.index = static_cast<int>(i);
+  }
+  return f;
+}
 
 void write_text(const fs::path& path, const std::string& text) {
   // Atomic: temp + rename, so a reader never sees a partial verdict.
@@ -70,6 +118,12 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--link-kill-at", a->link_kill_at,
                  "from S seconds of simulation time on, no MAVLink traffic in either direction")
       ->check(CLI::Range(0.0, 1e9));
+  sub.add_option("--link-kill-for", a->link_kill_for,
+                 "the killed link comes back after S seconds of simulation time (default: never)")
+      ->check(CLI::Range(1e-3, 1e9));
+  sub.add_option("--fault", a->faults,
+                 "inject a fault besides the scenario's: COMPONENT:TYPE:MAGNITUDE:ONSET_S[:INDEX], "
+                 "e.g. battery:off:3:25 (repeatable)");
   sub.add_option("--seed", a->seed, "vehicle RNG seed (default: the scenario's seed)");
   sub.add_option("--out", a->out, "also write the verdict JSON here");
   sub.add_option("--trace", a->trace, "write the trace (FC events, commands, touchdowns) as CSV");
@@ -79,6 +133,9 @@ std::function<int()> setup(CLI::App& sub) {
     cfg.mavlink_url = a->mavlink;
     cfg.allow_remote = a->allow_remote;
     cfg.link_kill_at_s = a->link_kill_at;
+    cfg.link_kill_for_s = a->link_kill_for;
+    for (const auto& f : a->faults)
+      cfg.faults.push_back(parse_fault(f));
     cfg.seed = a->seed;
     cfg.record_samples = a->samples;
     try {

@@ -327,6 +327,35 @@ TEST(Sitl, LinkKillSilencesBothDirectionsAndTheFcFailsafeLands) {
   EXPECT_TRUE(rig.tm().armed);  // the companion's last word: frozen telemetry
 }
 
+TEST(Sitl, LinkKilledForADurationComesBackInBothDirections) {
+  SitlConfig cfg = loopback_config();
+  cfg.link_kill_at_s = 30.0;
+  cfg.link_kill_for_s = 8.0;
+  Rig rig(cfg);
+  rig.take_off_to_10m();
+  ASSERT_FALSE(::testing::Test::HasFatalFailure());
+  ASSERT_LT(rig.sitl.now().seconds(), 30.0) << "took too long to climb for this test";
+  rig.spin(30.0 - rig.sitl.now().seconds(), [] { return false; });
+  ASSERT_TRUE(rig.spin(5.0, [&] { return !rig.tm().link.connected; }));
+  const auto frames_dead = rig.conn.channel().stats().frames;
+  const auto received_dead = rig.sitl.verdict().frames_received;
+  rig.spin(38.0 - rig.sitl.now().seconds() - 0.1, [] { return false; });
+  EXPECT_EQ(rig.conn.channel().stats().frames, frames_dead);  // still dead just before 38 s
+  EXPECT_FALSE(rig.sitl.verdict().link_restored);
+  // From 38 s on, telemetry arrives again and the companion's traffic is accepted again.
+  ASSERT_TRUE(rig.spin(3.0, [&] { return rig.tm().link.connected; }))
+      << events_of(rig.sitl.trace());
+  EXPECT_GT(rig.conn.channel().stats().frames, frames_dead);
+  rig.spin_for(2.0);
+  EXPECT_GT(rig.sitl.verdict().frames_received, received_dead);
+  EXPECT_TRUE(has_event(rig.sitl.trace(), "sitl", "link_restore", ""));
+  // Meanwhile the FC failed safe (no setpoints for 8 s): it left OFFBOARD.
+  EXPECT_TRUE(has_event(rig.sitl.trace(), "fc", "failsafe", "offboard_loss"));
+  const SitlVerdict v = rig.sitl.finish();
+  EXPECT_TRUE(v.link_killed);
+  EXPECT_TRUE(v.link_restored);
+}
+
 TEST(Sitl, RefusesNonLoopbackAndMalformedAddresses) {
   EXPECT_THROW(check_sitl_url("udp:0.0.0.0:14540", false), std::invalid_argument);
   EXPECT_THROW(check_sitl_url("udp:192.168.1.5:14540", false), std::invalid_argument);
