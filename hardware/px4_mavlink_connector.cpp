@@ -338,7 +338,10 @@ void Px4MavlinkConnector::spin_once() {
 void Px4MavlinkConnector::update_link(TimeNs t) {
   const TimeNs since = heard_autopilot_ ? last_heartbeat_ : start_;
   tm_.link.heartbeat_age = static_cast<double>(t - since) * 1e-9;
-  tm_.link.connected = heard_autopilot_ && tm_.link.heartbeat_age <= config_.link_timeout;
+  const bool silent = config_.silence_timeout > 0.0 &&
+                      t - last_autopilot_frame_ > seconds_to_ns(config_.silence_timeout);
+  tm_.link.connected =
+      heard_autopilot_ && tm_.link.heartbeat_age <= config_.link_timeout && !silent;
 }
 
 std::uint32_t Px4MavlinkConnector::boot_ms(TimeNs t) const {
@@ -351,6 +354,7 @@ std::uint32_t Px4MavlinkConnector::boot_ms(TimeNs t) const {
 void Px4MavlinkConnector::handle(const mavlink::Frame& frame) {
   if (frame.header.system_id != config_.target_system) return;
   const TimeNs t = now();
+  if (frame.header.component_id == config_.target_component) last_autopilot_frame_ = t;
   switch (frame.message_id) {
     case ml::Heartbeat::kId:
       if (frame.header.component_id == config_.target_component) {

@@ -27,6 +27,9 @@ struct Px4ConnectorConfig {
   double command_timeout = 0.5;          // wait for COMMAND_ACK before resending [s]
   int command_retries = 3;               // resends after the first attempt
   double link_timeout = 3.0;             // autopilot heartbeat age that means "link lost" [s]
+  double silence_timeout = 0.5;          // nothing at all from the autopilot for this long also
+                                         // means "link lost" [s] (PX4 streams telemetry at
+                                         // tens of Hz; <= 0: judge by heartbeats only)
   double estimate_timeout = 0.5;         // position age after which the estimate is invalid [s]
   std::size_t status_text_history = 32;  // STATUSTEXT messages kept
 };
@@ -67,7 +70,9 @@ struct StatusMessage {
 /// (landed), BATTERY_STATUS (sum of cells, current, remaining; SYS_STATUS as a fallback),
 /// DISTANCE_SENSOR facing down (distance, agl = distance * cos(tilt)). link.heartbeat_age is
 /// the age of the last autopilot heartbeat; link.connected is false once it exceeds
-/// link_timeout (the Healthguard raises LinkLost from it).
+/// link_timeout, or once no frame at all arrived from the autopilot for silence_timeout (a
+/// dead link, rather than a dead estimator: the position stream stops with it, and the
+/// Healthguard raises LinkLost, not StateEstimatorFailure).
 class Px4MavlinkConnector final : public autonomy::Connector {
  public:
   /// The Connector's clock (CLOCK_MONOTONIC on the vehicle: monotonic_clock_ns).
@@ -168,6 +173,7 @@ class Px4MavlinkConnector final : public autonomy::Connector {
 
   bool heard_autopilot_ = false;
   autonomy::TimeNs last_heartbeat_ = 0;
+  autonomy::TimeNs last_autopilot_frame_ = 0;  // any message from target system/component
   autonomy::TimeNs last_position_ = 0;
   bool have_position_ = false;
   bool have_odometry_attitude_ = false;

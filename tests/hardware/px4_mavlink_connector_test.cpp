@@ -295,18 +295,54 @@ TEST_F(ConnectorTest, LocalPositionAndAttitudeWithoutOdometry) {
 
 TEST_F(ConnectorTest, LinkLossIsSeenInHeartbeatAge) {
   EXPECT_FALSE(connector_->telemetry().link.connected);  // nothing heard yet
-  for (int i = 0; i < 300; ++i) {                        // 3 s with PX4 heartbeats at 1 Hz
+  ml::Attitude att;
+  for (int i = 0; i < 300; ++i) {  // 3 s with PX4 heartbeats at 1 Hz, ATTITUDE at 10 Hz
     if (i % 100 == 0) px4_.send_heartbeat();
+    if (i % 10 == 0) px4_.send(att);
     step();
   }
   EXPECT_TRUE(connector_->telemetry().link.connected);
   EXPECT_LT(connector_->telemetry().link.heartbeat_age, 1.0);
-  for (int i = 0; i < 320; ++i)
-    step();  // PX4 silent for 3.2 s more
+  for (int i = 0; i < 320; ++i) {  // 3.2 s more: telemetry, but no heartbeat
+    if (i % 10 == 0) px4_.send(att);
+    step();
+  }
   EXPECT_FALSE(connector_->telemetry().link.connected);
   EXPECT_GT(connector_->telemetry().link.heartbeat_age, 3.0);
   px4_.send_heartbeat();
   step();
+  EXPECT_TRUE(connector_->telemetry().link.connected);
+}
+
+TEST_F(ConnectorTest, AutopilotFallingSilentIsALinkLossBeforeTheHeartbeatTimesOut) {
+  // A dead link stops everything at once: after silence_timeout (0.5 s) without any frame
+  // from the autopilot the link is down, long before the 3 s heartbeat timeout.
+  px4_.send_heartbeat();
+  ml::Attitude att;
+  for (int i = 0; i < 50; ++i) {
+    px4_.send(att);
+    step();
+  }
+  ASSERT_TRUE(connector_->telemetry().link.connected);
+  for (int i = 0; i < 45; ++i)
+    step();  // 0.45 s of silence: still up
+  EXPECT_TRUE(connector_->telemetry().link.connected);
+  for (int i = 0; i < 10; ++i)
+    step();  // 0.55 s
+  EXPECT_FALSE(connector_->telemetry().link.connected);
+  EXPECT_LT(connector_->telemetry().link.heartbeat_age, 1.5);  // not the heartbeat's doing
+  px4_.send(att);  // traffic again (the heartbeat is 1.05 s old, within link_timeout)
+  step();
+  EXPECT_TRUE(connector_->telemetry().link.connected);
+
+  // With silence_timeout <= 0 only the heartbeat counts.
+  Px4ConnectorConfig heartbeat_only;
+  heartbeat_only.silence_timeout = 0.0;
+  make_connector(heartbeat_only);
+  px4_.send_heartbeat();
+  step();
+  for (int i = 0; i < 200; ++i)
+    step();  // 2 s without any frame
   EXPECT_TRUE(connector_->telemetry().link.connected);
 }
 
