@@ -40,6 +40,7 @@ if(NOT MSH_HARDWARE_ONLY)
   msh_add_optional_subdirectory(reports)
   msh_add_optional_subdirectory(montecarlo)
   add_subdirectory(apps)
+  include(MshVoxl2Aarch64)  # the aarch64 msh-voxl2 the HIL tests run under qemu
 endif()
 
 if(MSH_BUILD_TESTS)

@@ -39,10 +39,18 @@ for arg in "$@"; do
   esac
 done
 
+# installed PKG[:ARCH]: PKG is installed for ARCH (default: the native one) or as Arch: all.
+# (A plain dpkg-query of a Multi-Arch package prints one status per installed architecture.)
+native_arch=$(dpkg --print-architecture 2>/dev/null || echo none)
+installed() {
+  local arch=$native_arch
+  [[ "$1" == *:* ]] && arch=${1##*:}
+  dpkg-query -W -f='${Status} ${Architecture}\n' "$1" 2>/dev/null |
+    grep -qE "^install ok installed ($arch|all)\$"
+}
 missing=()
 for p in "${pkgs[@]}"; do
-  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
-  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
 if ((${#missing[@]} == 0)); then
   exit 0

@@ -2,6 +2,8 @@
 # Installs, from Debian's packages, whatever msh needs and is missing.
 # Idempotent: checks with dpkg-query first and calls apt only when something is missing.
 # Usage: scripts/install-deps.sh [--with-browser] [--with-cross]
+#   --with-cross: also scripts/install-cross.sh (the aarch64 cross toolchain, qemu-user and the
+#   arm64 libraries msh-voxl2 links), after the native packages.
 set -euo pipefail
 
 pkgs=(
@@ -10,25 +12,36 @@ pkgs=(
   libyaml-cpp-dev libtinyxml2-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+with_cross=0
 for arg in "$@"; do
   case "$arg" in
     --with-browser) pkgs+=(chromium) ;;
-    --with-cross) pkgs+=(g++-aarch64-linux-gnu qemu-user) ;;
+    --with-cross) with_cross=1 ;;
     *) echo "install-deps.sh: unknown option '$arg'" >&2; exit 2 ;;
   esac
 done
 
+# installed PKG[:ARCH]: PKG is installed for ARCH (default: the native one) or as Arch: all.
+# (A plain dpkg-query of a Multi-Arch package prints one status per installed architecture.)
+native_arch=$(dpkg --print-architecture 2>/dev/null || echo none)
+installed() {
+  local arch=$native_arch
+  [[ "$1" == *:* ]] && arch=${1##*:}
+  dpkg-query -W -f='${Status} ${Architecture}\n' "$1" 2>/dev/null |
+    grep -qE "^install ok installed ($arch|all)\$"
+}
 missing=()
 for p in "${pkgs[@]}"; do
-  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
-  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
-if ((${#missing[@]} == 0)); then
-  exit 0
+if ((${#missing[@]} > 0)); then
+  echo "install-deps.sh: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-echo "install-deps.sh: installing ${missing[*]}" >&2
-sudo_cmd=()
-if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if ((with_cross)); then
+  exec "$(dirname "$0")/install-cross.sh"
+fi

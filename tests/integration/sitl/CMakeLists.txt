@@ -7,20 +7,85 @@ msh_test(sitl_tests
   LIBS msh_scenarios msh_hardware
   LABELS integration)
 
-# Item 6's harness: `msh sitl` + the native msh-voxl2 as separate processes over loopback, in
-# real time (about 5 minutes: the site search flies without depth frames, see docs/sitl.md), so
-# label `hil` only (opt in: ctest -L hil). The check is the simulator's ground-truth verdict.
+# Item 6's harness: `msh sitl` + msh-voxl2 as separate processes over loopback (run_hil.sh).
+# Each test checks the simulator's ground-truth verdict and, where the run must take a certain
+# path, msh-voxl2's logged FSM transitions and the simulator's trace (docs/sitl.md, "HIL").
+#   hil.arroyo_native            native msh-voxl2, real time (~5 min: the site search flies
+#                                without depth frames; --max-time ends it, then AUTO.LAND)
+#   hil.arroyo_aarch64           the aarch64 msh-voxl2 under qemu-aarch64, 4x real time, to
+#                                Terminate and a safe landing
+#   hil.arroyo_battery_critical  three battery cells lost mid-mission: BatteryCritical ->
+#                                EmergencyLand -> Terminate, landed safe
+#   hil.arroyo_link_loss         the link dead for 30 s mid-mission: the FC's offboard-loss
+#                                failsafe lands the vehicle, the companion's Healthguard raises
+#                                LinkLost -> EmergencyLand, and Terminate once the link is back
+# msh sitl's --speed paces the simulation faster than the wall clock; msh-voxl2 runs its
+# unchanged real-time loop, so at 4x its timeouts and debounces are 4x longer in simulation
+# time (its 20 Hz loop is 5 Hz of simulation time; the FC still gets > 2 Hz setpoints).
 if(TARGET msh AND TARGET msh-voxl2)
-  set(_hil_params
-    --set healthguard.battery.voltage.trip=38.4 --set healthguard.battery.voltage.clear=39.6
-    --set healthguard.battery.current.trip=160 --set healthguard.battery.current.clear=140
-    --set healthguard.actuator.time_constant=0.1)
+  set(_hil_run ${CMAKE_CURRENT_SOURCE_DIR}/run_hil.sh --msh $<TARGET_FILE:msh>
+      --scenario ${CMAKE_SOURCE_DIR}/scenarios/data/arroyo.yaml)
+  set(_hil_voxl2_args --config ${CMAKE_SOURCE_DIR}/autonomy/data/autonomy.yaml
+      --mission ${CMAKE_SOURCE_DIR}/scenarios/data/plans/arroyo.yaml
+      --link udpout:127.0.0.1:{PORT}
+      --set healthguard.battery.voltage.trip=38.4 --set healthguard.battery.voltage.clear=39.6
+      --set healthguard.battery.current.trip=160 --set healthguard.battery.current.clear=140
+      --set healthguard.actuator.time_constant=0.1)
+  set(_hil_dir ${CMAKE_CURRENT_BINARY_DIR})
+
   add_test(NAME hil.arroyo_native
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hil.sh --msh $<TARGET_FILE:msh>
-            --scenario ${CMAKE_SOURCE_DIR}/scenarios/data/arroyo.yaml --duration 290
-            --expect landed_safe --out ${CMAKE_CURRENT_BINARY_DIR}/hil_arroyo_native
-            -- $<TARGET_FILE:msh-voxl2> --config ${CMAKE_SOURCE_DIR}/autonomy/data/autonomy.yaml
-            --mission ${CMAKE_SOURCE_DIR}/scenarios/data/plans/arroyo.yaml
-            --link udpout:127.0.0.1:{PORT} --max-time 250 ${_hil_params})
+    COMMAND ${_hil_run} --duration 290 --expect landed_safe --out ${_hil_dir}/hil_arroyo_native
+            --expect-log "Takeoff -> Mission on Success" --expect-log "Mission -> Land on Success"
+            -- $<TARGET_FILE:msh-voxl2> ${_hil_voxl2_args} --max-time 250)
   set_tests_properties(hil.arroyo_native PROPERTIES LABELS hil TIMEOUT 420)
+
+  if(TARGET msh_voxl2_aarch64)
+    add_test(NAME hil.arroyo_aarch64
+      COMMAND ${_hil_run} --speed 4 --duration 600 --expect landed_safe --companion-rc 0
+              --out ${_hil_dir}/hil_arroyo_aarch64
+              --expect-log "Takeoff -> Mission on Success"
+              --expect-log "Mission -> Land on Success"
+              --expect-log "-> Terminate on "
+              --expect-log "msh-voxl2: finished in state Terminate"
+              -- ${MSH_QEMU_AARCH64} -L /usr/aarch64-linux-gnu ${MSH_VOXL2_AARCH64_BIN}
+                 ${_hil_voxl2_args} --max-time 130)
+  else()
+    add_test(NAME hil.arroyo_aarch64
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hil.sh --skip
+              "aarch64 msh-voxl2 not built: ${MSH_VOXL2_AARCH64_WHY}")
+  endif()
+  set_tests_properties(hil.arroyo_aarch64 PROPERTIES LABELS hil TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+  add_test(NAME hil.arroyo_battery_critical
+    COMMAND ${_hil_run} --speed 4 --duration 400 --fault battery:off:3:20
+            --expect landed_safe --companion-rc 0 --out ${_hil_dir}/hil_arroyo_battery_critical
+            --expect-log "Takeoff -> Mission on Success"
+            --expect-log "event BatteryCritical monitor=battery.voltage"
+            --expect-log "Mission -> EmergencyLand on BatteryCritical"
+            --expect-log "EmergencyLand -> Terminate on "
+            --expect-log "msh-voxl2: finished in state Terminate"
+            --reject-log "-> Land on "
+            --expect-trace ",vehicle,touchdown,"
+            --expect-trace ",fc,disarmed,"
+            -- $<TARGET_FILE:msh-voxl2> ${_hil_voxl2_args} --max-time 90)
+  set_tests_properties(hil.arroyo_battery_critical PROPERTIES LABELS hil TIMEOUT 200)
+
+  add_test(NAME hil.arroyo_link_loss
+    COMMAND ${_hil_run} --speed 4 --duration 400 --link-kill-at 22 --link-kill-for 30
+            --expect landed_safe --companion-rc 0 --out ${_hil_dir}/hil_arroyo_link_loss
+            --expect-log "Takeoff -> Mission on Success"
+            --expect-log "event LinkLost monitor=link"
+            --expect-log "Mission -> EmergencyLand on LinkLost"
+            --expect-log "EmergencyLand -> Terminate on "
+            --expect-log "msh-voxl2: finished in state Terminate"
+            --reject-log "-> Land on "
+            --reject-log " on StateEstimatorFailure$"
+            --expect-trace ",sitl,link_kill,"
+            --expect-trace ",fc,failsafe,,offboard_loss$"
+            --expect-trace ",fc,failsafe,,offboard_loss_land$"
+            --expect-trace ",vehicle,touchdown,"
+            --expect-trace ",fc,disarmed,"
+            --expect-trace ",sitl,link_restore,"
+            -- $<TARGET_FILE:msh-voxl2> ${_hil_voxl2_args} --max-time 90)
+  set_tests_properties(hil.arroyo_link_loss PROPERTIES LABELS hil TIMEOUT 200)
 endif()

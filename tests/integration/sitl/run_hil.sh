@@ -3,20 +3,34 @@
 # native or under qemu-aarch64) flying it; checks the simulator's ground-truth verdict.
 #
 #   run_hil.sh --msh BIN --scenario YAML [--speed X] [--duration S] [--link-kill-at S]
-#              [--expect OUTCOME[,OUTCOME...]] [--companion-rc N] [--settle S] [--out DIR]
+#              [--link-kill-for S] [--fault SPEC]... [--expect OUTCOME[,OUTCOME...]]
+#              [--companion-rc N] [--expect-log ERE]... [--reject-log ERE]...
+#              [--expect-trace ERE]... [--settle S] [--out DIR] [--skip REASON]
 #              -- COMPANION [ARGS...]
 #
 # Every "{PORT}" in the companion's arguments becomes the port `msh sitl` bound (it binds an
 # ephemeral port, so tests can run in parallel). The companion runs until it exits (bounded by
-# the duration + 30 s); then the simulator gets `--settle` seconds (default 5, for PX4's
-# auto-disarm) and SIGINT, and prints its verdict. Exit 0 when the verdict's outcome is one of
-# --expect (default landed_safe) and, with --companion-rc, the companion exited with N;
-# 1 otherwise; 2 for bad usage. sitl.out, companion.out, verdict.json, trace.csv go to --out
-# (default: a temporary directory, kept on failure).
+# the duration at --speed, + 30 s of wall time); then the simulator gets `--settle` seconds
+# (default 5, for PX4's auto-disarm) and SIGINT, and prints its verdict. --link-kill-at,
+# --link-kill-for and --fault are passed to `msh sitl` (docs/sitl.md).
+#
+# Checks, all of which must hold:
+#   --expect         the verdict's outcome (ground truth) is one of these (default landed_safe);
+#   --companion-rc   the companion exited with N;
+#   --expect-log     lines of the companion's output match these extended regexes, in the
+#                    order given (each match after the previous one's line), e.g. its FSM
+#                    transitions "Mission -> EmergencyLand on BatteryCritical";
+#   --reject-log     no line of the companion's output matches;
+#   --expect-trace   lines of the simulator's trace.csv match, in order (e.g. ",fc,failsafe,").
+# Exit 0 when they do, 1 otherwise, 2 for bad usage, 77 (ctest's SKIP_RETURN_CODE) with
+# --skip, after printing REASON (a test that cannot run here says why instead of passing).
+# sitl.out, companion.out, verdict.json, trace.csv go to --out (default: a temporary
+# directory, kept on failure).
 set -u
 
-msh="" scenario="" speed=1 duration=600 kill_at="" expect="landed_safe" companion_rc=""
-settle=5 out=""
+msh="" scenario="" speed=1 duration=600 kill_at="" kill_for="" expect="landed_safe"
+companion_rc="" settle=5 out=""
+faults=() expect_log=() reject_log=() expect_trace=()
 usage() { echo "usage: $0 --msh BIN --scenario YAML [options] -- COMPANION [ARGS...]" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -25,6 +39,12 @@ while [ $# -gt 0 ]; do
     --speed) speed="$2"; shift 2 ;;
     --duration) duration="$2"; shift 2 ;;
     --link-kill-at) kill_at="$2"; shift 2 ;;
+    --link-kill-for) kill_for="$2"; shift 2 ;;
+    --fault) faults+=("$2"); shift 2 ;;
+    --expect-log) expect_log+=("$2"); shift 2 ;;
+    --reject-log) reject_log+=("$2"); shift 2 ;;
+    --expect-trace) expect_trace+=("$2"); shift 2 ;;
+    --skip) echo "hil: SKIP: $2"; exit 77 ;;
     --expect) expect="$2"; shift 2 ;;
     --companion-rc) companion_rc="$2"; shift 2 ;;
     --settle) settle="$2"; shift 2 ;;
@@ -42,6 +62,8 @@ mkdir -p "$out" || exit 2
 sitl_args=(sitl "$scenario" --mavlink udp:127.0.0.1:0 --speed "$speed" --duration "$duration"
            --out "$out/verdict.json" --trace "$out/trace.csv")
 [ -n "$kill_at" ] && sitl_args+=(--link-kill-at "$kill_at")
+[ -n "$kill_for" ] && sitl_args+=(--link-kill-for "$kill_for")
+for f in "${faults[@]}"; do sitl_args+=(--fault "$f"); done
 "$msh" "${sitl_args[@]}" > "$out/sitl.out" 2>&1 &
 sitl_pid=$!
 cleanup() { kill -INT "$sitl_pid" 2> /dev/null; }
@@ -62,8 +84,9 @@ echo "hil: msh sitl on 127.0.0.1:$port (output in $out)"
 
 companion=()
 for a in "$@"; do companion+=("${a//\{PORT\}/$port}"); done
-timeout --signal=INT --kill-after=70 "$((${duration%.*} + 30))" "${companion[@]}" \
-  > "$out/companion.out" 2>&1
+# Wall-clock bound: the simulation's duration at its speed (as fast as possible: the duration).
+wall="$(awk -v d="$duration" -v s="$speed" 'BEGIN { printf "%d", (s > 0 ? d / s : d) + 30 }')"
+timeout --signal=INT --kill-after=70 "$wall" "${companion[@]}" > "$out/companion.out" 2>&1
 rc=$?
 echo "hil: companion exited with $rc"
 
@@ -84,6 +107,31 @@ fi
 if [ -n "$companion_rc" ] && [ "$rc" != "$companion_rc" ]; then
   echo "hil: FAIL: companion exit code $rc, expected $companion_rc" >&2; ok=0
 fi
+
+# in_order FILE WHAT ERE...: every ERE matches a line of FILE, each after the previous match.
+in_order() {
+  local file="$1" what="$2" from=1 n
+  shift 2
+  for re in "$@"; do
+    n="$(tail -n "+$from" "$file" 2> /dev/null | grep -n -E -m 1 -e "$re" | cut -d: -f1)"
+    if [ -z "$n" ]; then
+      echo "hil: FAIL: no line of the $what matches '$re' (after line $((from - 1)))" >&2
+      return 1
+    fi
+    echo "hil: $what line $((from + n - 1)) matches '$re'"
+    from=$((from + n))
+  done
+  return 0
+}
+in_order "$out/companion.out" "companion output" "${expect_log[@]}" || ok=0
+in_order "$out/trace.csv" "sitl trace" "${expect_trace[@]}" || ok=0
+for re in "${reject_log[@]}"; do
+  if grep -q -E -e "$re" "$out/companion.out"; then
+    echo "hil: FAIL: the companion output has a line matching '$re':" >&2
+    grep -E -e "$re" "$out/companion.out" | head -n 3 >&2
+    ok=0
+  fi
+done
 if [ "$ok" != 1 ]; then
   echo "--- companion ---" >&2; tail -n 40 "$out/companion.out" >&2
   echo "--- sitl trace ---" >&2; tail -n 40 "$out/trace.csv" >&2
