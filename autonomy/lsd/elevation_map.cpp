@@ -158,11 +158,37 @@ void ElevationMap::insert(std::span<const HeightSample> samples) {
   }
 }
 
+FusedCell ElevationMap::derive(const ElevationCell& e, int level) const {
+  FusedCell f;
+  if (e.count < params_.min_cell_points) {
+    return f;
+  }
+  const double spread = e.intrinsic_variance();
+  f.mean = e.mean;
+  f.intrinsic_std = std::sqrt(spread);
+  // A coarse cell says little about where inside it the height is: its spread counts.
+  f.variance = e.variance_of_mean() + (level > 0 ? spread : 0.0);
+  f.mean_sigma =
+      std::sqrt(e.mean_error_variance(params_.min_cell_points_spread) +
+                params_.min_mean_sigma * params_.min_mean_sigma + (level > 0 ? spread : 0.0));
+  f.rock_spread = std::sqrt(e.significant_spread(params_.min_cell_points_spread_rock));
+  f.level = level;
+  return f;
+}
+
 void ElevationMap::fuse(std::vector<FusedCell>* out) const {
   const std::size_t total = static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_);
   out->resize(total);
   const int half = cells_ / 2;
   const double r0 = resolution(0);
+  // Each layer cell's derived values are computed once, when the first fine cell needs them (a
+  // coarse cell of layer l fills up to 4^l fine cells).
+  derived_.resize(static_cast<std::size_t>(levels_));
+  derived_done_.resize(static_cast<std::size_t>(levels_));
+  for (int l = 1; l < levels_; ++l) {
+    derived_[static_cast<std::size_t>(l)].resize(total);
+    derived_done_[static_cast<std::size_t>(l)].assign(total, 0);
+  }
   for (int r = 0; r < cells_; ++r) {
     for (int c = 0; c < cells_; ++c) {
       FusedCell& f = (*out)[index(c, r)];
@@ -173,20 +199,21 @@ void ElevationMap::fuse(std::vector<FusedCell>* out) const {
         const int off = half * ((1 << l) - 1);
         const int lc = (c + off) >> l;
         const int lr = (r + off) >> l;
-        const ElevationCell& e = layers_[static_cast<std::size_t>(l)][index(lc, lr)];
+        const std::size_t li = index(lc, lr);
+        const auto lu = static_cast<std::size_t>(l);
+        const ElevationCell& e = layers_[lu][li];
         if (e.count < params_.min_cell_points) {
           continue;
         }
-        const double spread = e.intrinsic_variance();
-        f.mean = e.mean;
-        f.intrinsic_std = std::sqrt(spread);
-        // A coarse cell says little about where inside it the height is: its spread counts.
-        f.variance = e.variance_of_mean() + (l > 0 ? spread : 0.0);
-        f.mean_sigma =
-            std::sqrt(e.mean_error_variance(params_.min_cell_points_spread) +
-                      params_.min_mean_sigma * params_.min_mean_sigma + (l > 0 ? spread : 0.0));
-        f.rock_spread = std::sqrt(e.significant_spread(params_.min_cell_points_spread_rock));
-        f.level = l;
+        if (l == 0) {
+          f = derive(e, 0);
+        } else {
+          if (derived_done_[lu][li] == 0) {
+            derived_[lu][li] = derive(e, l);
+            derived_done_[lu][li] = 1;
+          }
+          f = derived_[lu][li];
+        }
         // The mean was measured at the source cell's centroid. Centres from the shared map
         // centre: fine (c + 0.5 - half) r0, coarse (lc + 0.5 - half) res.
         const double res = r0 * static_cast<double>(1 << l);

@@ -100,6 +100,8 @@ class ElevationMap {
            static_cast<std::size_t>(c);
   }
   void shift(int level, int dc, int dr);
+  /// A layer cell's fused values (without dx, dy); level -1 when it has too few points.
+  [[nodiscard]] FusedCell derive(const ElevationCell& e, int level) const;
 
   LsdParams params_;
   int cells_ = 0;
@@ -108,6 +110,9 @@ class ElevationMap {
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
   std::vector<std::vector<ElevationCell>> layers_;
   std::vector<ElevationCell> scratch_;
+  // fuse()'s per-layer cache of derived cell values (scratch, not state).
+  mutable std::vector<std::vector<FusedCell>> derived_;
+  mutable std::vector<std::vector<unsigned char>> derived_done_;
 };
 
 }  // namespace msh::autonomy::lsd

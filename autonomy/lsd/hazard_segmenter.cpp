@@ -277,11 +277,12 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
         continue;
       }
       const double sig = h.sigma;
+      // Cheapest tests first: the slope margin's atan only for cells that pass the others.
       const bool safe =
-          static_cast<double>(h.slope) + std::atan(k * sig / params_.footprint_radius) <=
-              params_.max_slope &&
+          sig <= params_.max_height_sigma && static_cast<double>(h.rock) <= rock_limit &&
           static_cast<double>(h.roughness) + k * sig <= params_.max_roughness &&
-          static_cast<double>(h.rock) <= rock_limit && sig <= params_.max_height_sigma;
+          static_cast<double>(h.slope) + std::atan(k * sig / params_.footprint_radius) <=
+              params_.max_slope;
       const bool inner = r >= rad && c >= rad && r < n - rad && c < n - rad;
       h.safe_terrain = safe;
       h.safe = safe && inner;
