@@ -34,8 +34,10 @@ const msh::terrain::Heightmap& map1024() {
 }
 
 /// A hexacopter hovering at `agl` metres in OFFBOARD, over the 1024^2 terrain or flat ground.
-std::unique_ptr<VehicleSim> hovering(double agl, const OdeTerrain* terrain) {
+std::unique_ptr<VehicleSim> hovering(double agl, const OdeTerrain* terrain,
+                                     bool allow_rest = true) {
   VehicleSimConfig c;
+  c.allow_rest = allow_rest;
   c.params = load_vehicle_params(preset_path(MSH_SOURCE_DIR, "msh_hexacopter"));
   // A pack large enough to hover through millions of benchmark iterations (hours of sim time).
   c.params.battery.cells_parallel = 400;
@@ -81,13 +83,23 @@ void BM_PhysicsAndControllerStep_Hover(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsAndControllerStep_Hover);
 
-// Armed at idle on the ODE heightfield: four foot contacts every step.
+// On the ODE heightfield after the preflight auto-disarm: at rest, the rigid body frozen
+// (VehicleSim::resting) — what a trial pays before takeoff and after landing.
 void BM_PhysicsAndControllerStep_OnGround(benchmark::State& state) {
   static const OdeTerrain terrain(map1024());
   auto sim = hovering(0.0, &terrain);
   step_loop(state, *sim);
 }
 BENCHMARK(BM_PhysicsAndControllerStep_OnGround);
+
+// The same with resting off: foot contacts, ODE's LCP and the heightfield collider every step
+// (touchdown, sliding, spool-up).
+void BM_PhysicsAndControllerStep_GroundContact(benchmark::State& state) {
+  static const OdeTerrain terrain(map1024());
+  auto sim = hovering(0.0, &terrain, /*allow_rest=*/false);
+  step_loop(state, *sim);
+}
+BENCHMARK(BM_PhysicsAndControllerStep_GroundContact);
 
 void BM_LrfSample(benchmark::State& state) {
   static const msh::terrain::HeightmapRayCaster caster(map1024());

@@ -35,8 +35,14 @@ class OdeTerrain {
   };
 
   explicit OdeTerrain(const terrain::Heightmap& heightmap);
-  /// Highest terrain sample within `radius` of (x, y) [m] (the border clamps as in Heightmap).
+  /// Upper bound of the highest terrain sample in the square of half-side `radius` around
+  /// (x, y) [m]: the largest maximum of the kBlock x kBlock sample blocks the square overlaps
+  /// (the border clamps as in Heightmap). Never below the exact maximum, so a contact cull on it
+  /// never skips a touching shape; a few lookups instead of a scan of every sample.
   [[nodiscard]] double max_height_near(double x, double y, double radius) const;
+  /// The exact highest sample in that square (reference for tests) [m].
+  [[nodiscard]] double max_sample_near(double x, double y, double radius) const;
+  static constexpr int kBlock = 4;  // samples per block side [-]
   /// Terrain height at (x, y) (bilinear, as the heightmap) [m].
   [[nodiscard]] double height_at(double x, double y) const;
   [[nodiscard]] double max_height() const { return max_h_; }
@@ -45,7 +51,11 @@ class OdeTerrain {
  private:
   friend class Geom;
   terrain::Heightmap heightmap_;
-  std::vector<double> samples_;  // ODE order (rows flipped)
+  /// Sample range [c0, c1] x [r0, r1] covering the square around (x, y).
+  void sample_window(double x, double y, double radius, int* c0, int* c1, int* r0, int* r1) const;
+  std::vector<double> samples_;   // ODE order (rows flipped)
+  std::vector<float> block_max_;  // per kBlock x kBlock block of samples, row-major
+  int block_cols_ = 0;
   double min_h_ = 0.0;
   double max_h_ = 0.0;
 };

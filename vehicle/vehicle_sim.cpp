@@ -82,7 +82,8 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
       camera_(config.params.camera, seed_of(config, Stream::kCamera)),
       wind_(config.params.wind, seed_of(config, Stream::kWind)),
       terrain_(config.terrain),
-      ground_z_(config.ground_z) {
+      ground_z_(config.ground_z),
+      allow_rest_(config.allow_rest) {
   params_.validate(params_.name);
   ensure_ode_for_this_thread();
   ode_ = std::make_unique<Ode>();
@@ -227,8 +228,10 @@ void VehicleSim::collide() {
   double top = ground_z_;
   if (terrain_ != nullptr) {
     top = terrain_->max_height();
+    // The square is grown by 5 cm so that it holds every shape's AABB square below (a cylinder's
+    // rim reaches a hair beyond the bounding sphere).
     if (low <= top)
-      top = terrain_->max_height_near(truth_.p_W.x(), truth_.p_W.y(), bounding_radius_);
+      top = terrain_->max_height_near(truth_.p_W.x(), truth_.p_W.y(), bounding_radius_ + 0.05);
   }
   if (low > top + 0.05) return;
   Ode& o = *ode_;
@@ -239,6 +242,8 @@ void VehicleSim::collide() {
     // rotor discs and the body, most of the time), so only the feet reach the narrow phase.
     dReal aabb[6];
     dGeomGetAABB(g, aabb);
+    // Above everything under the whole vehicle: no need for the shape's own lookup.
+    if (aabb[4] > top + 0.05) continue;
     const double half = 0.5 * std::max(aabb[1] - aabb[0], aabb[3] - aabb[2]);
     const double under =
         terrain_ != nullptr
@@ -311,6 +316,23 @@ void VehicleSim::step_physics(engine::SimTime dt_time) {
   const double v_full_speed = 0.9 * params_.battery.cells_series * params_.battery.nominal_voltage;
   speed_scale_ = battery_.cut_off() ? 0.0 : std::min(1.0, battery_.voltage() / v_full_speed);
 
+  // Resting: in contact, below 1 mm/s and 1 mrad/s for 0.5 s with the rotors giving less than
+  // half the weight, the vehicle cannot move (static friction holds it, nothing else pushes:
+  // Mars wind drag on the airframe is < 0.1 N), so the rigid body is frozen instead of stepped
+  // (ODE's auto-disable, made explicit so that waking is exact). It wakes as soon as the thrust
+  // exceeds half the weight. This makes the hours on the ground of a campaign cheap.
+  double thrust = 0.0;
+  for (int i = 0; i < motors_.count(); ++i)
+    thrust += motors_.output().thrust[static_cast<std::size_t>(i)];
+  const bool light = thrust < 0.5 * params_.mass * kMarsGravity;
+  if (resting_ && light && !contact_.crashed) {
+    now_ += dt_time;
+    truth_.stamp = now_;
+    estimator_.step(truth_, faults_);
+    return;
+  }
+  resting_ = false;
+
   apply_forces(dt);
   const Eigen::Vector3d v_before = truth_.v_W;
   collide();
@@ -320,6 +342,20 @@ void VehicleSim::step_physics(engine::SimTime dt_time) {
   read_truth();
   check_contacts(v_before, dt);
   estimator_.step(truth_, faults_);
+
+  constexpr double kStillSpeed = 1e-3;  // [m/s]
+  constexpr double kStillRate = 1e-3;   // [rad/s]
+  constexpr double kStillTime = 0.5;    // [s]
+  const bool still = contact_this_step_ && light && truth_.v_W.norm() < kStillSpeed &&
+                     truth_.omega_B.norm() < kStillRate;
+  still_time_ = still ? still_time_ + dt : 0.0;
+  if (allow_rest_ && still_time_ >= kStillTime) {
+    resting_ = true;
+    // Frozen exactly where it lies: no residual creep is integrated.
+    dBodySetLinearVel(ode_->body, 0.0, 0.0, 0.0);
+    dBodySetAngularVel(ode_->body, 0.0, 0.0, 0.0);
+    read_truth();
+  }
 }
 
 void VehicleSim::step_controller(engine::SimTime now) {

@@ -35,6 +35,9 @@ struct VehicleSimConfig {
   const OdeTerrain* terrain = nullptr;
   double ground_z = 0.0;  // [m], with terrain == nullptr
   FaultTable faults;
+  /// Freeze the rigid body while it rests on the ground (VehicleSim::resting). Off only in
+  /// tests and benchmarks of the contact model itself.
+  bool allow_rest = true;
 };
 
 /// Rotor speeds commanded by the FC and measured by the ESCs.
@@ -91,6 +94,9 @@ class VehicleSim {
   [[nodiscard]] RotorTelemetry rotor_status() const;
   [[nodiscard]] const MotorArray& motors() const { return motors_; }
   [[nodiscard]] const ContactStatus& contact() const { return contact_; }
+  /// True while the vehicle rests on the ground and its rigid body is frozen: in contact,
+  /// nearly motionless for 0.5 s, rotor thrust under half the weight (wakes when it rises).
+  [[nodiscard]] bool resting() const { return resting_; }
   [[nodiscard]] const EstimatorModel& estimator() const { return estimator_; }
   /// Air density at the vehicle [kg/m^3].
   [[nodiscard]] double air_density() const { return rho_; }
@@ -143,6 +149,10 @@ class VehicleSim {
   Eigen::Vector3d cyclic_B_ = Eigen::Vector3d::Zero();  // actual cyclic moment [N m]
   ContactStatus contact_;
   bool contact_this_step_ = false;
+  // Resting on the ground (see step_physics): the rigid body is not stepped.
+  bool resting_ = false;
+  bool allow_rest_ = true;
+  double still_time_ = 0.0;     // time in contact, nearly motionless, thrust under half weight [s]
   double airborne_time_ = 0.0;  // time since the last contact [s]
   bool strike_rotor_ = false;
   bool strike_body_ = false;

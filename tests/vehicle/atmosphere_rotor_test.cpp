@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "sim_helpers.hpp"
+#include "vehicle/fault_table.hpp"
 #include "vehicle/mars_atmosphere.hpp"
+#include "vehicle/motor_array.hpp"
 #include "vehicle/rotor_model.hpp"
 
 namespace msh::vehicle {
@@ -41,6 +43,30 @@ TEST(RotorModel, MomentumTheoryIdentities) {
   const double vi = std::sqrt(t / (2.0 * rho * r.disc_area()));
   EXPECT_NEAR(r.induced_power(t, rho), p.rotor.induced_power_factor * t * vi, 1e-9);
   EXPECT_NEAR(r.torque(w, rho) * w, r.aero_power(w, rho), 1e-9);
+}
+
+// MotorArray folds the density factors once per step (thrust k w^2, aero power k w^3); each
+// rotor's outputs must still be RotorModel's, and the electrical power their sum through the ESC.
+TEST(RotorModel, MotorArrayOutputsAreTheRotorModels) {
+  const auto p = preset("msh_hexacopter");
+  const RotorModel r(p.rotor);
+  MotorArray m(p.rotor, 6, 1);
+  const double rho = 0.0163;
+  const std::vector<double> cmd = {120.0, 180.0, 240.0, 260.0, 0.0, 300.0};
+  for (int k = 0; k < 400; ++k)
+    m.step(cmd, 0.0025, rho, 1.0, FaultTable{}, engine::SimTime::from_ns(2'500'000LL * k));
+  const auto& out = m.output();
+  double aero = 0.0;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const double w = out.speed[i];
+    EXPECT_NEAR(out.thrust[i], r.thrust(w, rho), 1e-12 * (1.0 + r.thrust(w, rho))) << i;
+    EXPECT_NEAR(out.aero_power[i], r.aero_power(w, rho), 1e-9 * (1.0 + r.aero_power(w, rho)));
+    EXPECT_NEAR(out.torque[i], r.torque(w, rho), 1e-9 * (1.0 + r.torque(w, rho))) << i;
+    aero += r.aero_power(w, rho);
+  }
+  EXPECT_GT(out.speed[5], out.speed[0]);
+  EXPECT_EQ(out.thrust[4], 0.0);
+  EXPECT_NEAR(out.electrical_power, r.electrical_power(aero), 1e-9 * r.electrical_power(aero));
 }
 
 // Ingenuity hover power: Balaram et al. 2018 (AIAA 2018-0023) and Grip et al. 2019 give

@@ -35,6 +35,33 @@ TEST(Flight, RestsOnGroundDisarmed) {
   EXPECT_EQ(f.sim->fc().landed_state(), LandedState::kOnGround);
 }
 
+// Resting freezes the body on the ground and wakes it for takeoff: the flight after a rest is
+// the flight without one (the only difference is the sub-mm/s creep the rest zeroes).
+TEST(Flight, RestOnTheGroundThenTakeOffAsWithoutTheRest) {
+  auto fly = [](bool allow_rest, bool* rested) {
+    auto c = config(preset("msh_hexacopter"));
+    c.allow_rest = allow_rest;
+    Flyer f(c);
+    f.run(3.0);
+    *rested = f.sim->resting();
+    EXPECT_TRUE(f.sim->contact().in_contact);
+    const Eigen::Vector3d p0 = f.sim->truth().p_W;
+    EXPECT_TRUE(f.takeoff_offboard(p0 + Eigen::Vector3d(0.0, 0.0, 5.0)));
+    f.run(12.0);
+    EXPECT_FALSE(f.sim->resting());
+    EXPECT_FALSE(f.sim->contact().crashed);
+    return f.sim->truth().p_W;
+  };
+  bool rested_on = false;
+  bool rested_off = true;
+  const Eigen::Vector3d with_rest = fly(true, &rested_on);
+  const Eigen::Vector3d without = fly(false, &rested_off);
+  EXPECT_TRUE(rested_on);
+  EXPECT_FALSE(rested_off);
+  EXPECT_GT(with_rest.z(), 4.0);
+  EXPECT_LT((with_rest - without).norm(), 0.01);
+}
+
 class HoverTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(HoverTest, HoverEquilibrium) {

@@ -35,6 +35,34 @@ double rest_z(const terrain::Heightmap& hm, const Eigen::Vector2d& xy) {
   return f.sim->truth().p_W.z();
 }
 
+// The contact cull's block bound: never below the exact maximum (a touching shape is never
+// culled), and never above what a window grown by one block holds inside the map (it stays a tight
+// cull).
+TEST(OdeTerrain, MaxHeightNearBoundsTheExactMaximumTightly) {
+  const auto bumpy = make_map([](double x, double y) {
+    return 2.0 * std::sin(0.7 * x) * std::cos(0.45 * y) + 0.3 * std::sin(3.1 * x + 1.7 * y);
+  });
+  const OdeTerrain t(bumpy);
+  const double grow = OdeTerrain::kBlock * bumpy.resolution();
+  int looser = 0;
+  for (int k = 0; k < 2000; ++k) {
+    // Deterministic spread of centres (including outside the map) and radii 0.05 .. 3 m.
+    const double x = -2.0 + std::fmod(k * 7.31, 44.0);
+    const double y = -2.0 + std::fmod(k * 3.77, 44.0);
+    const double radius = 0.05 + std::fmod(k * 0.137, 2.95);
+    const double exact = t.max_sample_near(x, y, radius);
+    const double bound = t.max_height_near(x, y, radius);
+    ASSERT_GE(bound, exact) << x << " " << y << " " << radius;
+    const double margin = radius + grow;
+    const bool inside = x > margin && y > margin && x < 39.5 - margin && y < 39.5 - margin;
+    if (inside) {
+      ASSERT_LE(bound, t.max_sample_near(x, y, margin)) << x << " " << y << " " << radius;
+    }
+    looser += bound > exact ? 1 : 0;
+  }
+  EXPECT_GT(looser, 0);  // it is a bound, not the scan in disguise
+}
+
 TEST(OdeTerrain, RestsOnTheHeightfieldAtTheRightHeight) {
   const auto flat = make_map([](double, double) { return 5.0; });
   EXPECT_NEAR(rest_z(flat, {20.0, 20.0}), 5.0 + 0.55, 0.02);  // feet at -0.5 m, radius 0.05 m
