@@ -1,7 +1,5 @@
 #include "terrain/heightmap_ray_caster.hpp"
 
-#include "terrain/grid_dda.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,9 +7,81 @@
 namespace msh::terrain {
 namespace {
 
-using detail::dda;
-
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// The ray's constants the patch solve needs.
+struct RayConsts {
+  double ox, oy, oz;  // origin [m]
+  double dz;          // unit direction's z
+  double du, dv;      // unit direction's x, y over the cell size
+  double lox, loy;    // grid origin [m]
+  double res;         // cell size [m]
+};
+
+// Ray z minus surface height in patch (i, j) over [ta, tb]: its first root, if any, in *t_hit.
+// g(t) = oz + dz t - [h00 + bu u + bv v + e u v], u = u0 + du t, v = v0 + dv t. The hit depends
+// only on the patch and the ray (the interval matters only for a root within rounding of its
+// ends), so a traversal that finds the patch faster finds the same hit.
+bool solve_patch(const Heightmap& hm, int i, int j, double ta, double tb, const RayConsts& r,
+                 double* t_hit) {
+  const double h00 = hm.cell(i, j);
+  const double h10 = hm.cell(i + 1, j);
+  const double h01 = hm.cell(i, j + 1);
+  const double h11 = hm.cell(i + 1, j + 1);
+  const double res = r.res;
+  const double u0 = (r.ox - (r.lox + i * res)) / res;
+  const double v0 = (r.oy - (r.loy + j * res)) / res;
+  const double du = r.du;
+  const double dv = r.dv;
+  const double e = h00 - h10 - h01 + h11;
+  const double bu = h10 - h00;
+  const double bv = h01 - h00;
+  const double qa = -e * du * dv;
+  const double qb = r.dz - bu * du - bv * dv - e * (u0 * dv + v0 * du);
+  const double qc = r.oz - h00 - bu * u0 - bv * v0 - e * u0 * v0;
+  auto g = [&](double t) { return qc + t * (qb + t * qa); };
+  if (g(ta) <= 0.0) {
+    *t_hit = ta;
+    return true;
+  }
+  double root = kInf;
+  const double scale = std::abs(qb) + std::abs(qa) * (tb - ta) + 1e-300;
+  if (std::abs(qa) * (tb - ta) < 1e-12 * scale) {
+    if (qb != 0.0) root = -qc / qb;
+  } else {
+    const double disc = qb * qb - 4.0 * qa * qc;
+    if (disc >= 0.0) {
+      const double sq = std::sqrt(disc);
+      const double q = -0.5 * (qb + (qb >= 0.0 ? sq : -sq));
+      const double ra = q / qa;
+      const double rb = q != 0.0 ? qc / q : kInf;
+      const double r1 = rb < ra ? rb : ra;  // the smaller root first
+      const double r2 = rb < ra ? ra : rb;
+      const double sl = 1e-12 * (1.0 + tb);
+      if (r1 >= ta - sl && r1 <= tb + sl) {
+        root = r1;
+      } else if (r2 >= ta - sl && r2 <= tb + sl) {
+        root = r2;
+      }
+    }
+  }
+  const double slack = 1e-12 * (1.0 + tb);
+  if (root >= ta - slack && root <= tb + slack) {
+    *t_hit = std::clamp(root, ta, tb);
+    return true;
+  }
+  if (g(tb) <= 0.0) {  // rounding put the root just outside: bisect
+    double a = ta;
+    double b = tb;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (a + b);
+      (g(mid) > 0.0 ? a : b) = mid;
+    }
+    *t_hit = b;
+    return true;
+  }
+  return false;
+}
 
 // Clips the parameter interval [t0, t1] of x(t) = o + t d to lo <= x <= hi.
 bool clip(double o, double d, double lo, double hi, double& t0, double& t1) {
@@ -24,6 +94,11 @@ bool clip(double o, double d, double lo, double hi, double& t0, double& t1) {
   return t0 <= t1;
 }
 
+// floor(x) clamped to [lo, hi], for 0 <= lo <= hi (truncation is floor there).
+int floor_clamp(double x, int lo, int hi) {
+  return static_cast<int>(std::clamp(x, static_cast<double>(lo), static_cast<double>(hi)));
+}
+
 }  // namespace
 
 HeightmapRayCaster::HeightmapRayCaster(const Heightmap& heightmap) : heightmap_(heightmap) {
@@ -32,6 +107,9 @@ HeightmapRayCaster::HeightmapRayCaster(const Heightmap& heightmap) : heightmap_(
   const Eigen::Vector2d range = heightmap_.height_range();
   z_min_ = range.x();
   z_max_ = range.y();
+  eps_ = 1e-6 * (1.0 + std::max(std::abs(z_min_), std::abs(z_max_)));
+  inv_res_ = 1.0 / heightmap_.resolution();
+  inv_block_ = 1.0 / (kBlock * heightmap_.resolution());
   cell_max_.resize(static_cast<std::size_t>(cols - 1) * static_cast<std::size_t>(rows - 1));
   for (int r = 0; r + 1 < rows; ++r) {
     for (int c = 0; c + 1 < cols; ++c) {
@@ -56,133 +134,153 @@ HeightmapRayCaster::HeightmapRayCaster(const Heightmap& heightmap) : heightmap_(
   }
 }
 
+HeightmapRayCaster::Origin HeightmapRayCaster::prepare(const Eigen::Vector3d& origin,
+                                                       double max_range) const {
+  Origin o;
+  o.p = origin;
+  o.max_range = max_range;
+  o.valid = origin.allFinite() && max_range >= 0.0;
+  // Inside the grid (the ray's parameter interval then starts at 0) and below the surface.
+  o.below = o.valid && heightmap_.contains(origin.x(), origin.y()) &&
+            origin.z() <= heightmap_.height_at(origin.x(), origin.y());
+  return o;
+}
+
 RayHit HeightmapRayCaster::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                 double max_range) const {
+  return cast_from(prepare(origin, max_range), direction);
+}
+
+void HeightmapRayCaster::cast_batch(const Eigen::Vector3d& origin,
+                                    std::span<const Eigen::Vector3d> directions, double max_range,
+                                    std::span<RayHit> hits) const {
+  const Origin o = prepare(origin, max_range);
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    hits[i] = cast_from(o, directions[i]);
+}
+
+RayHit HeightmapRayCaster::cast_from(const Origin& org, const Eigen::Vector3d& direction) const {
   RayHit none;
   const double len = direction.norm();
-  if (!(len > 0.0) || !std::isfinite(len) || !origin.allFinite() || !(max_range >= 0.0))
-    return none;
+  if (!(len > 0.0) || !std::isfinite(len) || !org.valid) return none;
+  const Eigen::Vector3d& origin = org.p;
   const Eigen::Vector3d d = direction / len;
   const Heightmap& hm = heightmap_;
   const double res = hm.resolution();
   const Eigen::Vector2d lo = hm.min_xy();
   const Eigen::Vector2d hi = hm.max_xy();
+  const double ox = origin.x();
+  const double oy = origin.y();
+  const double oz = origin.z();
+  const double dx = d.x();
+  const double dy = d.y();
+  const double dz = d.z();
+  // 1 / d for the traversal (cell and block boundaries), never for the hit itself.
+  const double ix = dx != 0.0 ? len / direction.x() : kInf;
+  const double iy = dy != 0.0 ? len / direction.y() : kInf;
+  const double iz = dz != 0.0 ? len / direction.z() : kInf;
 
+  // The ray's interval: with divisions, as these ends can be the hit (a ray entering the grid
+  // below the surface hits at its entry).
   double t0 = 0.0;
-  double t1 = max_range;
-  if (!clip(origin.x(), d.x(), lo.x(), hi.x(), t0, t1) ||
-      !clip(origin.y(), d.y(), lo.y(), hi.y(), t0, t1)) {
+  double t1 = org.max_range;
+  if (!clip(ox, dx, lo.x(), hi.x(), t0, t1) || !clip(oy, dy, lo.y(), hi.y(), t0, t1)) {
     return none;
   }
   // Below the surface at the first point inside the grid: hit there.
-  if (t0 == 0.0 && origin.z() <= hm.height_at(origin.x(), origin.y())) {
-    return RayHit{origin, 0.0, true};
-  }
+  if (t0 == 0.0 && org.below) return RayHit{origin, 0.0, true};
   // Only the slab z_min <= z <= z_max can hold a hit.
-  double zt0 = t0;
-  double zt1 = t1;
-  const double eps = 1e-6 * (1.0 + std::max(std::abs(z_min_), std::abs(z_max_)));
-  if (!clip(origin.z(), d.z(), z_min_ - eps, z_max_ + eps, zt0, zt1)) return none;
-  t0 = zt0;
-  t1 = zt1;
+  const double eps = eps_;
+  if (!clip(oz, dz, z_min_ - eps, z_max_ + eps, t0, t1)) return none;
 
-  const Eigen::Vector2d o2(origin.x(), origin.y());
-  const Eigen::Vector2d d2(d.x(), d.y());
+  const RayConsts rc{ox, oy, oz, dz, dx / res, dy / res, lo.x(), lo.y(), res};
   const int pc = hm.cols() - 1;
   const int pr = hm.rows() - 1;
-  const double oz = origin.z();
-  const double dz = d.z();
-  double t_hit = -1.0;
+  const int bc = block_cols_;
+  const int br = block_rows_;
+  const int sx = dx > 0.0 ? 1 : -1;
+  const int sy = dy > 0.0 ? 1 : -1;
+  const int ex = dx > 0.0 ? 1 : 0;  // a column is left through its boundary i + ex
+  const int ey = dy > 0.0 ? 1 : 0;
+  const bool down = dz < 0.0;
+  const double bs = kBlock * res;
+  const double cdtx = res * std::abs(ix);
+  const double cdty = res * std::abs(iy);
+  const double bdtx = bs * std::abs(ix);
+  const double bdty = bs * std::abs(iy);
+  const double ox0 = ox - lo.x();
+  const double oy0 = oy - lo.y();
 
-  // Ray z minus surface height at t, inside patch (i, j).
-  auto solve_patch = [&](int i, int j, double ta, double tb) -> bool {
-    const double h00 = hm.cell(i, j);
-    const double h10 = hm.cell(i + 1, j);
-    const double h01 = hm.cell(i, j + 1);
-    const double h11 = hm.cell(i + 1, j + 1);
-    const double u0 = (origin.x() - (lo.x() + i * res)) / res;
-    const double v0 = (origin.y() - (lo.y() + j * res)) / res;
-    const double du = d.x() / res;
-    const double dv = d.y() / res;
-    const double e = h00 - h10 - h01 + h11;
-    const double bu = h10 - h00;
-    const double bv = h01 - h00;
-    // g(t) = oz + dz t - [h00 + bu u + bv v + e u v], u = u0 + du t, v = v0 + dv t.
-    const double qa = -e * du * dv;
-    const double qb = dz - bu * du - bv * dv - e * (u0 * dv + v0 * du);
-    const double qc = oz - h00 - bu * u0 - bv * v0 - e * u0 * v0;
-    auto g = [&](double t) { return qc + t * (qb + t * qa); };
-    if (g(ta) <= 0.0) {
-      t_hit = ta;
-      return true;
-    }
-    double root = kInf;
-    const double scale = std::abs(qb) + std::abs(qa) * (tb - ta) + 1e-300;
-    if (std::abs(qa) * (tb - ta) < 1e-12 * scale) {
-      if (qb != 0.0) root = -qc / qb;
-    } else {
-      const double disc = qb * qb - 4.0 * qa * qc;
-      if (disc >= 0.0) {
-        const double sq = std::sqrt(disc);
-        const double q = -0.5 * (qb + (qb >= 0.0 ? sq : -sq));
-        double r1 = q / qa;
-        double r2 = q != 0.0 ? qc / q : kInf;
-        if (r1 > r2) std::swap(r1, r2);
-        const double sl = 1e-12 * (1.0 + tb);
-        if (r1 >= ta - sl && r1 <= tb + sl) {
-          root = r1;
-        } else if (r2 >= ta - sl && r2 <= tb + sl) {
-          root = r2;
+  // Blocks along [t0, t1], starting in the one just after t0.
+  double tm = 0.5 * (t0 + std::min(t1, t0 + 1e-9 * bs + 1e-12));
+  int bi = floor_clamp((ox0 + tm * dx) * inv_block_, 0, bc - 1);
+  int bj = floor_clamp((oy0 + tm * dy) * inv_block_, 0, br - 1);
+  double btx = dx != 0.0 ? (lo.x() + (bi + ex) * bs - ox) * ix : kInf;
+  double bty = dy != 0.0 ? (lo.y() + (bj + ey) * bs - oy) * iy : kInf;
+  double ta = t0;
+  for (;;) {
+    const double tb = std::max(ta, std::min(std::min(btx, bty), t1));
+    // Lowest ray z over the block's interval against the block's max height.
+    const double zb = oz + dz * (down ? tb : ta);
+    const double bmax = block_max_[static_cast<std::size_t>(bj) * static_cast<std::size_t>(bc) +
+                                   static_cast<std::size_t>(bi)];
+    if (!(zb > eps + bmax)) {
+      // The cells of the block over [ta, tb]. The ray is above all of them until it comes down
+      // to the block's max: start in the cell it is in then, from where it entered that cell.
+      const int c_lo = bi * kBlock;
+      const int c_n = std::min(kBlock, pc - c_lo);
+      const int r_lo = bj * kBlock;
+      const int r_n = std::min(kBlock, pr - r_lo);
+      const double ts = down ? std::max(ta, (bmax + eps - oz) * iz) : ta;
+      tm = 0.5 * (ts + std::min(tb, ts + 1e-9 * res + 1e-12));
+      int i = floor_clamp((ox0 + tm * dx) * inv_res_, c_lo, c_lo + c_n - 1);
+      int j = floor_clamp((oy0 + tm * dy) * inv_res_, r_lo, r_lo + r_n - 1);
+      const double tx0 = (lo.x() + (i + 1 - ex) * res - ox) * ix;  // entry of column i
+      const double ty0 = (lo.y() + (j + 1 - ey) * res - oy) * iy;  // entry of row j
+      double tx = dx != 0.0 ? (lo.x() + (i + ex) * res - ox) * ix : kInf;
+      double ty = dy != 0.0 ? (lo.y() + (j + ey) * res - oy) * iy : kInf;
+      // Without a jump the cell is entered at ta exactly (ta can be the hit: a ray entering
+      // the grid below the surface); after one, the ray is above the surface there.
+      double ca = ta;
+      if (ts > ta) {
+        if (dx != 0.0) ca = std::max(ca, tx0);
+        if (dy != 0.0) ca = std::max(ca, ty0);
+        ca = std::min(ca, tb);
+      }
+      for (;;) {
+        const double cb = std::max(ca, std::min(std::min(tx, ty), tb));
+        const double zc = oz + dz * (down ? cb : ca);
+        double t_hit = 0.0;
+        if (!(zc > eps + cell_max_[static_cast<std::size_t>(j) * static_cast<std::size_t>(pc) +
+                                   static_cast<std::size_t>(i)]) &&
+            solve_patch(hm, i, j, ca, cb, rc, &t_hit)) {
+          return RayHit{origin + t_hit * d, t_hit, true};
+        }
+        if (cb >= tb) break;
+        ca = cb;
+        if (tx <= ty) {
+          i += sx;
+          tx += cdtx;
+          if (static_cast<unsigned>(i - c_lo) >= static_cast<unsigned>(c_n)) break;
+        } else {
+          j += sy;
+          ty += cdty;
+          if (static_cast<unsigned>(j - r_lo) >= static_cast<unsigned>(r_n)) break;
         }
       }
     }
-    const double slack = 1e-12 * (1.0 + tb);
-    if (root >= ta - slack && root <= tb + slack) {
-      root = std::clamp(root, ta, tb);
-      t_hit = root;
-      return true;
+    if (tb >= t1) return none;
+    ta = tb;
+    if (btx <= bty) {
+      bi += sx;
+      btx += bdtx;
+      if (static_cast<unsigned>(bi) >= static_cast<unsigned>(bc)) return none;
+    } else {
+      bj += sy;
+      bty += bdty;
+      if (static_cast<unsigned>(bj) >= static_cast<unsigned>(br)) return none;
     }
-    if (g(tb) <= 0.0) {  // rounding put the root just outside: bisect
-      double a = ta;
-      double b = tb;
-      for (int k = 0; k < 60; ++k) {
-        const double mid = 0.5 * (a + b);
-        (g(mid) > 0.0 ? a : b) = mid;
-      }
-      t_hit = b;
-      return true;
-    }
-    return false;
-  };
-
-  auto visit_block = [&](int bi, int bj, double ta, double tb) -> bool {
-    const double zlow = std::min(oz + dz * ta, oz + dz * tb);
-    if (zlow >
-        eps + block_max_[static_cast<std::size_t>(bj) * static_cast<std::size_t>(block_cols_) +
-                         static_cast<std::size_t>(bi)]) {
-      return false;
-    }
-    const Eigen::Vector2d g = lo + Eigen::Vector2d(bi, bj) * (kBlock * res);
-    const int n = std::min(kBlock, pc - bi * kBlock);
-    const int m = std::min(kBlock, pr - bj * kBlock);
-    return dda(o2, d2, g, res, n, m, ta, tb, [&](int i, int j, double ca, double cb) {
-      const int ci = bi * kBlock + i;
-      const int cj = bj * kBlock + j;
-      const double zl = std::min(oz + dz * ca, oz + dz * cb);
-      if (zl > eps + cell_max_[static_cast<std::size_t>(cj) * static_cast<std::size_t>(pc) +
-                               static_cast<std::size_t>(ci)]) {
-        return false;
-      }
-      return solve_patch(ci, cj, ca, cb);
-    });
-  };
-
-  if (!dda(o2, d2, lo, kBlock * res, block_cols_, block_rows_, t0, t1, visit_block)) return none;
-  RayHit hit;
-  hit.hit = true;
-  hit.distance = t_hit;
-  hit.point = origin + t_hit * d;
-  return hit;
+  }
 }
 
 }  // namespace msh::terrain

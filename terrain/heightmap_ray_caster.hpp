@@ -1,4 +1,5 @@
 #pragma once
+#include <span>
 #include <vector>
 
 #include "terrain/heightmap.hpp"
@@ -11,6 +12,11 @@ namespace msh::terrain {
 /// first root of the quadratic (ray z minus bilinear height), bisection as a fallback. Rays
 /// outside the grid's xy extent see no terrain. Holds a copy of the heightmap; immutable and
 /// safe to share between threads.
+///
+/// Speed: the traversal steps with reciprocals of the direction (no divisions), and in a block
+/// the ray may reach it starts in the cell where it comes down to the block's max height (it
+/// is above every cell of the block before). The hit itself is solved with the same arithmetic
+/// as the plain two-level DDA (kept in tests/terrain as the reference it is checked against).
 class HeightmapRayCaster final : public RayCaster {
  public:
   explicit HeightmapRayCaster(const Heightmap& heightmap);
@@ -18,15 +24,31 @@ class HeightmapRayCaster final : public RayCaster {
   /// See RayCaster::cast. A ray starting below the surface hits at distance 0.
   [[nodiscard]] RayHit cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                             double max_range) const override;
+  /// Same hits as cast() ray by ray; the origin's checks are done once.
+  void cast_batch(const Eigen::Vector3d& origin, std::span<const Eigen::Vector3d> directions,
+                  double max_range, std::span<RayHit> hits) const override;
 
   [[nodiscard]] const Heightmap& heightmap() const { return heightmap_; }
 
  private:
   static constexpr int kBlock = 8;
 
+  /// What cast() needs to know about the origin, whatever the direction.
+  struct Origin {
+    Eigen::Vector3d p;
+    double max_range = 0.0;
+    bool valid = false;  // finite origin, max_range >= 0
+    bool below = false;  // inside the grid's xy extent and at or below the surface
+  };
+  [[nodiscard]] Origin prepare(const Eigen::Vector3d& origin, double max_range) const;
+  [[nodiscard]] RayHit cast_from(const Origin& origin, const Eigen::Vector3d& direction) const;
+
   Heightmap heightmap_;
   double z_min_ = 0.0;
   double z_max_ = 0.0;
+  double eps_ = 0.0;        // slack of the max-height tests [m]
+  double inv_res_ = 1.0;    // 1 / cell size
+  double inv_block_ = 1.0;  // 1 / block size
   int block_cols_ = 0;
   int block_rows_ = 0;
   std::vector<float> block_max_;  // max height over each block's cells (inclusive of borders)
