@@ -20,7 +20,7 @@ set_property(GLOBAL APPEND PROPERTY MSH_LIBRARIES msh_mavlink)
 # simulator (checked by msh_check_dependency_rules).
 if(TARGET msh_autonomy)
   msh_library(msh_hardware hardware
-    SOURCES px4_mavlink_connector.cpp monotonic_clock.cpp
+    SOURCES px4_mavlink_connector.cpp monotonic_clock.cpp resident_memory.cpp
     DEPS msh_autonomy msh_mavlink)
 endif()
 
@@ -30,4 +30,7 @@ if(TARGET msh_hardware)
   add_executable(msh-voxl2 voxl2/main.cpp)
   target_link_libraries(msh-voxl2 PRIVATE msh_hardware msh_autonomy CLI11::CLI11 msh_warnings)
   set_target_properties(msh-voxl2 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  # Bind every symbol at start-up (full RELRO): nothing is resolved lazily in the control loop,
+  # and the loader's tables are not needed after start-up (hardware/resident_memory.hpp).
+  target_link_options(msh-voxl2 PRIVATE -Wl,-z,now -Wl,-z,relro)
 endif()

@@ -4,6 +4,11 @@
 //
 //   msh-voxl2 --config autonomy.yaml --mission plan.yaml [--link udpout:127.0.0.1:14540]
 //             [--rate 20] [--params overrides.yaml] [--set key=value ...] [--max-time S]
+//             [--keep-startup-pages]
+//
+// After loading everything and before the control loop it releases what only start-up needed
+// (trim_startup_pages: the heap freed by parsing, the loader's symbol tables) and logs its
+// resident memory, again at exit.
 //
 // Exit codes as msh: 0 the autonomy reached its final state, 1 it did not (time limit, signal),
 // 2 bad input. On SIGINT/SIGTERM while airborne it commands a landing (AUTO.LAND) and waits
@@ -23,6 +28,7 @@
 #include "hardware/mavlink/transport.hpp"
 #include "hardware/monotonic_clock.hpp"
 #include "hardware/px4_mavlink_connector.hpp"
+#include "hardware/resident_memory.hpp"
 
 namespace {
 
@@ -59,6 +65,12 @@ class Log final : public msh::autonomy::CoordinatorObserver {
   }
 };
 
+void print_memory(const char* when, const msh::hardware::ResidentMemory& m) {
+  std::printf("msh-voxl2: resident %s: %ld kB (anon %ld kB, file %ld kB), peak %ld kB\n", when,
+              m.rss_kb, m.anon_kb, m.file_kb, m.peak_kb);
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -70,6 +82,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   double rate_hz = 20.0;
   double max_time_s = 0.0;
+  bool keep_startup_pages = false;
   app.add_option("--config", config, "autonomy config (transition table + trees)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -82,6 +95,8 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate_hz, "control loop rate [Hz]")->check(CLI::Range(1.0, 1000.0));
   app.add_option("--max-time", max_time_s, "stop after this many seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--keep-startup-pages", keep_startup_pages,
+               "do not release start-up memory before the loop (for measurements)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -109,7 +124,14 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::printf("msh-voxl2: link %s, loop %.0f Hz\n", link.c_str(), rate_hz);
-  std::fflush(stdout);
+  print_memory("after start-up", msh::hardware::read_resident_memory());
+  if (!keep_startup_pages) {
+    const msh::hardware::StartupTrim trim = msh::hardware::trim_startup_pages();
+    std::printf("msh-voxl2: released start-up pages (%d read-only mappings, %zu kB mapped%s)\n",
+                trim.mappings, trim.advised_bytes / 1024,
+                trim.heap_trimmed ? ", heap trimmed" : "");
+    print_memory("after release", msh::hardware::read_resident_memory());
+  }
 
   const auto period = static_cast<msh::autonomy::TimeNs>(1e9 / rate_hz);
   const msh::autonomy::TimeNs start = msh::hardware::monotonic_clock_ns();
@@ -143,6 +165,7 @@ int main(int argc, char** argv) {
       sleep_until(next);
     }
   }
+  print_memory("at exit", msh::hardware::read_resident_memory());
   std::printf("msh-voxl2: %s in state %.*s\n", code == 0 ? "finished" : "stopped",
               static_cast<int>(coordinator->current_state().size()),
               coordinator->current_state().data());

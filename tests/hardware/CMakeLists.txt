@@ -35,4 +35,7 @@ if(TARGET msh_hardware)
   msh_test(hardware_connector_tests
     SOURCES px4_mavlink_connector_test.cpp
     LIBS msh_hardware)
+  msh_test(hardware_memory_tests
+    SOURCES resident_memory_test.cpp
+    LIBS msh_hardware)
 endif()
