@@ -33,7 +33,10 @@ struct MonitorDef {
 //    (Sony US18650VTC4 datasheet). Debounced 2 s because manoeuvres sag the pack briefly.
 //  - Current 40 A: above the pack's continuous rating a landing is due; 2 s debounce.
 //  - Estimator: 2 m 1-sigma position, confidence 0.3, 5-sigma normalised innovation.
-//  - Actuator: 20 % relative speed shortfall for 0.3 s (a failing or stuck rotor).
+//  - Actuator: 20 % relative speed shortfall for 0.3 s (a failing or stuck rotor); 7 %
+//    command asymmetry within a spin group for 2 s over a 2 s low-pass: a thrust loss of 13 %
+//    needs +7 % speed (T ~ w^2), while a healthy hexacopter in steady flight or wind commands
+//    the rotors of one spin direction alike (5 % seen in nominal trials, from manoeuvres).
 //  - Link: 3 s = three missed HEARTBEATs at MAVLink's nominal 1 Hz rate (MAVLink heartbeat
 //    protocol, mavlink.io/en/services/heartbeat.html).
 //  - Altimeter residual 2 m over a 2 s window.
@@ -110,6 +113,14 @@ constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
      0.0,
      100.0,
      "worst rotor relative speed error [-]"},
+    {MonitorId::kActuatorAsymmetry,
+     "actuator.asymmetry",
+     events::kActuatorFailure,
+     true,
+     {true, 0.07, 0.04, 2.0, 2.0},
+     0.0,
+     100.0,
+     "worst rotor's smoothed command above its spin group's mean [-]"},
     {MonitorId::kLinkHeartbeatAge,
      "link.heartbeat_age",
      events::kLinkLost,
@@ -184,6 +195,12 @@ void HealthguardConfig::declare_parameters(ParameterServer* params) {
                   "floor of |commanded| in the relative rotor speed error [rad/s]");
   params->declare("healthguard.actuator.time_constant", c.actuator_time_constant, 0.0, 10.0,
                   "first-order motor lag the measured rotor speed is compared against [s]");
+  params->declare("healthguard.actuator.asymmetry_time_constant", c.asymmetry_time_constant, 0.0,
+                  60.0, "low-pass of the rotor commands the asymmetry is computed on [s]");
+  params->declare("healthguard.actuator.asymmetry_alternating_spin", c.asymmetry_alternating_spin,
+                  "rotors alternate spin direction by index: compare each with its spin group");
+  params->declare("healthguard.actuator.asymmetry_settle_s", c.asymmetry_settle_s, 0.0, 600.0,
+                  "time airborne before the rotor asymmetry is judged [s]");
   params->declare("healthguard.altimeter.window_s", c.altimeter_window_s, 0.01, 600.0,
                   "altimeter residual window [s]");
   params->declare("healthguard.altimeter.max_slope", c.altimeter_max_slope, 0.0, 100.0,
@@ -212,6 +229,10 @@ HealthguardConfig HealthguardConfig::from_params(const ParameterServer& params) 
   }
   c.actuator_min_command = params.get<double>("healthguard.actuator.min_command");
   c.actuator_time_constant = params.get<double>("healthguard.actuator.time_constant");
+  c.asymmetry_time_constant = params.get<double>("healthguard.actuator.asymmetry_time_constant");
+  c.asymmetry_settle_s = params.get<double>("healthguard.actuator.asymmetry_settle_s");
+  c.asymmetry_alternating_spin =
+      params.get<bool>("healthguard.actuator.asymmetry_alternating_spin");
   c.altimeter_window_s = params.get<double>("healthguard.altimeter.window_s");
   c.altimeter_max_slope = params.get<double>("healthguard.altimeter.max_slope");
   c.altimeter_min_agl = params.get<double>("healthguard.altimeter.min_agl");
@@ -243,6 +264,9 @@ void Healthguard::reset() {
   }
   detections_.clear();
   expected_speed_.fill(0.0);
+  smoothed_command_.fill(0.0);
+  have_smoothed_ = false;
+  airborne_s_ = 0.0;
   have_actuator_ = false;
   seen_estimate_ = false;
   seen_link_ = false;
@@ -346,6 +370,41 @@ double Healthguard::altimeter_residual(TimeNs now, const VehicleTelemetry& tm, b
   return std::abs(cur.d - ref.d) - config_.altimeter_max_slope * dxy;
 }
 
+double Healthguard::rotor_asymmetry(const VehicleTelemetry& tm, double dt, bool* valid) {
+  *valid = false;
+  const int n = std::clamp(tm.actuators.rotor_count, 0, ActuatorStatus::kMaxRotors);
+  if (n < 4 || tm.landed != LandedState::kInAir) {
+    have_smoothed_ = false;
+    airborne_s_ = 0.0;
+    return 0.0;
+  }
+  airborne_s_ += dt;
+  const double tau = config_.asymmetry_time_constant;
+  const double alpha = (tau <= 0.0 || !have_smoothed_) ? 1.0 : 1.0 - std::exp(-dt / tau);
+  // Group sums: one group, or two of alternating spin (even / odd index).
+  const bool alternating = config_.asymmetry_alternating_spin && n % 2 == 0;
+  std::array<double, 2> sum = {0.0, 0.0};
+  for (int r = 0; r < n; ++r) {
+    const auto ri = static_cast<std::size_t>(r);
+    smoothed_command_[ri] += alpha * (tm.actuators.commanded[ri] - smoothed_command_[ri]);
+    sum[alternating ? ri % 2 : 0] += smoothed_command_[ri];
+  }
+  have_smoothed_ = true;
+  if (airborne_s_ < config_.asymmetry_settle_s) return 0.0;
+  const int group_size = alternating ? n / 2 : n;
+  double worst = 0.0;
+  for (int r = 0; r < n; ++r) {
+    const auto ri = static_cast<std::size_t>(r);
+    const double c = smoothed_command_[ri];
+    const double others = (sum[alternating ? ri % 2 : 0] - c) / static_cast<double>(group_size - 1);
+    const double a = (c - others) / std::max(others, config_.actuator_min_command);
+    if (std::isnan(a)) return std::numeric_limits<double>::infinity();
+    worst = std::max(worst, a);
+  }
+  *valid = true;
+  return worst;
+}
+
 void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
   // Battery.
   const bool bat = tm.battery.valid;
@@ -391,6 +450,9 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
     worst = std::isnan(err) ? std::numeric_limits<double>::infinity() : std::max(worst, err);
   }
   update(MonitorId::kActuatorSpeedError, now, n > 0, worst, out);
+  bool asym_valid = false;
+  const double asymmetry = rotor_asymmetry(tm, dt, &asym_valid);
+  update(MonitorId::kActuatorAsymmetry, now, asym_valid, asymmetry, out);
 
   // Link.
   const double age =

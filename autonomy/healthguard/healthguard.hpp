@@ -29,8 +29,22 @@
 //   estimator.innovation     normalised innovation above     StateEstimatorFailure
 //   actuator.speed_error     worst rotor |meas-cmd|/max(|cmd|, min_command) above
 //                                                            ActuatorFailure
+//   actuator.asymmetry       worst rotor's lagged command above the mean of the others,
+//                            relative, in the air (see below)  ActuatorFailure
 //   link.heartbeat_age       heartbeat age above (disconnected = +inf age)  LinkLost
 //   altimeter.residual       see below                       AltimeterInconsistent
+//
+// Rotor asymmetry. A rotor that lost thrust (damaged blade, weak motor) still reaches the speed
+// it is commanded, so speed_error cannot see it; the attitude controller instead commands it
+// faster than the others to balance the moments (a thrust loss m needs about 1/sqrt(1-m) the
+// speed: +8 % for m = 0.15). With c_i each rotor's command through a first-order low-pass of
+// `actuator.asymmetry_time_constant` (manoeuvres and gusts average out), the signal is
+//     a = max_i (c_i - mean_{j != i, j ~ i} c_j) / max(mean_{j != i, j ~ i} c_j, min_command),
+// where j ~ i are the rotors of i's spin direction (`actuator.asymmetry_alternating_spin`:
+// even / odd index; yaw is commanded by speeding one direction up against the other, and the
+// MSH hexacopter's heading changes demand it for many seconds),
+// evaluated after `actuator.asymmetry_settle_s` airborne (liftoff corrections are not a fault)
+// with at least 4 rotors; on the ground (idle, spool-up, touchdown) the filter is reset.
 //
 // Altimeter consistency. With z the estimate's height (ENU, above the takeoff point) and agl
 // the laser range finder's height above the ground below, d = z - agl is the terrain
@@ -74,10 +88,11 @@ enum class MonitorId : std::uint8_t {
   kEstimatorConfidence,
   kEstimatorInnovation,
   kActuatorSpeedError,
+  kActuatorAsymmetry,
   kLinkHeartbeatAge,
   kAltimeterResidual,
 };
-inline constexpr std::size_t kMonitorCount = 11;
+inline constexpr std::size_t kMonitorCount = 12;
 
 /// Where a monitor is in its Nominal -> Pending -> Tripped -> (recovering) -> Nominal cycle.
 enum class MonitorPhase : std::uint8_t { kDisabled, kNominal, kPending, kTripped, kRecovering };
@@ -103,6 +118,11 @@ struct HealthguardConfig {
   // command passed through a first-order lag of this time constant (0: the raw command), so a
   // healthy motor that is still spinning up is not an actuator failure [s].
   double actuator_time_constant = 0.0;
+  double asymmetry_time_constant = 2.0;  // low-pass of the rotor commands for asymmetry [s]
+  double asymmetry_settle_s = 3.0;       // airborne this long before asymmetry counts [s]
+  // Rotors alternate spin direction by index (the MSH hexacopter preset): each rotor is compared
+  // with the others of its spin group, so a sustained yaw demand (CW vs CCW) is not a fault.
+  bool asymmetry_alternating_spin = true;
   double altimeter_window_s = 2.0;   // residual window W [s]
   double altimeter_max_slope = 1.0;  // steepest terrain slope expected, tan(angle) [-]
   double altimeter_min_agl = 0.5;    // LRF readings below this are not used [m]
@@ -181,6 +201,7 @@ class Healthguard {
 
   void update(MonitorId id, TimeNs now, bool valid, double value, std::vector<Event>* out);
   [[nodiscard]] double altimeter_residual(TimeNs now, const VehicleTelemetry& tm, bool* valid);
+  [[nodiscard]] double rotor_asymmetry(const VehicleTelemetry& tm, double dt, bool* valid);
 
   HealthguardConfig config_;
   std::array<MonitorStatus, kMonitorCount> status_{};
@@ -189,7 +210,10 @@ class Healthguard {
   std::array<AltSample, kAltimeterSlots> alt_ring_{};
   std::size_t alt_count_ = 0;  // samples stored (<= kAltimeterSlots)
   std::size_t alt_head_ = 0;   // index of the newest sample
-  std::array<double, ActuatorStatus::kMaxRotors> expected_speed_{};  // lagged commands [rad/s]
+  std::array<double, ActuatorStatus::kMaxRotors> expected_speed_{};    // lagged commands [rad/s]
+  std::array<double, ActuatorStatus::kMaxRotors> smoothed_command_{};  // for asymmetry [rad/s]
+  bool have_smoothed_ = false;
+  double airborne_s_ = 0.0;  // time in the air since the last ground contact [s]
   TimeNs last_actuator_ = 0;
   bool have_actuator_ = false;
   bool seen_estimate_ = false;  // a valid estimate has arrived at least once

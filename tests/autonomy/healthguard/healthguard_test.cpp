@@ -30,6 +30,7 @@ VehicleTelemetry nominal() {
   }
   tm.link = {0.1, true};
   tm.range = {10.0, 10.0, true};
+  tm.landed = LandedState::kInAir;
   return tm;
 }
 
@@ -74,6 +75,47 @@ TEST(Healthguard, NominalTelemetryRaisesNothing) {
     EXPECT_EQ(s.phase, MonitorPhase::kNominal) << s.key;
     EXPECT_TRUE(s.input_valid) << s.key;
   }
+}
+
+// A rotor that lost thrust is commanded faster than the others for as long as the fault lasts;
+// manoeuvres command them unevenly for a moment only.
+TEST(Healthguard, RotorCommandAsymmetryIsAnActuatorFailure) {
+  Healthguard hg;  // asymmetry: trip 0.07 over a 2 s low-pass, debounce 2 s, 3 s settle
+  const auto ev = run(&hg, 20.0, [](double t, VehicleTelemetry* tm) {
+    if (t >= 8.0) {
+      tm->actuators.commanded[2] = tm->actuators.measured[2] = 250.0 * 1.12;  // ~20 % thrust loss
+    }
+  });
+  const auto failures = named(ev, events::kActuatorFailure);
+  ASSERT_EQ(failures.size(), 1U);
+  EXPECT_NE(failures[0].detail.find("monitor=actuator.asymmetry"), std::string::npos);
+  // The 2 s low-pass reaches 7 of the 12 % after ~1.75 s, then the 2 s debounce.
+  const double t = static_cast<double>(failures[0].stamp) / 1e9;
+  EXPECT_GT(t, 8.0 + 3.0);
+  EXPECT_LT(t, 8.0 + 4.5);
+}
+
+TEST(Healthguard, RotorAsymmetryIgnoresManoeuvresLiftoffAndTheGround) {
+  Healthguard hg;
+  // A 0.5 s, 25 % differential every 4 s (turns, braking) in the air.
+  auto ev = run(&hg, 30.0, [](double t, VehicleTelemetry* tm) {
+    if (std::fmod(t, 4.0) < 0.5) tm->actuators.commanded[1] = tm->actuators.measured[1] = 312.5;
+  });
+  EXPECT_TRUE(named(ev, events::kActuatorFailure).empty());
+  // On the ground the rotors may differ as they like (spool-up): not judged.
+  Healthguard ground;
+  ev = run(&ground, 10.0, [](double, VehicleTelemetry* tm) {
+    tm->landed = LandedState::kOnGround;
+    tm->actuators.commanded[0] = tm->actuators.measured[0] = 400.0;
+  });
+  EXPECT_TRUE(ev.empty());
+  EXPECT_FALSE(ground.status(MonitorId::kActuatorAsymmetry).input_valid);
+  // Just after liftoff (within the 3 s settle) neither.
+  Healthguard liftoff;
+  ev = run(&liftoff, 2.5, [](double, VehicleTelemetry* tm) {
+    tm->actuators.commanded[0] = tm->actuators.measured[0] = 400.0;
+  });
+  EXPECT_TRUE(named(ev, events::kActuatorFailure).empty());
 }
 
 TEST(Healthguard, SocStepFiresOnceAfterDebounceWithMeasurement) {
