@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -125,6 +126,7 @@ void depth_image(benchmark::State& state, const Caster& caster) {
     caster.cast_batch(origin, dirs, 100.0, hits);
     benchmark::DoNotOptimize(hits.data());
   }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(dirs.size()));  // rays
 }
 void BM_DepthImage64x48Octree(benchmark::State& state) {
   depth_image(state, octree_1024());
