@@ -269,6 +269,11 @@ class DescendBase : public MissionAction {
     if (tm().landed == LandedState::kOnGround) return NodeStatus::kSuccess;
     const double agl = tm().range.valid ? tm().range.agl : tm().estimate.p_W.z();
     if (!rapid_ && agl <= cfg().descend_to_agl) return NodeStatus::kSuccess;
+    double to_agl = 0.0;
+    if (rapid_ && get_input("to_agl", &to_agl) && agl <= to_agl) {
+      hold(tm().estimate.p_W);
+      return NodeStatus::kSuccess;
+    }
     untrusted_ = untrusted_ || !position_trusted(tm(), cfg().min_confidence);
     Setpoint sp;
     sp.type = untrusted_ ? Setpoint::Type::kVelocity : Setpoint::Type::kPositionXyVelocityZ;
@@ -296,11 +301,15 @@ class Descend final : public DescendBase {
       : DescendBase(name, config, ctx, false) {}
 };
 
-/// EmergencyDescend: rapid descent at the current position down to the ground.
+/// EmergencyDescend [to_agl]: rapid descent at the current position down to the ground, or
+/// down to to_agl above it (then it holds there and succeeds).
 class EmergencyDescend final : public DescendBase {
  public:
   EmergencyDescend(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
       : DescendBase(name, config, ctx, true) {}
+  static PortsList provided_ports() {
+    return {bt::optional_input_port<double>("to_agl", "stop this high above ground [m]")};
+  }
 };
 
 /// Land: hands the landing to PX4 (AUTO.LAND); Success once the mode is active or landed.

@@ -19,6 +19,6 @@ waypoints:
     y: 120
     z: 20
     tasks:
-      - {type: landing_site_search, pattern: lawnmower, radius: 15, altitude: 15, spacing: 6}
+      - {type: landing_site_search, pattern: lawnmower, radius: 15, altitude: 8, spacing: 6}
   - {id: wp6, x: -60, y: 10, z: 20}
   - {id: land, action: land, x: -20, y: 0}

@@ -19,5 +19,5 @@ waypoints:
     y: 120
     z: 25
     tasks:
-      - {type: landing_site_search, pattern: spiral, radius: 20, altitude: 15, spacing: 6}
+      - {type: landing_site_search, pattern: spiral, radius: 20, altitude: 8, spacing: 6}
   - {id: land, action: land, x: 20, y: 20}
