@@ -933,6 +933,14 @@ void SitlEndpoint::run(double speed, double duration_s, const std::atomic<bool>&
   }
 }
 
+bool SitlEndpoint::wait_for_peer(const std::atomic<bool>& stop) {
+  while (!impl_->peer_heard && !stop.load()) {
+    impl_->receive(now());
+    if (!impl_->peer_heard) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return impl_->peer_heard;
+}
+
 engine::SimTime SitlEndpoint::now() const {
   return impl_->sched.now();
 }

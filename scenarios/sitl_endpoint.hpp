@@ -116,6 +116,11 @@ class SitlEndpoint {
   /// Runs paced: simulation time = speed x wall time since the call (speed <= 0: as fast as
   /// possible) until `stop` becomes true, or `duration_s` of simulation time (<= 0: no limit).
   void run(double speed, double duration_s, const std::atomic<bool>& stop);
+  /// Reads the link at the current simulation time, without advancing it, until a peer has
+  /// been heard or `stop` becomes true (returns peer_heard()). Before run(), this makes every
+  /// simulation time (faults, link kill, duration) count from the companion's first frame
+  /// instead of from the simulator's start, whatever the companion's start-up took.
+  bool wait_for_peer(const std::atomic<bool>& stop);
 
   /// Simulation time.
   [[nodiscard]] engine::SimTime now() const;

@@ -1,8 +1,8 @@
 // `msh sitl SCENARIO --mavlink udp:127.0.0.1:PORT [--speed X] [--duration S] [--link-kill-at S]
-//  [--link-kill-for S] [--fault SPEC ...] [--seed N] [--out FILE] [--trace FILE] [--allow-remote]`:
-//  the scenario's vehicle as a PX4-like
-// MAVLink endpoint for an external companion (msh-voxl2), until SIGINT/SIGTERM or --duration;
-// prints the ground-truth verdict as one JSON line at the end.
+//  [--link-kill-for S] [--fault SPEC ...] [--wait-for-peer] [--seed N] [--out FILE]
+//  [--trace FILE] [--allow-remote]`: the scenario's vehicle as a PX4-like MAVLink endpoint for
+// an external companion (msh-voxl2), until SIGINT/SIGTERM or --duration; prints the
+// ground-truth verdict as one JSON line at the end.
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
@@ -45,6 +45,7 @@ struct SitlArgs {
   std::string trace;
   bool allow_remote = false;
   bool samples = false;
+  bool wait_for_peer = false;
 };
 
 // Parses --fault COMPONENT:TYPE:MAGNITUDE:ONSET_S[:INDEX], e.g. "battery:off:3:25" (three
@@ -128,6 +129,9 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--out", a->out, "also write the verdict JSON here");
   sub.add_option("--trace", a->trace, "write the trace (FC events, commands, touchdowns) as CSV");
   sub.add_flag("--samples", a->samples, "sample the vehicle state into the trace");
+  sub.add_flag("--wait-for-peer", a->wait_for_peer,
+               "start simulation time when the first MAVLink frame arrives (times count from "
+               "the companion's start)");
   return [a] {
     msh::scenarios::SitlConfig cfg;
     cfg.mavlink_url = a->mavlink;
@@ -164,6 +168,10 @@ std::function<int()> setup(CLI::App& sub) {
                 sitl->describe().c_str(), static_cast<unsigned>(sitl->local_port()), a->speed,
                 a->speed == 0.0 ? " (as fast as possible)" : "");
     std::fflush(stdout);
+    if (a->wait_for_peer && sitl->wait_for_peer(g_stop)) {
+      std::printf("msh sitl: peer heard, simulation time starts\n");
+      std::fflush(stdout);
+    }
     sitl->run(a->speed, a->duration, g_stop);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);

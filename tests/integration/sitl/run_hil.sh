@@ -59,8 +59,11 @@ done
 if [ -z "$out" ]; then out="$(mktemp -d "${TMPDIR:-/tmp}/msh-hil.XXXXXX")"; fi
 mkdir -p "$out" || exit 2
 
+# --wait-for-peer: simulation time (and so --duration, --fault and --link-kill-* times) starts
+# at the companion's first frame, not at the simulator's start, however long the companion
+# (e.g. under qemu, on a loaded machine) takes to start.
 sitl_args=(sitl "$scenario" --mavlink udp:127.0.0.1:0 --speed "$speed" --duration "$duration"
-           --out "$out/verdict.json" --trace "$out/trace.csv")
+           --wait-for-peer --out "$out/verdict.json" --trace "$out/trace.csv")
 [ -n "$kill_at" ] && sitl_args+=(--link-kill-at "$kill_at")
 [ -n "$kill_for" ] && sitl_args+=(--link-kill-for "$kill_for")
 for f in "${faults[@]}"; do sitl_args+=(--fault "$f"); done

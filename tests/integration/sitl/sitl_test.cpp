@@ -3,6 +3,7 @@
 // connector's clock is the simulator's time; no wall-clock pacing, no timed assertions).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -354,6 +355,21 @@ TEST(Sitl, LinkKilledForADurationComesBackInBothDirections) {
   const SitlVerdict v = rig.sitl.finish();
   EXPECT_TRUE(v.link_killed);
   EXPECT_TRUE(v.link_restored);
+}
+
+TEST(Sitl, WaitForPeerReadsTheLinkWithoutAdvancingTime) {
+  SitlEndpoint sitl(arroyo(), loopback_config());
+  std::atomic<bool> stop{true};
+  EXPECT_FALSE(sitl.wait_for_peer(stop));  // nobody there, told to stop: returns at once
+  hardware::Px4MavlinkConnector conn(
+      ml::open_transport("udpout:127.0.0.1:" + std::to_string(sitl.local_port())),
+      [&] { return sitl.now().ns(); });
+  conn.spin_once();  // the companion's first HEARTBEAT
+  stop = false;
+  EXPECT_TRUE(sitl.wait_for_peer(stop));
+  EXPECT_TRUE(sitl.peer_heard());
+  EXPECT_EQ(sitl.now(), SimTime());
+  EXPECT_TRUE(has_event(sitl.trace(), "sitl", "peer", ""));
 }
 
 TEST(Sitl, RefusesNonLoopbackAndMalformedAddresses) {
