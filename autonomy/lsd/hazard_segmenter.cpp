@@ -69,7 +69,8 @@ double HazardGrid::hazard_distance(const Eigen::Vector2d& xy, double max_radius)
   return std::sqrt(best2);
 }
 
-HazardSegmenter::HazardSegmenter(const LsdParams& params) : params_(params) {
+HazardSegmenter::HazardSegmenter(const LsdParams& params, bool everywhere)
+    : params_(params), everywhere_(everywhere) {
   // DESIGN.md: OpenCV inside a trial runs single-threaded.
   cv::setNumThreads(1);
 }
@@ -102,11 +103,20 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   out->resolution = res;
   out->origin = map.origin(0);
   out->data.assign(un * un, HazardCell{});
-  map.fuse(&fused_);
   cells_ = n;
   resolution_ = res;
   origin_ = out->origin;
   has_plane_.assign(un * un, 0);
+
+  // 0. Where can a cell be observed at all (its window's finest-layer coverage reaching
+  // min_coverage, exactly as h.observed below)? Planes and steps are needed only there and
+  // within one footprint window of there (the rock max filter); elsewhere the cells stay
+  // unobserved without the fit. At cruise height nothing qualifies (docs/lsd.md) and the whole
+  // segmentation is skipped. Everything a caller can see of observed cells is unchanged.
+  if (!mark_fit_cells(map, rad, window_cells)) {
+    return;
+  }
+  map.fuse(&fused_);
 
   // Heights relative to the mean observed height keep the moment sums well conditioned.
   double z_ref = 0.0;
@@ -176,6 +186,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
     const auto r0 = static_cast<std::size_t>(std::max(0, r - rad));
     const auto r1 = static_cast<std::size_t>(std::min(n - 1, r + rad)) + 1;
     for (int c = 0; c < n; ++c) {
+      if (fit_[static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c)] == 0) {
+        continue;
+      }
       const auto c0 = static_cast<std::size_t>(std::max(0, c - rad));
       const auto c1 = static_cast<std::size_t>(std::min(n - 1, c + rad)) + 1;
       double s[kChannels];
@@ -306,6 +319,48 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       h.confidence = confidence(h);
     }
   }
+}
+
+bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double window_cells) {
+  const int n = map.cells();
+  const auto un = static_cast<std::size_t>(n);
+  const std::size_t stride = un + 1;
+  fine_sat_.assign(stride * stride, 0);
+  for (int r = 0; r < n; ++r) {
+    int row = 0;
+    for (int c = 0; c < n; ++c) {
+      row += map.cell(0, c, r).count >= params_.min_cell_points ? 1 : 0;
+      const std::size_t at =
+          (static_cast<std::size_t>(r) + 1) * stride + static_cast<std::size_t>(c) + 1;
+      fine_sat_[at] = fine_sat_[at - stride] + row;
+    }
+  }
+  fit_.assign(un * un, 0);
+  bool any = false;
+  const auto min_cov = static_cast<float>(params_.min_coverage);
+  for (int r = 0; r < n; ++r) {
+    const auto r0 = static_cast<std::size_t>(std::max(0, r - rad));
+    const auto r1 = static_cast<std::size_t>(std::min(n - 1, r + rad)) + 1;
+    for (int c = 0; c < n; ++c) {
+      const auto c0 = static_cast<std::size_t>(std::max(0, c - rad));
+      const auto c1 = static_cast<std::size_t>(std::min(n - 1, c + rad)) + 1;
+      const int fine = fine_sat_[r1 * stride + c1] - fine_sat_[r1 * stride + c0] -
+                       fine_sat_[r0 * stride + c1] + fine_sat_[r0 * stride + c0];
+      // The same float comparison as h.observed (coverage = fine / window cells).
+      if (everywhere_ || static_cast<float>(static_cast<double>(fine) / window_cells) >= min_cov) {
+        fit_[static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c)] = 1;
+        any = true;
+      }
+    }
+  }
+  if (!any) {
+    return false;
+  }
+  cv::Mat mask(n, n, CV_8U, fit_.data());
+  const cv::Mat kernel =
+      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * rad + 1, 2 * rad + 1));
+  cv::dilate(mask, mask, kernel);
+  return true;
 }
 
 double HazardSegmenter::footprint_deviation(const Eigen::Vector2d& xy) const {

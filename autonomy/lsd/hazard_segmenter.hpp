@@ -61,7 +61,9 @@ struct SiteCandidate {
 class HazardSegmenter {
  public:
   /// params must be valid (LsdParams::validate). Sets OpenCV to one thread (DESIGN.md).
-  explicit HazardSegmenter(const LsdParams& params);
+  /// Planes are fitted only where a cell can be observed and one footprint window around it;
+  /// `everywhere` fits every cell (the reference the tests compare against).
+  explicit HazardSegmenter(const LsdParams& params, bool everywhere = false);
 
   /// Computes the hazard layer of the map's current fused finest layer.
   void segment(const ElevationMap& map, HazardGrid* out);
@@ -92,6 +94,12 @@ class HazardSegmenter {
   std::vector<float> rock_;    // max-filtered steps [m]
   std::vector<unsigned char> mask_;
   std::vector<float> distance_;
+  bool everywhere_ = false;
+  std::vector<int> fine_sat_;       // summed-area table of finest-layer observed cells
+  std::vector<unsigned char> fit_;  // cells whose plane and steps are computed
+
+  /// Marks fit_; false when no cell can be observed.
+  bool mark_fit_cells(const ElevationMap& map, int rad, double window_cells);
 };
 
 }  // namespace msh::autonomy::lsd

@@ -113,5 +113,73 @@ TEST(HazardSegmenter, UnobservedMapHasNoSafeCell) {
   EXPECT_TRUE(seg.candidates(grid).empty());
 }
 
+// Planes are fitted only near observable cells: every observed cell, and everything derived
+// from it (rock filter, safety, clearance, candidates), equals the fit-everywhere reference.
+TEST(HazardSegmenter, FittingOnlyNearObservableCellsChangesNoObservedCell) {
+  LsdParams p;
+  ElevationMap map(p);
+  map.follow(Eigen::Vector2d::Zero());
+  std::vector<HeightSample> s;
+  // Precise points (finest layer) over a 6 x 6 m patch with a rock; noisy points (coarse layers
+  // only) over the rest of the map.
+  for (double y = -12.0; y <= 12.0; y += 0.05) {
+    for (double x = -12.0; x <= 12.0; x += 0.05) {
+      const bool patch = std::abs(x - 3.0) < 3.0 && std::abs(y + 2.0) < 3.0;
+      const double z = 0.05 * x + (std::hypot(x - 4.0, y + 1.0) < 0.15 ? 0.2 : 0.0);
+      s.push_back(
+          {Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)),
+           patch ? 0.01F : 0.15F});
+    }
+  }
+  map.insert(s);
+  HazardSegmenter fast(p);
+  HazardSegmenter reference(p, /*everywhere=*/true);
+  HazardGrid a;
+  HazardGrid b;
+  fast.segment(map, &a);
+  reference.segment(map, &b);
+  ASSERT_EQ(a.data.size(), b.data.size());
+  int observed = 0;
+  int safe = 0;
+  int skipped = 0;
+  for (std::size_t i = 0; i < a.data.size(); ++i) {
+    const HazardCell& x = a.data[i];
+    const HazardCell& y = b.data[i];
+    ASSERT_EQ(x.observed, y.observed) << i;
+    skipped += !y.observed && y.slope != x.slope ? 1 : 0;
+    if (!y.observed) continue;
+    ++observed;
+    safe += y.safe ? 1 : 0;
+    EXPECT_EQ(x.slope, y.slope) << i;
+    EXPECT_EQ(x.roughness, y.roughness) << i;
+    EXPECT_EQ(x.rock, y.rock) << i;
+    EXPECT_EQ(x.sigma, y.sigma) << i;
+    EXPECT_EQ(x.plane_z, y.plane_z) << i;
+    EXPECT_EQ(x.safe, y.safe) << i;
+    EXPECT_EQ(x.clearance, y.clearance) << i;
+    EXPECT_EQ(x.confidence, y.confidence) << i;
+  }
+  EXPECT_GT(observed, 300);
+  EXPECT_GT(safe, 0);
+  EXPECT_GT(skipped, 1000);  // the coarse-only rest was not fitted
+  const auto ca = fast.candidates(a);
+  const auto cb = reference.candidates(b);
+  ASSERT_EQ(ca.size(), cb.size());
+  for (std::size_t k = 0; k < ca.size(); ++k)
+    EXPECT_EQ(ca[k].p_W, cb[k].p_W);
+  EXPECT_EQ(fast.footprint_deviation({3.0, -2.0}), reference.footprint_deviation({3.0, -2.0}));
+
+  // Only coarse data: nothing observable, nothing fitted, nothing safe.
+  ElevationMap coarse(p);
+  coarse.follow(Eigen::Vector2d::Zero());
+  for (HeightSample& h : s)
+    h.sigma = 0.15F;
+  coarse.insert(s);
+  fast.segment(coarse, &a);
+  for (const HazardCell& h : a.data)
+    ASSERT_FALSE(h.observed);
+  EXPECT_TRUE(fast.candidates(a).empty());
+}
+
 }  // namespace
 }  // namespace msh::autonomy::lsd
