@@ -117,18 +117,21 @@ bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
 void ElevationMap::shift(int level, int dc, int dr) {
   // New cell (c, r) is old cell (c + dc, r + dr).
   auto& layer = layers_[static_cast<std::size_t>(level)];
-  scratch_.assign(layer.size(), ElevationCell{});
+  scratch_.resize(layer.size());
+  // Columns [c_lo, c_hi) of each new row come from old columns [c_lo + dc, c_hi + dc).
+  const int c_lo = std::max(0, -dc);
+  const int c_hi = std::min(cells_, cells_ - dc);
   for (int r = 0; r < cells_; ++r) {
     const int sr = r + dr;
-    if (sr < 0 || sr >= cells_) {
+    auto row = scratch_.begin() + static_cast<std::ptrdiff_t>(index(0, r));
+    if (sr < 0 || sr >= cells_ || c_lo >= c_hi) {
+      std::fill(row, row + cells_, ElevationCell{});
       continue;
     }
-    for (int c = 0; c < cells_; ++c) {
-      const int sc = c + dc;
-      if (sc >= 0 && sc < cells_) {
-        scratch_[index(c, r)] = layer[index(sc, sr)];
-      }
-    }
+    std::fill(row, row + c_lo, ElevationCell{});
+    const auto src = layer.begin() + static_cast<std::ptrdiff_t>(index(c_lo + dc, sr));
+    std::copy(src, src + (c_hi - c_lo), row + c_lo);
+    std::fill(row + c_hi, row + cells_, ElevationCell{});
   }
   layer.swap(scratch_);
 }

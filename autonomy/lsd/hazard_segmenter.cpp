@@ -335,6 +335,12 @@ bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double wi
       fine_sat_[at] = fine_sat_[at - stride] + row;
     }
   }
+  // Fewer finest-layer cells in the whole map than one window needs: no cell can qualify.
+  const int total_fine = fine_sat_[un * stride + un];
+  if (!everywhere_ && static_cast<float>(static_cast<double>(total_fine) / window_cells) <
+                          static_cast<float>(params_.min_coverage)) {
+    return false;
+  }
   fit_.assign(un * un, 0);
   bool any = false;
   const auto min_cov = static_cast<float>(params_.min_coverage);
