@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include "engine/rng.hpp"
 #include "engine/sim_time.hpp"
 #include "vehicle/fault_table.hpp"
@@ -69,5 +70,14 @@ class Battery {
   BatteryTelemetry frozen_;
   bool frozen_latched_ = false;
 };
+
+/// Fraction [0, 1] of the motors' top speed a pack at `pack_voltage` allows: the motors' Kv is
+/// sized for full speed at 90 % of the pack's nominal voltage, below that the top speed follows
+/// the voltage (back-EMF limit). The simulated motors apply it; the flight controller's mixer
+/// allocates within it (PX4 scales its thrust with the battery voltage likewise).
+[[nodiscard]] inline double motor_speed_scale(const BatteryParams& battery, double pack_voltage) {
+  const double v_full_speed = 0.9 * battery.cells_series * battery.nominal_voltage;
+  return std::clamp(pack_voltage / v_full_speed, 0.0, 1.0);
+}
 
 }  // namespace msh::vehicle

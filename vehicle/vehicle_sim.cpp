@@ -313,8 +313,7 @@ void VehicleSim::step_physics(engine::SimTime dt_time) {
   battery_.step(motors_.output().electrical_power + params_.avionics_power, dt, faults_, now_);
   // Motor top speed follows the pack voltage below 90 % of its nominal voltage (motor Kv
   // sized for full speed there); a cut-off pack stops the motors.
-  const double v_full_speed = 0.9 * params_.battery.cells_series * params_.battery.nominal_voltage;
-  speed_scale_ = battery_.cut_off() ? 0.0 : std::min(1.0, battery_.voltage() / v_full_speed);
+  speed_scale_ = battery_.cut_off() ? 0.0 : motor_speed_scale(params_.battery, battery_.voltage());
 
   // Resting: in contact, below 1 mm/s and 1 mrad/s for 0.5 s with the rotors giving less than
   // half the weight, the vehicle cannot move (static friction holds it, nothing else pushes:

@@ -437,10 +437,18 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   const double alpha = (tau <= 0.0 || !have_actuator_) ? 1.0 : 1.0 - std::exp(-dt / tau);
   last_actuator_ = now;
   have_actuator_ = true;
+  // All rotors share one ceiling: the top speed the pack voltage allows. A rotor short of its
+  // command while turning as fast as the fastest rotor is at that ceiling (a sagging pack, a
+  // saturated manoeuvre), not failing; only a shortfall below it counts.
+  double fastest = 0.0;
+  for (int r = 0; r < n; ++r)
+    fastest = std::max(fastest, tm.actuators.measured[static_cast<std::size_t>(r)]);
+  constexpr double kCeilingBand = 0.02;  // within 2 % of the fastest rotor [-]
   double worst = 0.0;
   for (int r = 0; r < n; ++r) {
     const auto ri = static_cast<std::size_t>(r);
     expected_speed_[ri] += alpha * (tm.actuators.commanded[ri] - expected_speed_[ri]);
+    if (n > 1 && tm.actuators.measured[ri] >= (1.0 - kCeilingBand) * fastest) continue;
     // Only a shortfall counts: a rotor that cannot reach its (lagged) command is losing thrust;
     // one still turning faster than a falling command (spool-down at touchdown, a commanded
     // deceleration) is not a failure.

@@ -27,8 +27,9 @@
 //   estimator.sigma          position_sigma above            StateEstimatorFailure
 //   estimator.confidence     confidence below (invalid = 0)  StateEstimatorFailure
 //   estimator.innovation     normalised innovation above     StateEstimatorFailure
-//   actuator.speed_error     worst rotor |meas-cmd|/max(|cmd|, min_command) above
-//                                                            ActuatorFailure
+//   actuator.speed_error     worst rotor shortfall (cmd-meas)/max(|cmd|, min_command) above,
+//                            rotors within 2 % of the fastest excused (a shared voltage
+//                            ceiling, not a failure)           ActuatorFailure
 //   actuator.asymmetry       worst rotor's lagged command above the mean of the others,
 //                            relative, in the air (see below)  ActuatorFailure
 //   link.heartbeat_age       heartbeat age above (disconnected = +inf age)  LinkLost

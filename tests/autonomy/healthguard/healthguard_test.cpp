@@ -77,6 +77,25 @@ TEST(Healthguard, NominalTelemetryRaisesNothing) {
   }
 }
 
+// A sagging pack caps every rotor at the same top speed: the ones commanded above it are short
+// but turn as fast as the fastest, which is not a failure; a rotor that stops is.
+TEST(Healthguard, SpeedShortfallAtTheSharedCeilingIsNoFailure) {
+  Healthguard hg;
+  const auto ev = run(&hg, 5.0, [](double, VehicleTelemetry* tm) {
+    for (std::size_t i = 0; i < 6; ++i) {
+      tm->actuators.commanded[i] = 400.0;
+      tm->actuators.measured[i] = i == 5 ? 297.0 : 300.0;  // 25 % short, all at the ceiling
+    }
+  });
+  EXPECT_TRUE(named(ev, events::kActuatorFailure).empty());
+  Healthguard stop;
+  const auto failures =
+      named(run(&stop, 5.0, [](double, VehicleTelemetry* tm) { tm->actuators.measured[4] = 0.0; }),
+            events::kActuatorFailure);
+  ASSERT_EQ(failures.size(), 1U);
+  EXPECT_NE(failures[0].detail.find("monitor=actuator.speed_error"), std::string::npos);
+}
+
 // A rotor that lost thrust is commanded faster than the others for as long as the fault lasts;
 // manoeuvres command them unevenly for a moment only.
 TEST(Healthguard, RotorCommandAsymmetryIsAnActuatorFailure) {
@@ -295,11 +314,13 @@ TEST(Healthguard, ActuatorLagOfAHealthyMotorIsNotAFailure) {
   EXPECT_TRUE(named(run(&with_lag, 3.0, healthy_motor), events::kActuatorFailure).empty());
   // Without the motor model a slow healthy motor trips: with a 0.8 s lag the raw error stays
   // above 20 % for 0.8 ln(150 / 80) = 0.50 s, longer than the 0.3 s debounce.
+  // (Rotor 0 is the slow one: a shortfall all rotors share is a ceiling, not a failure.)
   const auto slow_motor = [](double t, VehicleTelemetry* tm) {
     for (int r = 0; r < tm->actuators.rotor_count; ++r) {
       const auto i = static_cast<std::size_t>(r);
+      const double tau = r == 0 ? 0.8 : 0.1;
       tm->actuators.commanded[i] = t < 1.0 ? 250.0 : 400.0;
-      tm->actuators.measured[i] = t < 1.0 ? 250.0 : 400.0 - 150.0 * std::exp(-(t - 1.0) / 0.8);
+      tm->actuators.measured[i] = t < 1.0 ? 250.0 : 400.0 - 150.0 * std::exp(-(t - 1.0) / tau);
     }
   };
   Healthguard raw;
