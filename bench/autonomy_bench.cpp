@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <memory>
 #include <new>
 #include <string>
 #include <vector>
@@ -137,6 +138,37 @@ void BM_PostEventToTransition(benchmark::State& state) {
   if (rig.coordinator->current_state() != "Land") state.SkipWithError("not in Land");
 }
 BENCHMARK(BM_PostEventToTransition);
+
+// Event -> command (issue 9's latency figure, in process): in Mission, BatteryCritical is posted
+// and the next step dispatches it (Mission -> EmergencyLand), ticks the new tree and sends its
+// first setpoint to the Connector. Each iteration starts from a fresh Mission (not timed).
+// Over MAVLink the connector adds one SET_POSITION_TARGET_LOCAL_NED encode (~0.2 us, see
+// mavlink_bench) and a UDP sendto; in msh-voxl2 an event raised from telemetry also waits for
+// the next 20 Hz step (up to 50 ms) and the monitor's debounce.
+void BM_EventToCommand(benchmark::State& state) {
+  long commanded = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto rig = std::make_unique<MissionRig>();
+    const long before = rig->vehicle.setpoints();
+    Event critical;
+    critical.name = events::kBatteryCritical;
+    critical.source = EventSource::kHealthguard;
+    const TimeNs at = rig->now + 50 * kMs;
+    state.ResumeTiming();
+    rig->coordinator->post_event(critical);
+    rig->coordinator->step(at);
+    state.PauseTiming();
+    if (rig->coordinator->current_state() == "EmergencyLand" && rig->vehicle.setpoints() > before) {
+      ++commanded;
+    }
+    rig.reset();
+    state.ResumeTiming();
+  }
+  if (commanded != static_cast<long>(state.iterations()))
+    state.SkipWithError("no EmergencyLand command in the step");
+}
+BENCHMARK(BM_EventToCommand)->Iterations(50)->Unit(benchmark::kMicrosecond);
 
 // Coordinator + Healthguard step with a BT tick every step (50 ms apart), LSD off.
 void BM_CoordinatorStep(benchmark::State& state) {
