@@ -218,6 +218,7 @@ LandedState FlightController::landed_state() const {
 void FlightController::reset_integrators() {
   vel_int_.setZero();
   rate_int_.setZero();
+  dv_filt_.setZero();
 }
 
 void FlightController::idle(bool spinning) {
@@ -378,9 +379,17 @@ void FlightController::control(double dt) {
 
   // 4. Velocity PID -> acceleration setpoint; integrator clamped (anti-windup).
   const Eigen::Vector3d ev = v_sp - v;
-  const Eigen::Vector3d dv =
+  // Velocity derivative through a first-order low-pass at MPC_VELD_LP = 5 Hz (PX4's default):
+  // differentiating the estimate's velocity noise at the 200 Hz loop rate otherwise makes the
+  // acceleration setpoint, the attitude and the rotor commands chatter end to end.
+  const Eigen::Vector3d dv_raw =
       dt > 0.0 ? Eigen::Vector3d((v - prev_v_) / dt) : Eigen::Vector3d::Zero();
   prev_v_ = v;
+  constexpr double kVelDerivativeCutoffHz = 5.0;
+  const double a_d =
+      dt > 0.0 ? 1.0 - std::exp(-2.0 * 3.141592653589793 * kVelDerivativeCutoffHz * dt) : 0.0;
+  dv_filt_ += a_d * (dv_raw - dv_filt_);
+  const Eigen::Vector3d& dv = dv_filt_;
   Eigen::Vector3d a_sp;
   a_sp.head<2>() = c_.vel_p_xy * ev.head<2>() + vel_int_.head<2>() - c_.vel_d_xy * dv.head<2>();
   a_sp.z() = c_.vel_p_z * ev.z() + vel_int_.z() - c_.vel_d_z * dv.z();

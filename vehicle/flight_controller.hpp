@@ -140,6 +140,7 @@ class FlightController {
   Eigen::Vector3d vel_int_ = Eigen::Vector3d::Zero();   // [m/s^2]
   Eigen::Vector3d rate_int_ = Eigen::Vector3d::Zero();  // [rad/s^2]
   Eigen::Vector3d prev_v_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dv_filt_ = Eigen::Vector3d::Zero();  // low-passed velocity derivative [m/s^2]
   Eigen::Vector3d prev_omega_ = Eigen::Vector3d::Zero();
 
   std::array<double, 8> commands_ = {};

@@ -2,9 +2,10 @@
 <!-- EmergencyLand: rapid descent. If the Landing Site Manager holds a fallback site within
      15 m (the paper's "continuously detect and maintain fallback landing sites") and the
      position estimate can still be flown on, fly there at the current altitude first and
-     descend onto it; otherwise descend rapidly to 8 m, where the depth camera resolves
-     10 cm rocks (above ~12 m its SfM noise hides them, docs/lsd.md), look for 3 s and take a
-     site within 10 m; otherwise descend at the current position
+     descend onto it; otherwise descend rapidly to 8 m (the depth camera resolves 10 cm rocks
+     only below ~12 m: the frames of the descent's last metres count, docs/lsd.md) and take a
+     site within 10 m; no hover there (a vehicle short of thrust, e.g. cells lost, must not
+     linger); otherwise go on descending at the current position
      (OFFBOARD velocity control); if OFFBOARD is not available, PX4's AUTO.LAND. Then disarm.
      15 m at 5 m/s costs ~3 s: small against the descent itself. -->
 <root BTCPP_format="4" main_tree_to_execute="EmergencyLand">
@@ -20,7 +21,6 @@
         <Sequence name="LookLower">
           <PositionTrusted/>
           <EmergencyDescend to_agl="8"/>
-          <Hover duration_s="3"/>
           <SelectLandingSite strategy="closest" max_distance="10" site_id="{site_id}" site_position="{site_position}"/>
           <FlyToPosition position="{site_position}" keep_altitude="true" speed="3"/>
           <EmergencyDescend/>
