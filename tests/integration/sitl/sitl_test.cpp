@@ -287,7 +287,9 @@ TEST(Sitl, OffboardLossFailsafeHoldsThenLandsWhenTheStreamStops) {
   // COM_OF_LOSS_T (1 s): OFFBOARD -> POSCTL (hold) with the failsafe flag.
   ASSERT_TRUE(rig.spin(3.0, [&] { return rig.tm().mode == FlightMode::kPosition; }))
       << events_of(rig.sitl.trace());
-  EXPECT_GE((rig.sitl.now() - stopped).seconds(), 1.0);
+  // COM_OF_LOSS_T counts from the last setpoint the FC received, up to one 20 Hz stream period
+  // (50 ms) before the stream was stopped.
+  EXPECT_GE((rig.sitl.now() - stopped).seconds(), 1.0 - 0.05);
   EXPECT_TRUE(has_event(rig.sitl.trace(), "fc", "failsafe", "offboard_loss"));
   EXPECT_TRUE(rig.tm().link.connected);  // the link itself is fine
   // Then AUTO.LAND after the hold delay, landed and auto-disarmed.
