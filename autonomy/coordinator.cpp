@@ -146,7 +146,11 @@ void Coordinator::step(TimeNs now) {
   }
   // External events: Healthguard, LSD.
   scratch_events_.clear();
-  healthguard_.step(now, connector_.telemetry(), &scratch_events_);
+  const VehicleTelemetry& tm = connector_.telemetry();
+  // The landing-site map's ground under the vehicle: the altimeter's second reference.
+  healthguard_.set_map_ground(
+      lsd_ && tm.estimate.valid ? lsd_->ground_height(tm.estimate.p_W.head<2>()) : std::nullopt);
+  healthguard_.step(now, tm, &scratch_events_);
   for (const Event& e : scratch_events_)
     queue(e, fsm::Fsm::kAnyEpoch);
   run_lsd();

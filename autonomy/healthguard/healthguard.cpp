@@ -39,7 +39,9 @@ struct MonitorDef {
 //    the rotors of one spin direction alike (5 % seen in nominal trials, from manoeuvres).
 //  - Link: 3 s = three missed HEARTBEATs at MAVLink's nominal 1 Hz rate (MAVLink heartbeat
 //    protocol, mavlink.io/en/services/heartbeat.html).
-//  - Altimeter residual 2 m over a 2 s window.
+//  - Altimeter residual 2 m over a 2 s window; against the map's ground 2 m for 1 s (the map's
+//    coarse cells are 0.8 m wide: rocks and slopes inside one move the spot reading by
+//    decimetres, a range-finder offset by metres).
 constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
     {MonitorId::kBatterySocLow,
      "battery.soc_low",
@@ -137,7 +139,23 @@ constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
      0.0,
      1000.0,
      "altimeter residual [m] (see healthguard.hpp)"},
+    {MonitorId::kAltimeterMapResidual,
+     "altimeter.map_residual",
+     events::kAltimeterInconsistent,
+     true,
+     {true, 2.0, 1.0, 1.0, 2.0},
+     0.0,
+     1000.0,
+     "|height - range-finder AGL - map ground| [m]"},
 }};
+
+// kDefs is indexed by MonitorId.
+constexpr bool defs_in_id_order() {
+  for (std::size_t i = 0; i < kDefs.size(); ++i)
+    if (static_cast<std::size_t>(kDefs[i].id) != i) return false;
+  return true;
+}
+static_assert(defs_in_id_order(), "kDefs must list the monitors in MonitorId order");
 
 std::string fmt(double v) {
   char buf[32];
@@ -473,6 +491,13 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   bool alt_valid = false;
   const double residual = altimeter_residual(now, tm, &alt_valid);
   update(MonitorId::kAltimeterResidual, now, alt_valid, residual, out);
+
+  // Altimeter against the landing-site map's ground under the vehicle.
+  const bool map_valid = map_ground_z_.has_value() && tm.estimate.valid && tm.range.valid &&
+                         std::isfinite(tm.range.agl) && tm.range.agl >= config_.altimeter_min_agl;
+  const double map_residual =
+      map_valid ? std::abs(tm.estimate.p_W.z() - tm.range.agl - *map_ground_z_) : 0.0;
+  update(MonitorId::kAltimeterMapResidual, now, map_valid, map_residual, out);
 }
 
 }  // namespace msh::autonomy

@@ -34,6 +34,10 @@
 //                            relative, in the air (see below)  ActuatorFailure
 //   link.heartbeat_age       heartbeat age above (disconnected = +inf age)  LinkLost
 //   altimeter.residual       see below                       AltimeterInconsistent
+//   altimeter.map_residual   |z - agl - h_map| above, h_map the terrain height the landing-site
+//                            map holds under the vehicle (set_map_ground; the camera saw that
+//                            ground a few seconds earlier in the same estimated frame)
+//                                                            AltimeterInconsistent
 //
 // Rotor asymmetry. A rotor that lost thrust (damaged blade, weak motor) still reaches the speed
 // it is commanded, so speed_error cannot see it; the attitude controller instead commands it
@@ -68,6 +72,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -92,8 +97,9 @@ enum class MonitorId : std::uint8_t {
   kActuatorAsymmetry,
   kLinkHeartbeatAge,
   kAltimeterResidual,
+  kAltimeterMapResidual,
 };
-inline constexpr std::size_t kMonitorCount = 12;
+inline constexpr std::size_t kMonitorCount = 13;
 
 /// Where a monitor is in its Nominal -> Pending -> Tripped -> (recovering) -> Nominal cycle.
 enum class MonitorPhase : std::uint8_t { kDisabled, kNominal, kPending, kTripped, kRecovering };
@@ -177,6 +183,9 @@ class Healthguard {
   /// emission, detail is "monitor=<key> value=<v> trip=<t> since_ns=<t0> latency_ns=<dt>".
   /// `now` must not decrease.
   void step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out);
+  /// Terrain height under the vehicle from the landing-site map for the next step(), or nullopt
+  /// (no map there): the reference of altimeter.map_residual.
+  void set_map_ground(std::optional<double> ground_z) { map_ground_z_ = ground_z; }
 
   /// Current state of every monitor, indexed by MonitorId.
   [[nodiscard]] std::span<const MonitorStatus> status() const { return status_; }
@@ -214,6 +223,7 @@ class Healthguard {
   std::array<double, ActuatorStatus::kMaxRotors> expected_speed_{};    // lagged commands [rad/s]
   std::array<double, ActuatorStatus::kMaxRotors> smoothed_command_{};  // for asymmetry [rad/s]
   bool have_smoothed_ = false;
+  std::optional<double> map_ground_z_;
   double airborne_s_ = 0.0;  // time in the air since the last ground contact [s]
   TimeNs last_actuator_ = 0;
   bool have_actuator_ = false;

@@ -85,6 +85,19 @@ const HazardGrid& LandingSiteManager::hazards() const {
   return impl_->grid;
 }
 
+std::optional<double> LandingSiteManager::ground_height(const Eigen::Vector2d& xy,
+                                                        int min_points) const {
+  const ElevationMap& map = impl_->map;
+  for (int l = 0; l < map.levels(); ++l) {
+    int c = 0;
+    int r = 0;
+    if (!map.locate(l, xy.x(), xy.y(), &c, &r)) continue;
+    const ElevationCell& e = map.cell(l, c, r);
+    if (e.count >= min_points) return e.mean;
+  }
+  return std::nullopt;
+}
+
 Eigen::Vector2d LandingSiteManager::map_centre() const {
   return impl_->map.centre();
 }

@@ -67,6 +67,10 @@ class LandingSiteManager {
 
   /// The hazard layer of the latest update (for displays and evaluation).
   [[nodiscard]] const HazardGrid& hazards() const;
+  /// Terrain height [m] the elevation map holds at world xy: the mean of the finest layer cell
+  /// there with at least `min_points` points; nullopt when no layer has one.
+  [[nodiscard]] std::optional<double> ground_height(const Eigen::Vector2d& xy,
+                                                    int min_points = 3) const;
   /// World xy of the centre of the rolling map [m].
   [[nodiscard]] Eigen::Vector2d map_centre() const;
   [[nodiscard]] const LsdParams& params() const { return params_; }

@@ -69,12 +69,42 @@ std::vector<Event> named(const std::vector<Event>& events, const std::string& na
 
 TEST(Healthguard, NominalTelemetryRaisesNothing) {
   Healthguard hg;
+  hg.set_map_ground(0.0);  // nominal(): z 10 m, agl 10 m
   const auto ev = run(&hg, 10.0, [](double, VehicleTelemetry*) {});
   EXPECT_TRUE(ev.empty());
   for (const auto& s : hg.status()) {
     EXPECT_EQ(s.phase, MonitorPhase::kNominal) << s.key;
     EXPECT_TRUE(s.input_valid) << s.key;
   }
+}
+
+// A range finder reading 4 m long disagrees with the ground the landing-site map holds under the
+// vehicle for as long as the fault lasts (the sliding-window residual sees only the step, and
+// allows max_slope x the distance flown in its window).
+TEST(Healthguard, RangeFinderOffsetAgainstTheMapGround) {
+  Healthguard hg;
+  hg.set_map_ground(0.0);
+  const auto ev = run(&hg, 10.0, [](double t, VehicleTelemetry* tm) {
+    if (t >= 4.0) tm->range.agl += 4.0;
+  });
+  const auto alarms = named(ev, events::kAltimeterInconsistent);
+  ASSERT_FALSE(alarms.empty());
+  bool from_map = false;
+  for (const auto& e : alarms)
+    from_map = from_map || e.detail.find("map_residual") != std::string::npos;
+  EXPECT_TRUE(from_map);
+  EXPECT_TRUE(hg.status(MonitorId::kAltimeterMapResidual).phase == MonitorPhase::kTripped);
+  // Rocks and slopes inside a map cell (decimetres) are no fault; without a map ground the
+  // monitor has no input.
+  Healthguard rough;
+  rough.set_map_ground(0.0);
+  EXPECT_TRUE(named(run(&rough, 10.0,
+                        [](double t, VehicleTelemetry* tm) { tm->range.agl += 0.5 * std::sin(t); }),
+                    events::kAltimeterInconsistent)
+                  .empty());
+  Healthguard blind;
+  run(&blind, 2.0, [](double, VehicleTelemetry*) {});
+  EXPECT_FALSE(blind.status(MonitorId::kAltimeterMapResidual).input_valid);
 }
 
 // A sagging pack caps every rotor at the same top speed: the ones commanded above it are short
