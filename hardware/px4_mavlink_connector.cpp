@@ -50,23 +50,7 @@ TimeNs Px4MavlinkConnector::now() const {
 }
 
 std::optional<mavlink::Px4Mode> Px4MavlinkConnector::px4_mode_for(FlightMode mode) {
-  switch (mode) {
-    case FlightMode::kManual:
-      return ml::px4_mode::kManual;
-    case FlightMode::kPosition:
-      return ml::px4_mode::kPosctl;
-    case FlightMode::kOffboard:
-      return ml::px4_mode::kOffboard;
-    case FlightMode::kAutoTakeoff:
-      return ml::px4_mode::kAutoTakeoff;
-    case FlightMode::kAutoLand:
-      return ml::px4_mode::kAutoLand;
-    case FlightMode::kAutoLoiter:
-      return ml::px4_mode::kAutoLoiter;
-    case FlightMode::kUnknown:
-      break;
-  }
-  return std::nullopt;
+  return mavlink::px4_mode_for(mode);
 }
 
 FlightMode Px4MavlinkConnector::flight_mode_of(mavlink::Px4Mode mode) {

@@ -93,26 +93,6 @@ T clamp_cast(double v) {
   return static_cast<T>(std::clamp(std::round(v), lo, hi));
 }
 
-ml::Px4Mode px4_mode_of(FlightMode m) {
-  switch (m) {
-    case FlightMode::kManual:
-      return ml::px4_mode::kManual;
-    case FlightMode::kPosition:
-      return ml::px4_mode::kPosctl;
-    case FlightMode::kOffboard:
-      return ml::px4_mode::kOffboard;
-    case FlightMode::kAutoTakeoff:
-      return ml::px4_mode::kAutoTakeoff;
-    case FlightMode::kAutoLand:
-      return ml::px4_mode::kAutoLand;
-    case FlightMode::kAutoLoiter:
-      return ml::px4_mode::kAutoLoiter;
-    case FlightMode::kUnknown:
-      break;
-  }
-  return ml::Px4Mode{};
-}
-
 // The FC mode a DO_SET_MODE's PX4 main/sub mode asks for (kUnknown: not one we simulate).
 FlightMode flight_mode_of(std::uint8_t main_mode, std::uint8_t sub_mode) {
   switch (main_mode) {
@@ -656,7 +636,7 @@ struct SitlEndpoint::Impl {
     hb.base_mode = static_cast<std::uint8_t>(ml::mav_mode_flag::kCustomModeEnabled |
                                              base_mode_flags(fc.mode()) |
                                              (fc.armed() ? ml::mav_mode_flag::kSafetyArmed : 0));
-    hb.custom_mode = px4_mode_of(fc.mode()).custom_mode();
+    hb.custom_mode = ml::px4_mode_for(fc.mode()).value_or(ml::Px4Mode{}).custom_mode();
     hb.system_status = vehicle->contact().crashed ? ml::mav_state::kEmergency
                        : fc.status().failsafe     ? ml::mav_state::kCritical
                        : fc.armed()               ? ml::mav_state::kActive

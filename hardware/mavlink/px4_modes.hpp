@@ -59,4 +59,29 @@ inline constexpr Px4Mode kAutoLoiter{px4_main_mode::kAuto, px4_auto_sub_mode::kL
 inline constexpr Px4Mode kAutoLand{px4_main_mode::kAuto, px4_auto_sub_mode::kLand};
 }  // namespace px4_mode
 
+/// The PX4 mode of a flight-mode enum with the enumerators kManual, kPosition, kOffboard,
+/// kAutoTakeoff, kAutoLand, kAutoLoiter and kUnknown (the autonomy's and the simulated flight
+/// controller's FlightMode: one mapping for the companion and the SITL endpoint, without this
+/// library depending on either); nullopt for kUnknown.
+template <class FlightModeEnum>
+[[nodiscard]] constexpr std::optional<Px4Mode> px4_mode_for(FlightModeEnum mode) {
+  switch (mode) {
+    case FlightModeEnum::kManual:
+      return px4_mode::kManual;
+    case FlightModeEnum::kPosition:
+      return px4_mode::kPosctl;
+    case FlightModeEnum::kOffboard:
+      return px4_mode::kOffboard;
+    case FlightModeEnum::kAutoTakeoff:
+      return px4_mode::kAutoTakeoff;
+    case FlightModeEnum::kAutoLand:
+      return px4_mode::kAutoLand;
+    case FlightModeEnum::kAutoLoiter:
+      return px4_mode::kAutoLoiter;
+    case FlightModeEnum::kUnknown:
+      break;
+  }
+  return std::nullopt;
+}
+
 }  // namespace msh::mavlink
