@@ -170,8 +170,7 @@ class ExecuteWaypointTasks final : public MissionAction {
   size_t next_point_ = 0;
 };
 
-/// ExecuteScienceTask duration_s yaw: hovers at the current position for duration_s. Also
-/// registered as "Hover" (the same timed hover where it is not a science task).
+/// ExecuteScienceTask duration_s yaw: hovers at the current position for duration_s.
 class ExecuteScienceTask final : public MissionAction {
  public:
   using MissionAction::MissionAction;
@@ -264,7 +263,6 @@ void register_mission_task_nodes(bt::Factory& f, MissionContext* ctx) {
   f.register_node_type<FlyToWaypoint>("FlyToWaypoint", ctx);
   f.register_node_type<ExecuteWaypointTasks>("ExecuteWaypointTasks", ctx);
   f.register_node_type<ExecuteScienceTask>("ExecuteScienceTask", ctx);
-  f.register_node_type<ExecuteScienceTask>("Hover", ctx);
   f.register_node_type<NextWaypoint>("NextWaypoint");
   f.register_node_type<MissionComplete>("MissionComplete", ctx);
   f.register_node_type<PostEvent>("PostEvent", ctx);

@@ -7,6 +7,30 @@ msh_test(sitl_tests
   LIBS msh_scenarios msh_hardware
   LABELS integration)
 
+# `msh sitl --fault` rejects malformed specs with the flag, the spec and what is wrong (exit 2).
+if(TARGET msh)
+  set(_bad_faults
+    "battery|expected COMPONENT:TYPE:MAGNITUDE:ONSET_S"
+    "battery:off:x:20|magnitude 'x' is not a number"
+    "rotor:melted:1:2|fault rotor.melted is not modelled"
+    "battery:off:3:-1|onset must be >= 0 s"
+    "rotor:off:1:2:1.5|index must be an integer in 0..64")
+  set(_k 0)
+  foreach(_case IN LISTS _bad_faults)
+    string(REPLACE "|" ";" _parts "${_case}")
+    list(GET _parts 0 _spec)
+    list(GET _parts 1 _message)
+    math(EXPR _k "${_k} + 1")
+    add_test(NAME sitl_cli.bad_fault_${_k}
+      COMMAND bash -c "\"$@\" 2>&1; echo \"rc=$?\"" _ $<TARGET_FILE:msh> sitl
+              ${CMAKE_SOURCE_DIR}/scenarios/data/arroyo.yaml --mavlink udp:127.0.0.1:0
+              --fault ${_spec})
+    string(REPLACE "." "\\." _re "--fault '${_spec}': ${_message}")
+    set_tests_properties(sitl_cli.bad_fault_${_k} PROPERTIES LABELS unit
+      PASS_REGULAR_EXPRESSION "${_re}.*rc=2")
+  endforeach()
+endif()
+
 # Item 6's harness: `msh sitl` + msh-voxl2 as separate processes over loopback (run_hil.sh).
 # Each test checks the simulator's ground-truth verdict and, where the run must take a certain
 # path, msh-voxl2's logged FSM transitions and the simulator's trace (docs/sitl.md, "HIL").
