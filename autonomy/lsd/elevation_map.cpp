@@ -49,6 +49,7 @@ ElevationMap::ElevationMap(const LsdParams& params)
   layers_.assign(static_cast<std::size_t>(levels_),
                  std::vector<ElevationCell>(static_cast<std::size_t>(cells_) *
                                             static_cast<std::size_t>(cells_)));
+  fine_mask_.assign(static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_), 0);
 }
 
 double ElevationMap::resolution(int level) const {
@@ -81,6 +82,8 @@ void ElevationMap::clear() {
   for (auto& layer : layers_) {
     std::fill(layer.begin(), layer.end(), ElevationCell{});
   }
+  std::fill(fine_mask_.begin(), fine_mask_.end(), 0);
+  fine_count_ = 0;
 }
 
 bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
@@ -105,6 +108,10 @@ bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
     if (std::llabs(dc) >= cells_ || std::llabs(dr) >= cells_) {
       std::fill(layers_[static_cast<std::size_t>(l)].begin(),
                 layers_[static_cast<std::size_t>(l)].end(), ElevationCell{});
+      if (l == 0) {
+        std::fill(fine_mask_.begin(), fine_mask_.end(), 0);
+        fine_count_ = 0;
+      }
     } else {
       shift(l, static_cast<int>(dc), static_cast<int>(dr));
     }
@@ -115,25 +122,34 @@ bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
 }
 
 void ElevationMap::shift(int level, int dc, int dr) {
+  shift_grid(&layers_[static_cast<std::size_t>(level)], &scratch_, dc, dr);
+  if (level == 0) {
+    shift_grid(&fine_mask_, &fine_scratch_, dc, dr);
+    fine_count_ = static_cast<int>(std::count(fine_mask_.begin(), fine_mask_.end(), 1));
+  }
+}
+
+template <typename T>
+void ElevationMap::shift_grid(std::vector<T>* grid, std::vector<T>* scratch, int dc, int dr) const {
   // New cell (c, r) is old cell (c + dc, r + dr).
-  auto& layer = layers_[static_cast<std::size_t>(level)];
-  scratch_.resize(layer.size());
+  auto& layer = *grid;
+  scratch->resize(layer.size());
   // Columns [c_lo, c_hi) of each new row come from old columns [c_lo + dc, c_hi + dc).
   const int c_lo = std::max(0, -dc);
   const int c_hi = std::min(cells_, cells_ - dc);
   for (int r = 0; r < cells_; ++r) {
     const int sr = r + dr;
-    auto row = scratch_.begin() + static_cast<std::ptrdiff_t>(index(0, r));
+    auto row = scratch->begin() + static_cast<std::ptrdiff_t>(index(0, r));
     if (sr < 0 || sr >= cells_ || c_lo >= c_hi) {
-      std::fill(row, row + cells_, ElevationCell{});
+      std::fill(row, row + cells_, T{});
       continue;
     }
-    std::fill(row, row + c_lo, ElevationCell{});
+    std::fill(row, row + c_lo, T{});
     const auto src = layer.begin() + static_cast<std::ptrdiff_t>(index(c_lo + dc, sr));
     std::copy(src, src + (c_hi - c_lo), row + c_lo);
-    std::fill(row + c_hi, row + cells_, ElevationCell{});
+    std::fill(row + c_hi, row + cells_, T{});
   }
-  layer.swap(scratch_);
+  layer.swap(*scratch);
 }
 
 void ElevationMap::insert(std::span<const HeightSample> samples) {
@@ -154,9 +170,14 @@ void ElevationMap::insert(std::span<const HeightSample> samples) {
       if (!(fc >= 0.0 && fr >= 0.0 && fc < cells_ && fr < cells_)) {
         continue;
       }
-      layer[index(static_cast<int>(fc), static_cast<int>(fr))].add(
-          s.p_W.z(), 1.0 / (sigma * sigma), s.p_W.x() - (o.x() + (fc + 0.5) * res),
-          s.p_W.y() - (o.y() + (fr + 0.5) * res));
+      const std::size_t i = index(static_cast<int>(fc), static_cast<int>(fr));
+      ElevationCell& e = layer[i];
+      e.add(s.p_W.z(), 1.0 / (sigma * sigma), s.p_W.x() - (o.x() + (fc + 0.5) * res),
+            s.p_W.y() - (o.y() + (fr + 0.5) * res));
+      if (l == 0 && e.count == params_.min_cell_points) {
+        fine_mask_[i] = 1;
+        ++fine_count_;
+      }
     }
   }
 }
@@ -179,9 +200,13 @@ FusedCell ElevationMap::derive(const ElevationCell& e, int level) const {
   return f;
 }
 
-void ElevationMap::fuse(std::vector<FusedCell>* out) const {
+void ElevationMap::fuse(std::vector<FusedCell>* out, int c_lo, int r_lo, int c_hi, int r_hi) const {
   const std::size_t total = static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_);
   out->resize(total);
+  c_lo = std::max(0, c_lo);
+  r_lo = std::max(0, r_lo);
+  c_hi = std::min(cells_, c_hi);
+  r_hi = std::min(cells_, r_hi);
   const int half = cells_ / 2;
   const double r0 = resolution(0);
   // Each layer cell's derived values are computed once, when the first fine cell needs them (a
@@ -192,8 +217,8 @@ void ElevationMap::fuse(std::vector<FusedCell>* out) const {
     derived_[static_cast<std::size_t>(l)].resize(total);
     derived_done_[static_cast<std::size_t>(l)].assign(total, 0);
   }
-  for (int r = 0; r < cells_; ++r) {
-    for (int c = 0; c < cells_; ++c) {
+  for (int r = r_lo; r < r_hi; ++r) {
+    for (int c = c_lo; c < c_hi; ++c) {
       FusedCell& f = (*out)[index(c, r)];
       f = FusedCell{};
       for (int l = 0; l < levels_; ++l) {

@@ -92,7 +92,14 @@ class ElevationMap {
   /// Cell of a layer holding world (x, y); false when outside.
   [[nodiscard]] bool locate(int level, double x, double y, int* c, int* r) const;
   /// The fused finest layer, row-major (cells() * cells()).
-  void fuse(std::vector<FusedCell>* out) const;
+  void fuse(std::vector<FusedCell>* out) const { fuse(out, 0, 0, cells_, cells_); }
+  /// The fused finest layer over columns [c0, c1) and rows [r0, r1) only; *out is sized
+  /// cells() * cells() and its entries outside the window are left as they were.
+  void fuse(std::vector<FusedCell>* out, int c_lo, int r_lo, int c_hi, int r_hi) const;
+  /// Finest-layer cells holding at least min_cell_points points: 1 / 0 per cell, row-major,
+  /// and how many there are (kept up to date by insert / follow / clear).
+  [[nodiscard]] const std::vector<unsigned char>& fine_mask() const { return fine_mask_; }
+  [[nodiscard]] int fine_count() const { return fine_count_; }
 
  private:
   [[nodiscard]] std::size_t index(int c, int r) const {
@@ -100,6 +107,8 @@ class ElevationMap {
            static_cast<std::size_t>(c);
   }
   void shift(int level, int dc, int dr);
+  template <typename T>
+  void shift_grid(std::vector<T>* grid, std::vector<T>* scratch, int dc, int dr) const;
   /// A layer cell's fused values (without dx, dy); level -1 when it has too few points.
   [[nodiscard]] FusedCell derive(const ElevationCell& e, int level) const;
 
@@ -110,6 +119,9 @@ class ElevationMap {
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
   std::vector<std::vector<ElevationCell>> layers_;
   std::vector<ElevationCell> scratch_;
+  std::vector<unsigned char> fine_mask_;  // see fine_mask()
+  std::vector<unsigned char> fine_scratch_;
+  int fine_count_ = 0;
   // fuse()'s per-layer cache of derived cell values (scratch, not state).
   mutable std::vector<std::vector<FusedCell>> derived_;
   mutable std::vector<std::vector<unsigned char>> derived_done_;

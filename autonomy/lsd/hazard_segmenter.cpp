@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include <opencv2/core.hpp>
@@ -93,16 +94,30 @@ float HazardSegmenter::confidence(const HazardCell& h) const {
                             wsum);
 }
 
+void HazardSegmenter::reset_output(HazardGrid* out, int cells) {
+  const auto un = static_cast<std::size_t>(cells);
+  if (written_to_ != out || out->cells != cells || out->data.size() != un * un) {
+    out->data.assign(un * un, HazardCell{});
+  } else {
+    for (int r = written_.r0; r < written_.r1; ++r) {
+      const auto row = out->data.begin() + static_cast<std::ptrdiff_t>(r) * cells;
+      std::fill(row + written_.c0, row + written_.c1, HazardCell{});
+    }
+  }
+  written_to_ = out;
+  written_ = Window{};
+}
+
 void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   const int n = map.cells();
   const auto un = static_cast<std::size_t>(n);
   const double res = map.resolution(0);
   const int rad = static_cast<int>(std::ceil(params_.footprint_radius / res - 1e-9));
   const double window_cells = static_cast<double>((2 * rad + 1) * (2 * rad + 1));
+  reset_output(out, n);
   out->cells = n;
   out->resolution = res;
   out->origin = map.origin(0);
-  out->data.assign(un * un, HazardCell{});
   cells_ = n;
   resolution_ = res;
   origin_ = out->origin;
@@ -112,19 +127,36 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   // min_coverage, exactly as h.observed below)? Planes and steps are needed only there and
   // within one footprint window of there (the rock max filter); elsewhere the cells stay
   // unobserved without the fit. At cruise height nothing qualifies (docs/lsd.md) and the whole
-  // segmentation is skipped. Everything a caller can see of observed cells is unchanged.
+  // segmentation is skipped.
   if (!mark_fit_cells(map, rad, window_cells)) {
     return;
   }
-  map.fuse(&fused_);
+  // Everything below works in the window W: the fit cells grown by one footprint window (the
+  // planes' sums and the rocks' max filter reach that far) and one cell (footprint_deviation's
+  // disc, and a ring of unsafe cells that bounds the distance transform). Outside W every cell
+  // is unobserved with no rock, clearance 0, as a whole-map pass gives it.
+  const Window w{std::max(0, fit_box_.c0 - rad - 1), std::max(0, fit_box_.r0 - rad - 1),
+                 std::min(n, fit_box_.c1 + rad + 1), std::min(n, fit_box_.r1 + rad + 1)};
+  written_ = w;
+  const int ww = w.width();
+  const int wh = w.height();
+  const auto uww = static_cast<std::size_t>(ww);
+  const auto uwh = static_cast<std::size_t>(wh);
+  map.fuse(&fused_, w.c0, w.r0, w.c1, w.r1);
+  auto at = [&](int c, int r) {
+    return static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
+  };
 
   // Heights relative to the mean observed height keep the moment sums well conditioned.
   double z_ref = 0.0;
   std::size_t observed = 0;
-  for (const FusedCell& f : fused_) {
-    if (f.level >= 0) {
-      z_ref += f.mean;
-      ++observed;
+  for (int r = w.r0; r < w.r1; ++r) {
+    for (int c = w.c0; c < w.c1; ++c) {
+      const FusedCell& f = fused_[at(c, r)];
+      if (f.level >= 0) {
+        z_ref += f.mean;
+        ++observed;
+      }
     }
   }
   if (observed == 0) {
@@ -133,21 +165,22 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   z_ref /= static_cast<double>(observed);
   z_ref_ = z_ref;
 
-  // 1. Summed-area tables of the plane-fit moments, (n + 1)^2 entries per channel.
-  const std::size_t stride = un + 1;
+  // 1. Summed-area tables of the plane-fit moments over W, (ww + 1) x (wh + 1) entries per
+  // channel, in cell units from W's corner.
+  const std::size_t stride = uww + 1;
   // Only the zero row and column need clearing: every other entry is written below.
-  integral_.resize(stride * stride * kChannels);
+  integral_.resize(stride * (uwh + 1) * kChannels);
   std::fill(integral_.begin(), integral_.begin() + static_cast<std::ptrdiff_t>(stride * kChannels),
             0.0);
-  for (std::size_t r = 1; r < stride; ++r) {
+  for (std::size_t r = 1; r <= uwh; ++r) {
     std::fill_n(integral_.begin() + static_cast<std::ptrdiff_t>(r * stride * kChannels), kChannels,
                 0.0);
   }
   auto sat = [&](std::size_t c, std::size_t r) { return &integral_[(r * stride + c) * kChannels]; };
-  for (std::size_t r = 0; r < un; ++r) {
+  for (std::size_t r = 0; r < uwh; ++r) {
     double row[kChannels] = {};
-    for (std::size_t c = 0; c < un; ++c) {
-      const FusedCell& f = fused_[r * un + c];
+    for (std::size_t c = 0; c < uww; ++c) {
+      const FusedCell& f = fused_[at(w.c0 + static_cast<int>(c), w.r0 + static_cast<int>(r))];
       if (f.level >= 0) {
         // Cell units, at the centroid of the points behind the mean.
         const double x = static_cast<double>(c) + f.dx / res;
@@ -176,21 +209,20 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   }
 
   // 2. Least-squares plane per footprint window, in coordinates centred on the cell.
-  top_.assign(un * un, 0.0F);
-  grad_.assign(2 * un * un, 0.0F);
-  plane_.assign(un * un, 0.0F);
-  has_plane_.assign(un * un, 0);
-  bottom_.assign(un * un, 0.0F);
+  top_.assign(uww * uwh, 0.0F);
+  bottom_.assign(uww * uwh, 0.0F);
+  grad_.resize(2 * un * un);
+  plane_.resize(un * un);
   const double tan_unit = 1.0 / res;
-  for (int r = 0; r < n; ++r) {
-    const auto r0 = static_cast<std::size_t>(std::max(0, r - rad));
-    const auto r1 = static_cast<std::size_t>(std::min(n - 1, r + rad)) + 1;
-    for (int c = 0; c < n; ++c) {
-      if (fit_[static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c)] == 0) {
+  for (int r = fit_box_.r0; r < fit_box_.r1; ++r) {
+    const auto r0 = static_cast<std::size_t>(std::max(0, r - rad) - w.r0);
+    const auto r1 = static_cast<std::size_t>(std::min(n - 1, r + rad) + 1 - w.r0);
+    for (int c = fit_box_.c0; c < fit_box_.c1; ++c) {
+      if (fit_[at(c, r)] == 0) {
         continue;
       }
-      const auto c0 = static_cast<std::size_t>(std::max(0, c - rad));
-      const auto c1 = static_cast<std::size_t>(std::min(n - 1, c + rad)) + 1;
+      const auto c0 = static_cast<std::size_t>(std::max(0, c - rad) - w.c0);
+      const auto c1 = static_cast<std::size_t>(std::min(n - 1, c + rad) + 1 - w.c0);
       double s[kChannels];
       const double* a = sat(c1, r1);
       const double* b = sat(c0, r1);
@@ -203,8 +235,8 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       if (cnt < 6.0) {
         continue;
       }
-      const double cx = c;
-      const double cy = r;
+      const double cx = c - w.c0;
+      const double cy = r - w.r0;
       const double su = s[kX] - cnt * cx;
       const double sv = s[kY] - cnt * cy;
       const double suu = s[kXX] - 2.0 * cx * s[kX] + cnt * cx * cx;
@@ -228,7 +260,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       const double gb = (m01 * suz + m11 * svz + m12 * sz) / det;
       const double z0 = (m02 * suz + m12 * svz + m22 * sz) / det;
       const double rss = s[kZZ] - (ga * suz + gb * svz + z0 * sz);
-      const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
+      const std::size_t i = at(c, r);
       HazardCell& h = out->data[i];
       grad_[2 * i] = static_cast<float>(ga);
       grad_[2 * i + 1] = static_cast<float>(gb);
@@ -248,24 +280,27 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       const FusedCell& f = fused_[i];
       if (f.level >= 0) {
         const double z = f.mean - z_ref;
-        const double at = z0 + ga * (f.dx / res) + gb * (f.dy / res);
+        const double at_cell = z0 + ga * (f.dx / res) + gb * (f.dy / res);
         // The cell's mean height + k standard errors of that mean (not of its points: a cell of
         // 20 points with 3 cm noise knows its mean to 0.7 cm) + 2 x the in-cell spread noise
         // cannot explain (a rock narrower than the cell); the resolution margin is in
         // LsdParams::rock_test_limit. The k sigma is per cell, so the safe test adds none.
-        const double e = params_.hazard_sigma_margin * f.mean_sigma + 2.0 * f.rock_spread;
-        top_[i] = static_cast<float>(std::max(0.0, z + e - at));
-        bottom_[i] = static_cast<float>(std::max(0.0, at - (z - e)));
+        const double e_cell = params_.hazard_sigma_margin * f.mean_sigma + 2.0 * f.rock_spread;
+        const std::size_t wi =
+            static_cast<std::size_t>(r - w.r0) * uww + static_cast<std::size_t>(c - w.c0);
+        top_[wi] = static_cast<float>(std::max(0.0, z + e_cell - at_cell));
+        bottom_[wi] = static_cast<float>(std::max(0.0, at_cell - (z - e_cell)));
       }
     }
   }
 
-  // 3. Rocks and holes: the largest step of any cell in the footprint (max filter).
-  rock_.assign(un * un, 0.0F);
+  // 3. Rocks and holes: the largest step of any cell in the footprint (max filter). Steps are
+  // zero outside the fit cells, so W's edge (a zero border) changes nothing.
+  sub_rock_.assign(uww * uwh, 0.0F);
   {
-    cv::Mat top(n, n, CV_32F, top_.data());
-    cv::Mat bottom(n, n, CV_32F, bottom_.data());
-    cv::Mat rock(n, n, CV_32F, rock_.data());
+    cv::Mat top(wh, ww, CV_32F, top_.data());
+    cv::Mat bottom(wh, ww, CV_32F, bottom_.data());
+    cv::Mat rock(wh, ww, CV_32F, sub_rock_.data());
     const cv::Mat kernel =
         cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * rad + 1, 2 * rad + 1));
     cv::Mat top_max;
@@ -277,15 +312,16 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
 
   // 4. Safe mask: every test at value + margin * sigma; the border ring (truncated windows) is
   // never safe.
-  mask_.assign(un * un, 0);
+  sub_mask_.assign(uww * uwh, 0);
   const double k = params_.hazard_sigma_margin;
   // Rocks are tested against the limit less the resolution margin (LsdParams::rock_test_limit).
   const double rock_limit = params_.rock_test_limit();
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) {
-      const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
-      HazardCell& h = out->data[i];
-      h.rock = rock_[i];
+  for (int r = w.r0; r < w.r1; ++r) {
+    for (int c = w.c0; c < w.c1; ++c) {
+      const std::size_t wi =
+          static_cast<std::size_t>(r - w.r0) * uww + static_cast<std::size_t>(c - w.c0);
+      HazardCell& h = out->data[at(c, r)];
+      h.rock = sub_rock_[wi];
       if (!h.observed) {
         continue;
       }
@@ -299,24 +335,29 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       const bool inner = r >= rad && c >= rad && r < n - rad && c < n - rad;
       h.safe_terrain = safe;
       h.safe = safe && inner;
-      mask_[i] = h.safe ? 255 : 0;
+      sub_mask_[wi] = h.safe ? 255 : 0;
     }
   }
 
   // 5. Clearance: OpenCV distance transform of the safe mask (distance to the nearest zero).
-  distance_.assign(un * un, 0.0F);
+  // W has a ring of unsafe cells inside it (or is the map's edge, whose ring is never safe), so
+  // the nearest zero of any cell of W is in W.
+  sub_dist_.assign(uww * uwh, 0.0F);
   const float max_dist = static_cast<float>(n) * static_cast<float>(res);
   {
-    cv::Mat mask(n, n, CV_8U, mask_.data());
-    cv::Mat dist(n, n, CV_32F, distance_.data());
+    cv::Mat mask(wh, ww, CV_8U, sub_mask_.data());
+    cv::Mat dist(wh, ww, CV_32F, sub_dist_.data());
     cv::distanceTransform(mask, dist, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
-    for (std::size_t i = 0; i < un * un; ++i) {
-      out->data[i].clearance = std::min(max_dist, distance_[i] * static_cast<float>(res));
-    }
   }
-  for (HazardCell& h : out->data) {
-    if (h.safe && static_cast<double>(h.clearance) >= params_.min_clearance) {
-      h.confidence = confidence(h);
+  for (int r = w.r0; r < w.r1; ++r) {
+    for (int c = w.c0; c < w.c1; ++c) {
+      const std::size_t wi =
+          static_cast<std::size_t>(r - w.r0) * uww + static_cast<std::size_t>(c - w.c0);
+      HazardCell& h = out->data[at(c, r)];
+      h.clearance = std::min(max_dist, sub_dist_[wi] * static_cast<float>(res));
+      if (h.safe && static_cast<double>(h.clearance) >= params_.min_clearance) {
+        h.confidence = confidence(h);
+      }
     }
   }
 }
@@ -324,48 +365,91 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
 bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double window_cells) {
   const int n = map.cells();
   const auto un = static_cast<std::size_t>(n);
-  const std::size_t stride = un + 1;
-  fine_sat_.assign(stride * stride, 0);
+  const auto min_cov = static_cast<float>(params_.min_coverage);
+  fit_box_ = Window{};
+  // Fewer finest-layer cells in the whole map than one window needs: no cell can qualify.
+  if (!everywhere_ &&
+      static_cast<float>(static_cast<double>(map.fine_count()) / window_cells) < min_cov) {
+    return false;
+  }
+  const std::vector<unsigned char>& fine = map.fine_mask();
+  // Observable cells lie within one window of a finest-layer cell, and fit cells within one
+  // more: region s, the finest cells' bounding box grown by two windows, holds them all.
+  Window box{n, n, 0, 0};
   for (int r = 0; r < n; ++r) {
+    const unsigned char* row = &fine[static_cast<std::size_t>(r) * un];
+    const unsigned char* first = std::find(row, row + n, 1);
+    if (first == row + n) continue;
+    const unsigned char* last =
+        std::find(std::reverse_iterator(row + n), std::reverse_iterator(first), 1).base();
+    box.c0 = std::min(box.c0, static_cast<int>(first - row));
+    box.c1 = std::max(box.c1, static_cast<int>(last - row));
+    box.r0 = std::min(box.r0, r);
+    box.r1 = r + 1;
+  }
+  if (everywhere_) box = Window{0, 0, n, n};
+  if (box.empty()) return false;
+  const Window s{std::max(0, box.c0 - 2 * rad), std::max(0, box.r0 - 2 * rad),
+                 std::min(n, box.c1 + 2 * rad), std::min(n, box.r1 + 2 * rad)};
+  const auto sw = static_cast<std::size_t>(s.width());
+  const auto sh = static_cast<std::size_t>(s.height());
+  const std::size_t stride = sw + 1;
+  // Summed-area tables over s (integer sums: exact whatever the corner); windows are clipped
+  // to the map and to s, which only drops cells without finest data.
+  fine_sat_.assign(stride * (sh + 1), 0);
+  for (std::size_t r = 0; r < sh; ++r) {
     int row = 0;
-    for (int c = 0; c < n; ++c) {
-      row += map.cell(0, c, r).count >= params_.min_cell_points ? 1 : 0;
-      const std::size_t at =
-          (static_cast<std::size_t>(r) + 1) * stride + static_cast<std::size_t>(c) + 1;
+    const unsigned char* src =
+        &fine[(static_cast<std::size_t>(s.r0) + r) * un + static_cast<std::size_t>(s.c0)];
+    for (std::size_t c = 0; c < sw; ++c) {
+      row += src[c];
+      const std::size_t at = (r + 1) * stride + c + 1;
       fine_sat_[at] = fine_sat_[at - stride] + row;
     }
   }
-  // Fewer finest-layer cells in the whole map than one window needs: no cell can qualify.
-  const int total_fine = fine_sat_[un * stride + un];
-  if (!everywhere_ && static_cast<float>(static_cast<double>(total_fine) / window_cells) <
-                          static_cast<float>(params_.min_coverage)) {
-    return false;
-  }
-  fit_.assign(un * un, 0);
+  auto window_sum = [&](const std::vector<int>& sat, int c, int r) {
+    const auto r0 = static_cast<std::size_t>(std::max(s.r0, r - rad) - s.r0);
+    const auto r1 = static_cast<std::size_t>(std::min(s.r1 - 1, r + rad) + 1 - s.r0);
+    const auto c0 = static_cast<std::size_t>(std::max(s.c0, c - rad) - s.c0);
+    const auto c1 = static_cast<std::size_t>(std::min(s.c1 - 1, c + rad) + 1 - s.c0);
+    return sat[r1 * stride + c1] - sat[r1 * stride + c0] - sat[r0 * stride + c1] +
+           sat[r0 * stride + c0];
+  };
+  // Observable cells (the same float comparison as h.observed: coverage = fine / window
+  // cells), then the fit cells: every cell with an observable one in its window (the max filter
+  // of the rock test), from a second table.
+  obs_sat_.assign(stride * (sh + 1), 0);
   bool any = false;
-  const auto min_cov = static_cast<float>(params_.min_coverage);
-  for (int r = 0; r < n; ++r) {
-    const auto r0 = static_cast<std::size_t>(std::max(0, r - rad));
-    const auto r1 = static_cast<std::size_t>(std::min(n - 1, r + rad)) + 1;
-    for (int c = 0; c < n; ++c) {
-      const auto c0 = static_cast<std::size_t>(std::max(0, c - rad));
-      const auto c1 = static_cast<std::size_t>(std::min(n - 1, c + rad)) + 1;
-      const int fine = fine_sat_[r1 * stride + c1] - fine_sat_[r1 * stride + c0] -
-                       fine_sat_[r0 * stride + c1] + fine_sat_[r0 * stride + c0];
-      // The same float comparison as h.observed (coverage = fine / window cells).
-      if (everywhere_ || static_cast<float>(static_cast<double>(fine) / window_cells) >= min_cov) {
-        fit_[static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c)] = 1;
-        any = true;
-      }
+  for (int r = s.r0; r < s.r1; ++r) {
+    int row = 0;
+    for (int c = s.c0; c < s.c1; ++c) {
+      const int cov = window_sum(fine_sat_, c, r);
+      const bool obs =
+          everywhere_ || static_cast<float>(static_cast<double>(cov) / window_cells) >= min_cov;
+      row += obs ? 1 : 0;
+      any = any || obs;
+      const std::size_t at =
+          static_cast<std::size_t>(r - s.r0 + 1) * stride + static_cast<std::size_t>(c - s.c0) + 1;
+      obs_sat_[at] = obs_sat_[at - stride] + row;
     }
   }
   if (!any) {
     return false;
   }
-  cv::Mat mask(n, n, CV_8U, fit_.data());
-  const cv::Mat kernel =
-      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * rad + 1, 2 * rad + 1));
-  cv::dilate(mask, mask, kernel);
+  fit_.assign(un * un, 0);
+  Window fit{n, n, 0, 0};
+  for (int r = s.r0; r < s.r1; ++r) {
+    for (int c = s.c0; c < s.c1; ++c) {
+      if (window_sum(obs_sat_, c, r) > 0) {
+        fit_[static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c)] = 1;
+        fit.c0 = std::min(fit.c0, c);
+        fit.r0 = std::min(fit.r0, r);
+        fit.c1 = std::max(fit.c1, c + 1);
+        fit.r1 = std::max(fit.r1, r + 1);
+      }
+    }
+  }
+  fit_box_ = fit;
   return true;
 }
 

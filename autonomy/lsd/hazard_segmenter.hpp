@@ -96,10 +96,29 @@ class HazardSegmenter {
   std::vector<float> distance_;
   bool everywhere_ = false;
   std::vector<int> fine_sat_;       // summed-area table of finest-layer observed cells
+  std::vector<int> obs_sat_;        // summed-area table of the observable cells
   std::vector<unsigned char> fit_;  // cells whose plane and steps are computed
+  /// A window of cells [c0, c1) x [r0, r1).
+  struct Window {
+    int c0 = 0;
+    int r0 = 0;
+    int c1 = 0;
+    int r1 = 0;
+    [[nodiscard]] bool empty() const { return c0 >= c1 || r0 >= r1; }
+    [[nodiscard]] int width() const { return c1 - c0; }
+    [[nodiscard]] int height() const { return r1 - r0; }
+  };
+  Window fit_box_;  // bounding box of the fit_ cells
+  Window written_;  // cells of the last output grid that may differ from HazardCell{}
+  const HazardGrid* written_to_ = nullptr;
+  std::vector<unsigned char> sub_mask_;  // scratch of the work window
+  std::vector<float> sub_dist_;
+  std::vector<float> sub_rock_;
 
-  /// Marks fit_; false when no cell can be observed.
+  /// Marks fit_ and fit_box_; false when no cell can be observed.
   bool mark_fit_cells(const ElevationMap& map, int rad, double window_cells);
+  /// Resets out to cells x cells of HazardCell{} (only what the last call wrote, when it can).
+  void reset_output(HazardGrid* out, int cells);
 };
 
 }  // namespace msh::autonomy::lsd

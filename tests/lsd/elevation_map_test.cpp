@@ -104,5 +104,58 @@ TEST(ElevationMap, RecentringKeepsCellsAtTheirWorldPosition) {
   EXPECT_FALSE(map.locate(0, 5.1, -3.1, &c, &r));
 }
 
+// fine_mask() / fine_count() are kept by insert, follow and clear; they must always equal a
+// recount of the finest layer.
+TEST(ElevationMap, FineMaskMatchesARecountThroughInsertsAndShifts) {
+  LsdParams p;
+  p.min_cell_points = 5;
+  ElevationMap map(p);
+  map.follow(Eigen::Vector2d::Zero());
+  auto check = [&](const char* when) {
+    int recount = 0;
+    int wrong = 0;
+    for (int r = 0; r < map.cells(); ++r) {
+      for (int c = 0; c < map.cells(); ++c) {
+        const bool fine = map.cell(0, c, r).count >= p.min_cell_points;
+        recount += fine ? 1 : 0;
+        wrong += map.fine_mask()[static_cast<std::size_t>(r * map.cells() + c)] != (fine ? 1 : 0);
+      }
+    }
+    EXPECT_EQ(wrong, 0) << when;
+    EXPECT_EQ(map.fine_count(), recount) << when;
+    return recount;
+  };
+  std::vector<HeightSample> s;
+  for (int j = 0; j < 120; ++j) {
+    for (int i = 0; i < 120; ++i) {
+      // Four points in every 0.2 m cell of a 12 x 12 m patch (cells 3600): one insert short of
+      // min_cell_points.
+      const double x = -3.0 + 0.05 + 0.1 * i;
+      const double y = -6.0 + 0.05 + 0.1 * j;
+      s.push_back({Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), 1.0F), 0.01F});
+    }
+  }
+  map.insert(s);
+  EXPECT_EQ(check("after one insert"), 0);
+  map.insert(s);
+  const int first = check("after two inserts");
+  EXPECT_EQ(first, 3600);
+  EXPECT_TRUE(map.follow(Eigen::Vector2d(12.0, 8.0)));  // part of the patch leaves the map
+  const int shifted = check("after a shift");
+  EXPECT_GT(shifted, 0);
+  EXPECT_LT(shifted, first);
+  map.insert(s);
+  check("after a second insert");
+  EXPECT_TRUE(map.follow(Eigen::Vector2d(500.0, 0.0)));  // everything leaves
+  EXPECT_EQ(check("after a jump"), 0);
+  map.insert(s);  // outside now: nothing lands
+  map.follow(Eigen::Vector2d::Zero());
+  map.insert(s);
+  map.insert(s);
+  EXPECT_GT(check("back"), 0);
+  map.clear();
+  EXPECT_EQ(check("after clear"), 0);
+}
+
 }  // namespace
 }  // namespace msh::autonomy::lsd

@@ -113,8 +113,55 @@ TEST(HazardSegmenter, UnobservedMapHasNoSafeCell) {
   EXPECT_TRUE(seg.candidates(grid).empty());
 }
 
-// Planes are fitted only near observable cells: every observed cell, and everything derived
-// from it (rock filter, safety, clearance, candidates), equals the fit-everywhere reference.
+// Planes are fitted only near observable cells, over a window of the map around them: every
+// observed cell, and everything derived from it (rock filter, safety, clearance, candidates),
+// equals the fit-everywhere whole-map reference. The window's sums start at its corner, not the
+// map's, so doubles agree to rounding (~1e-15) and the cells' float values to a few ulps.
+// A segmenter writes only a window of its output grid; reused frame after frame (as the Landing
+// Site Manager does) it must leave no cell of an earlier window behind.
+TEST(HazardSegmenter, ReusedGridEqualsAFreshSegmentation) {
+  LsdParams p;
+  auto patch_map = [&](double cx, double cy) {
+    ElevationMap map(p);
+    map.follow(Eigen::Vector2d::Zero());
+    std::vector<HeightSample> s;
+    for (double y = cy - 3.0; y <= cy + 3.0; y += 0.05) {
+      for (double x = cx - 3.0; x <= cx + 3.0; x += 0.05) {
+        s.push_back({Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), 0.0F), 0.01F});
+      }
+    }
+    map.insert(s);
+    return map;
+  };
+  const ElevationMap west = patch_map(-7.0, 4.0);
+  const ElevationMap east = patch_map(6.0, -5.0);
+  HazardSegmenter reused(p);
+  HazardGrid grid;
+  reused.segment(west, &grid);
+  int west_safe = 0;
+  for (const HazardCell& h : grid.data)
+    west_safe += h.safe ? 1 : 0;
+  EXPECT_GT(west_safe, 100);
+  reused.segment(east, &grid);
+  HazardSegmenter fresh(p);
+  HazardGrid expected;
+  fresh.segment(east, &expected);
+  ASSERT_EQ(grid.data.size(), expected.data.size());
+  for (std::size_t i = 0; i < grid.data.size(); ++i) {
+    const HazardCell& a = grid.data[i];
+    const HazardCell& b = expected.data[i];
+    ASSERT_EQ(a.observed, b.observed) << i;
+    ASSERT_EQ(a.safe, b.safe) << i;
+    ASSERT_EQ(a.clearance, b.clearance) << i;
+    ASSERT_EQ(a.rock, b.rock) << i;
+    ASSERT_EQ(a.slope, b.slope) << i;
+  }
+  // And after a frame with nothing observable, nothing is left at all.
+  reused.segment(ElevationMap(p), &grid);
+  for (const HazardCell& h : grid.data)
+    ASSERT_FALSE(h.observed || h.safe || h.clearance > 0.0F);
+}
+
 TEST(HazardSegmenter, FittingOnlyNearObservableCellsChangesNoObservedCell) {
   LsdParams p;
   ElevationMap map(p);
@@ -150,14 +197,14 @@ TEST(HazardSegmenter, FittingOnlyNearObservableCellsChangesNoObservedCell) {
     if (!y.observed) continue;
     ++observed;
     safe += y.safe ? 1 : 0;
-    EXPECT_EQ(x.slope, y.slope) << i;
-    EXPECT_EQ(x.roughness, y.roughness) << i;
-    EXPECT_EQ(x.rock, y.rock) << i;
-    EXPECT_EQ(x.sigma, y.sigma) << i;
-    EXPECT_EQ(x.plane_z, y.plane_z) << i;
+    EXPECT_FLOAT_EQ(x.slope, y.slope) << i;
+    EXPECT_FLOAT_EQ(x.roughness, y.roughness) << i;
+    EXPECT_FLOAT_EQ(x.rock, y.rock) << i;
+    EXPECT_FLOAT_EQ(x.sigma, y.sigma) << i;
+    EXPECT_FLOAT_EQ(x.plane_z, y.plane_z) << i;
     EXPECT_EQ(x.safe, y.safe) << i;
-    EXPECT_EQ(x.clearance, y.clearance) << i;
-    EXPECT_EQ(x.confidence, y.confidence) << i;
+    EXPECT_FLOAT_EQ(x.clearance, y.clearance) << i;
+    EXPECT_FLOAT_EQ(x.confidence, y.confidence) << i;
   }
   EXPECT_GT(observed, 300);
   EXPECT_GT(safe, 0);
@@ -167,7 +214,9 @@ TEST(HazardSegmenter, FittingOnlyNearObservableCellsChangesNoObservedCell) {
   ASSERT_EQ(ca.size(), cb.size());
   for (std::size_t k = 0; k < ca.size(); ++k)
     EXPECT_EQ(ca[k].p_W, cb[k].p_W);
-  EXPECT_EQ(fast.footprint_deviation({3.0, -2.0}), reference.footprint_deviation({3.0, -2.0}));
+  // (The planes are kept as floats: 1e-6 m.)
+  EXPECT_NEAR(fast.footprint_deviation({3.0, -2.0}), reference.footprint_deviation({3.0, -2.0}),
+              1e-6);
 
   // Only coarse data: nothing observable, nothing fitted, nothing safe.
   ElevationMap coarse(p);
