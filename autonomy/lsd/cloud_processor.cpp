@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -42,12 +44,62 @@ struct CloudProcessor::Impl {
   Cloud::Ptr downsampled{new Cloud};
   Cloud world;
   pcl::VoxelGrid<pcl::PointXYZ> voxel;
+  float inverse_leaf = 10.0F;
+  std::vector<std::pair<unsigned, unsigned>> keys;  // (voxel index, point index)
+
+  /// The voxel grid's output when no two points share a voxel: the points themselves, in
+  /// ascending voxel index — exactly what pcl::VoxelGrid::applyFilter gives then (its keys, as
+  /// computed below after voxel_grid.hpp, sorted; one point's centroid is the point). False when
+  /// some voxel holds two points (or the indices could overflow): then PCL must average them.
+  bool downsample_unique(const Cloud& in, Cloud* out);
 };
+
+bool CloudProcessor::Impl::downsample_unique(const Cloud& in, Cloud* out) {
+  Eigen::Vector4f min_p = Eigen::Vector4f::Constant(std::numeric_limits<float>::max());
+  Eigen::Vector4f max_p = Eigen::Vector4f::Constant(std::numeric_limits<float>::lowest());
+  for (const pcl::PointXYZ& p : in.points) {
+    min_p = min_p.array().min(p.getVector4fMap().array());
+    max_p = max_p.array().max(p.getVector4fMap().array());
+  }
+  const float inv = inverse_leaf;
+  std::int64_t span = 1;
+  for (int a = 0; a < 3; ++a)
+    span *= static_cast<std::int64_t>((max_p[a] - min_p[a]) * inv) + 1;
+  if (span > static_cast<std::int64_t>(std::numeric_limits<std::int32_t>::max())) return false;
+  int min_b[3];
+  int div[3];
+  for (int a = 0; a < 3; ++a) {
+    min_b[a] = static_cast<int>(std::floor(min_p[a] * inv));
+    div[a] = static_cast<int>(std::floor(max_p[a] * inv)) - min_b[a] + 1;
+  }
+  const int mul[3] = {1, div[0], div[0] * div[1]};
+  keys.clear();
+  keys.reserve(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const pcl::PointXYZ& p = in.points[i];
+    const float v[3] = {p.x, p.y, p.z};
+    int idx = 0;
+    for (int a = 0; a < 3; ++a)
+      idx += static_cast<int>(std::floor(v[a] * inv) - static_cast<float>(min_b[a])) * mul[a];
+    keys.emplace_back(static_cast<unsigned>(idx), static_cast<unsigned>(i));
+  }
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first) return false;
+  out->clear();
+  out->reserve(keys.size());
+  for (const auto& k : keys)
+    out->push_back(in.points[k.second]);
+  out->height = 1;
+  out->is_dense = true;
+  return true;
+}
 
 CloudProcessor::CloudProcessor(const LsdParams& params)
     : params_(params), impl_(std::make_unique<Impl>()) {
   const auto leaf = static_cast<float>(params_.voxel_leaf);
   impl_->voxel.setLeafSize(leaf, leaf, leaf);
+  impl_->inverse_leaf = 1.0F / leaf;  // as pcl::VoxelGrid::setLeafSize
 }
 
 CloudProcessor::~CloudProcessor() = default;
@@ -69,8 +121,12 @@ void CloudProcessor::process(const DepthFrame& frame, std::vector<HeightSample>*
   if (cam.empty()) {
     return;
   }
-  impl_->voxel.setInputCloud(impl_->camera);
-  impl_->voxel.filter(*impl_->downsampled);
+  // Above a few metres the pixels are farther apart than the leaf and no voxel holds two points:
+  // the grid then only reorders them, which downsample_unique does at a fifth of the cost.
+  if (!impl_->downsample_unique(cam, impl_->downsampled.get())) {
+    impl_->voxel.setInputCloud(impl_->camera);
+    impl_->voxel.filter(*impl_->downsampled);
+  }
 
   Eigen::Affine3f t_wc = Eigen::Affine3f::Identity();
   t_wc.linear() = frame.q_WC.normalized().toRotationMatrix().cast<float>();

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <pcl/common/transforms.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include "autonomy/lsd/cloud_processor.hpp"
 #include "lsd_test_support.hpp"
 
@@ -31,6 +36,52 @@ TEST(CloudProcessor, DownsamplesTransformsAndAssignsRangeSigma) {
     EXPECT_LE(s.p_W.x(), 105.1F);
     const double range = (s.p_W.cast<double>() - spec.p_WC).norm();
     EXPECT_NEAR(s.sigma, std::max(p.min_point_sigma, 0.0005 * range * range), 2e-3);
+  }
+}
+
+// Sparse frames (pixels farther apart than the leaf) skip pcl::VoxelGrid; dense ones do not.
+// Either way the samples are bit for bit what VoxelGrid + transformPointCloud give.
+TEST(CloudProcessor, SamplesEqualPclVoxelGridBitForBit) {
+  LsdParams p;
+  for (const double spacing : {0.23, 0.031}) {
+    CloudProcessor cp(p);
+    test::FrameSpec spec;
+    spec.p_WC = Eigen::Vector3d(40.0, 7.0, 9.0);
+    spec.min_xy = Eigen::Vector2d(30.0, -3.0);
+    spec.max_xy = Eigen::Vector2d(50.0, 17.0);
+    spec.spacing = spacing;
+    spec.k = 0.0002F;
+    const DepthFrame f = test::make_frame(
+        [](double x, double y) { return 0.3 * std::sin(0.7 * x) + 0.02 * y; }, spec);
+    std::vector<HeightSample> out;
+    cp.process(f, &out);
+
+    pcl::PointCloud<pcl::PointXYZ>::Ptr cam(new pcl::PointCloud<pcl::PointXYZ>);
+    for (const Eigen::Vector3f& q : f.points_C)
+      if (q.allFinite() && q.z() > 0.0F && q.squaredNorm() <= p.max_range * p.max_range)
+        cam->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    const auto leaf = static_cast<float>(p.voxel_leaf);
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.setInputCloud(cam);
+    pcl::PointCloud<pcl::PointXYZ> ds;
+    pcl::PointCloud<pcl::PointXYZ> world;
+    grid.filter(ds);
+    Eigen::Affine3f t = Eigen::Affine3f::Identity();
+    t.linear() = f.q_WC.normalized().toRotationMatrix().cast<float>();
+    t.translation() = f.p_WC.cast<float>();
+    pcl::transformPointCloud(ds, world, t);
+    if (spacing > 0.2) {
+      EXPECT_EQ(ds.size(), cam->size()) << "sparse: every point its own voxel";
+    } else {
+      EXPECT_LT(ds.size(), cam->size() / 2) << "dense: voxels merge points";
+    }
+    ASSERT_EQ(out.size(), world.size()) << spacing;  // no point is too noisy here
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      ASSERT_EQ(out[i].p_W.x(), world.points[i].x) << spacing << " " << i;
+      ASSERT_EQ(out[i].p_W.y(), world.points[i].y) << spacing << " " << i;
+      ASSERT_EQ(out[i].p_W.z(), world.points[i].z) << spacing << " " << i;
+    }
   }
 }
 
