@@ -194,14 +194,21 @@ void VehicleSim::read_truth() {
 void VehicleSim::apply_forces(double dt) {
   const dBodyID b = ode_->body;
   const auto& out = motors_.output();
+  // Rotor thrusts along body +z at their hubs, summed into one body-frame force and one moment
+  // about the centre of mass (the body origin in ODE): the same wrench as a force at each hub.
+  double thrust_sum = 0.0;
+  Eigen::Vector3d moment_B = Eigen::Vector3d::Zero();
   for (int i = 0; i < motors_.count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     const auto& r = params_.rotors[k];
-    dBodyAddRelForceAtRelPos(b, 0.0, 0.0, out.thrust[k], r.position_B.x(), r.position_B.y(),
-                             r.position_B.z());
-    // Reaction torque of a rotor spinning counter-clockwise about +z acts about -z.
-    dBodyAddRelTorque(b, 0.0, 0.0, -r.spin * out.torque[k]);
+    thrust_sum += out.thrust[k];
+    // r x (0, 0, T) = (r_y T, -r_x T, 0); the reaction torque of a rotor spinning
+    // counter-clockwise about +z acts about -z.
+    moment_B += Eigen::Vector3d(r.position_B.y() * out.thrust[k], -r.position_B.x() * out.thrust[k],
+                                -r.spin * out.torque[k]);
   }
+  dBodyAddRelForce(b, 0.0, 0.0, thrust_sum);
+  dBodyAddRelTorque(b, moment_B.x(), moment_B.y(), moment_B.z());
   if (params_.configuration == VehicleParams::Configuration::kCoaxial) {
     // Swashplate cyclic: first-order lag to the FC's moment command, bounded by the thrust
     // the rotors actually produce.

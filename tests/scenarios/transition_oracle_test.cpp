@@ -10,8 +10,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One file per test: ctest runs the tests of this binary as parallel processes.
 std::string table_file() {
-  const fs::path p = fs::temp_directory_path() / "msh_oracle_table.yaml";
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path p =
+      fs::temp_directory_path() / ("msh_oracle_table_" + std::string(info->name()) + ".yaml");
   std::ofstream(p) << "states:\n"
                       "  A:\n    initial: true\n    tree: a.xml\n"
                       "    transitions: {Success: B, BatteryLow: C}\n"
