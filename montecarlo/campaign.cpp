@@ -49,8 +49,15 @@ CampaignRun run_campaign(const CampaignSpec& spec, const TrialFn& trial,
   ro.threads = options.threads;
   ro.progress = options.progress;
   ro.cancel = options.cancel;
+  // The series file (most of a trial's output) is formatted and written by the worker that ran
+  // the trial; the sink, on this thread, only appends rows.
+  ro.finish = [&writer](scenarios::TrialRecord& r) {
+    writer.write_series(r);
+    r.series.clear();
+    r.series.shrink_to_fit();
+  };
   run.stats = run_trials(
-      spec, indices, trial, [&](scenarios::TrialRecord&& r) { writer.write(r); }, ro);
+      spec, indices, trial, [&](scenarios::TrialRecord&& r) { writer.write_rows(r); }, ro);
   writer.close();
   run.finished = writer.done().size() + run.stats.ran;
   const int threads =

@@ -139,6 +139,11 @@ void CampaignWriter::close() {
 }
 
 void CampaignWriter::write(const scenarios::TrialRecord& r) {
+  write_series(r);
+  write_rows(r);
+}
+
+void CampaignWriter::write_series(const scenarios::TrialRecord& r) const {
   // 1. series, atomically
   std::vector<std::vector<CsvCell>> series;
   series.reserve(r.series.size());
@@ -148,6 +153,9 @@ void CampaignWriter::write(const scenarios::TrialRecord& r) {
   }
   CsvWriter::write_atomic(dir_ / "series" / (std::to_string(r.index) + ".csv"), kSeriesHeader,
                           series);
+}
+
+void CampaignWriter::write_rows(const scenarios::TrialRecord& r) {
   // 2. events, transitions, timing
   for (const auto& e : r.events) {
     events_->write_row(

@@ -35,8 +35,14 @@ class CampaignWriter {
 
   /// Indices already finished (sorted), from trials.csv when resuming.
   [[nodiscard]] const std::vector<std::uint64_t>& done() const { return done_; }
-  /// Appends one finished trial.
+  /// Appends one finished trial: write_series, then write_rows.
   void write(const scenarios::TrialRecord& record);
+  /// Writes the trial's series file (series/INDEX.csv, atomically). Thread-safe: the campaign's
+  /// workers call it, so the formatting is not left to the thread that appends the rows.
+  void write_series(const scenarios::TrialRecord& record) const;
+  /// Appends the trial's rows (events, transitions, timing, then the trials.csv row, the commit
+  /// point). Its series file must be written already.
+  void write_rows(const scenarios::TrialRecord& record);
   /// Flushes and closes all files.
   void close();
 

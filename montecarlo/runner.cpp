@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -83,8 +84,17 @@ RunStats run_trials(const CampaignSpec& spec, const std::vector<std::uint64_t>& 
   std::condition_variable cv;
   std::map<std::size_t, scenarios::TrialRecord> ready;  // position in `indices` -> record
   std::atomic<std::size_t> next{0};
-  int running = threads;  // guarded by mu
-  auto cancelled = [&] { return options.cancel != nullptr && options.cancel->load(); };
+  int running = threads;       // guarded by mu
+  std::exception_ptr failure;  // of a finish hook or the sink; guarded by mu
+  std::atomic<bool> failed{false};
+  auto cancelled = [&] {
+    return failed.load() || (options.cancel != nullptr && options.cancel->load());
+  };
+  auto fail = [&](std::exception_ptr e) {
+    std::lock_guard lock(mu);
+    if (!failure) failure = std::move(e);
+    failed = true;
+  };
 
   auto worker = [&] {
     for (;;) {
@@ -102,6 +112,15 @@ RunStats run_trials(const CampaignSpec& spec, const std::vector<std::uint64_t>& 
         rec = error_record(plan, "unknown exception");
       }
       rec.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (options.finish) {
+        try {
+          options.finish(rec);
+        } catch (...) {
+          fail(std::current_exception());
+          cv.notify_one();
+          break;
+        }
+      }
       {
         std::lock_guard lock(mu);
         ready.emplace(pos, std::move(rec));
@@ -125,17 +144,23 @@ RunStats run_trials(const CampaignSpec& spec, const std::vector<std::uint64_t>& 
   std::size_t emit = 0;
   for (;;) {
     std::unique_lock lock(mu);
-    cv.wait(lock, [&] { return ready.count(emit) != 0 || running == 0; });
-    if (ready.count(emit) == 0) break;  // all workers done and nothing more in order
+    cv.wait(lock, [&] { return ready.count(emit) != 0 || running == 0 || failure; });
+    if (failure || ready.count(emit) == 0) break;  // failed, or all done and nothing in order
     auto node = ready.extract(emit);
     lock.unlock();
     progress.update(node.mapped(), emit + 1);
-    sink(std::move(node.mapped()));
+    try {
+      sink(std::move(node.mapped()));
+    } catch (...) {
+      fail(std::current_exception());
+      break;
+    }
     ++stats.ran;
     ++emit;
   }
   for (auto& t : pool)
     t.join();
+  if (failure) std::rethrow_exception(failure);
   stats.interrupted = emit < indices.size();
   stats.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return stats;

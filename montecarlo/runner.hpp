@@ -19,6 +19,11 @@ struct RunOptions {
   int threads = 0;                            // 0: all cores
   bool progress = true;                       // progress on stderr
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. by SIGINT) to stop taking trials
+  /// Run by the worker on each record (error records too) after its wall time is taken and
+  /// before the record reaches the sink: per-trial output work that must not queue up on the
+  /// one thread that runs the sink (a third busy thread on two cores). May be empty. If it
+  /// throws, no more trials start and run_trials rethrows once the workers have stopped.
+  std::function<void(scenarios::TrialRecord&)> finish;
 };
 
 /// What happened.

@@ -161,6 +161,40 @@ TEST(Runner, ATrialThatThrowsBecomesAnErrorRow) {
   EXPECT_NE(trials.find("\n3," + seed + ",error,"), std::string::npos) << trials;
   EXPECT_NE(trials.find("\"ODE exploded, \"\"badly\"\"\""), std::string::npos);
   EXPECT_NE(slurp(dir / "summary.json").find("\"error\": 1"), std::string::npos);
+  // Its series file is written too (header only), by the worker like every other.
+  EXPECT_EQ(slurp(dir / "series/3.csv").find("time_s,"), 0U);
+}
+
+// Per-trial output work runs in the workers (RunOptions::finish); when it fails, no more trials
+// start and run_trials rethrows after the workers stop, instead of terminating the process.
+TEST(Runner, AFailingFinishHookStopsTheRunAndRethrows) {
+  const CampaignSpec spec = load_campaign_spec(kTiny);
+  std::vector<std::uint64_t> all;
+  for (std::uint64_t i = 0; i < spec.trials; ++i)
+    all.push_back(i);
+  for (const int threads : {1, 2}) {
+    RunOptions o;
+    o.threads = threads;
+    o.progress = false;
+    std::atomic<int> finished{0};
+    o.finish = [&](scenarios::TrialRecord& r) {
+      if (r.index == 5) throw std::runtime_error("disk full");
+      ++finished;
+    };
+    std::vector<std::uint64_t> sunk;
+    try {
+      run_trials(
+          spec, all, testing::fake_trial,
+          [&](scenarios::TrialRecord&& r) { sunk.push_back(r.index); }, o);
+      ADD_FAILURE() << "no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "disk full");
+    }
+    EXPECT_LT(sunk.size(), all.size()) << threads;
+    for (std::size_t k = 0; k < sunk.size(); ++k)
+      EXPECT_EQ(sunk[k], k);  // in order, before 5
+    EXPECT_LT(finished.load(), static_cast<int>(all.size()));
+  }
 }
 
 TEST(Runner, BadShardIsRejected) {
