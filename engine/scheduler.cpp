@@ -4,11 +4,6 @@
 
 namespace msh::engine {
 
-SimTime Scheduler::tick_time(const Task& task, std::int64_t k) {
-  const Int128 offset = static_cast<Int128>(k) * task.period.num_ns / task.period.den;
-  return task.start + SimTime::from_ns(static_cast<std::int64_t>(offset));
-}
-
 Scheduler::TaskId Scheduler::add_periodic(std::string name, Period period, int phase,
                                           Callback callback, SimTime start) {
   if (period.num_ns <= 0 || period.den <= 0) {
@@ -24,8 +19,10 @@ Scheduler::TaskId Scheduler::add_periodic(std::string name, Period period, int p
   task.callback = std::move(callback);
   task.start = start;
   task.seq = next_seq_++;
+  task.whole = period.num_ns / period.den;
+  task.frac = period.num_ns % period.den;
   tasks_.push_back(std::move(task));
-  queue_.push(Entry{start.ns(), phase, tasks_.back().seq, id, true});
+  heap_push(Entry{start.ns(), phase, tasks_.back().seq, id, true});
   return id;
 }
 
@@ -40,23 +37,36 @@ void Scheduler::schedule_at(SimTime t, int phase, Callback callback) {
     slot = static_cast<std::uint32_t>(one_shots_.size());
     one_shots_.push_back(std::move(callback));
   }
-  queue_.push(Entry{t.ns(), phase, next_seq_++, slot, false});
+  heap_push(Entry{t.ns(), phase, next_seq_++, slot, false});
 }
 
-void Scheduler::cancel(TaskId id) { tasks_.at(id).active = false; }
+void Scheduler::cancel(TaskId id) {
+  tasks_.at(id).active = false;
+}
 
 bool Scheduler::step() {
   while (!queue_.empty() && !stop_requested_) {
-    const Entry e = queue_.top();
-    queue_.pop();
+    const Entry e = queue_.front();
     if (e.periodic) {
       Task& task = tasks_[e.index];
-      if (!task.active) continue;
+      if (!task.active) {
+        heap_pop();
+        continue;
+      }
       now_ = SimTime::from_ns(e.time_ns);
       ++task.tick;
-      queue_.push(Entry{tick_time(task, task.tick).ns(), task.phase, task.seq, e.index, true});
+      task.offset += task.whole;
+      task.rem += task.frac;
+      if (task.rem >= task.period.den) {
+        task.rem -= task.period.den;
+        ++task.offset;
+      }
+      // The next tick replaces this one at the top: one sift instead of a pop and a push.
+      heap_replace_top(Entry{(task.start + SimTime::from_ns(task.offset)).ns(), task.phase,
+                             task.seq, e.index, true});
       task.callback(now_);
     } else {
+      heap_pop();
       now_ = SimTime::from_ns(e.time_ns);
       Callback cb = std::move(one_shots_[e.index]);
       one_shots_[e.index] = nullptr;
@@ -71,8 +81,46 @@ bool Scheduler::step() {
 }
 
 void Scheduler::run_until(SimTime t) {
-  while (!stop_requested_ && !queue_.empty() && queue_.top().time_ns <= t.ns()) step();
+  while (!stop_requested_ && !queue_.empty() && queue_.front().time_ns <= t.ns())
+    step();
   if (!stop_requested_ && now_ < t) now_ = t;
+}
+
+void Scheduler::heap_push(const Entry& e) {
+  queue_.push_back(e);
+  std::size_t i = queue_.size() - 1;
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 2;
+    if (!(queue_[parent] > e)) break;
+    queue_[i] = queue_[parent];
+    i = parent;
+  }
+  queue_[i] = e;
+}
+
+void Scheduler::heap_pop() {
+  queue_.front() = queue_.back();
+  queue_.pop_back();
+  if (!queue_.empty()) sift_down(0);
+}
+
+void Scheduler::heap_replace_top(const Entry& e) {
+  queue_.front() = e;
+  sift_down(0);
+}
+
+void Scheduler::sift_down(std::size_t i) {
+  const std::size_t n = queue_.size();
+  const Entry e = queue_[i];
+  for (;;) {
+    std::size_t child = 2 * i + 1;
+    if (child >= n) break;
+    if (child + 1 < n && queue_[child] > queue_[child + 1]) ++child;
+    if (!(e > queue_[child])) break;
+    queue_[i] = queue_[child];
+    i = child;
+  }
+  queue_[i] = e;
 }
 
 }  // namespace msh::engine

@@ -1,7 +1,6 @@
 #pragma once
 #include <cstdint>
 #include <functional>
-#include <queue>
 #include <string>
 #include <vector>
 
@@ -54,7 +53,9 @@ class Scheduler {
   /// Asks the running loop to stop after the current event.
   void request_stop() { stop_requested_ = true; }
   /// A predicate checked after each event; when it returns true the loop stops.
-  void set_stop_condition(std::function<bool()> condition) { stop_condition_ = std::move(condition); }
+  void set_stop_condition(std::function<bool()> condition) {
+    stop_condition_ = std::move(condition);
+  }
   [[nodiscard]] bool stopped() const { return stop_requested_; }
   [[nodiscard]] SimTime now() const { return now_; }
   [[nodiscard]] std::uint64_t executed_events() const { return executed_; }
@@ -72,6 +73,12 @@ class Scheduler {
     std::int64_t tick = 0;
     std::uint64_t seq = 0;
     bool active = true;
+    // Tick k is at start + floor(k num / den) = start + offset; stepped exactly without a
+    // division: offset += whole, rem += frac, carrying one when rem reaches den.
+    std::int64_t offset = 0;
+    std::int64_t rem = 0;
+    std::int64_t whole = 0;
+    std::int64_t frac = 0;
   };
   struct Entry {
     std::int64_t time_ns = 0;
@@ -85,12 +92,16 @@ class Scheduler {
       return seq > o.seq;
     }
   };
-  [[nodiscard]] static SimTime tick_time(const Task& task, std::int64_t k);
+  // A binary min-heap of entries (std::priority_queue has no replace-the-top).
+  void heap_push(const Entry& e);
+  void heap_pop();
+  void heap_replace_top(const Entry& e);
+  void sift_down(std::size_t i);
 
   std::vector<Task> tasks_;
   std::vector<Callback> one_shots_;
   std::vector<std::uint32_t> free_slots_;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue_;
+  std::vector<Entry> queue_;  // heap: queue_[0] is the next event
   std::function<bool()> stop_condition_;
   SimTime now_;
   std::uint64_t next_seq_ = 0;

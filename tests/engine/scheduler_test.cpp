@@ -32,8 +32,8 @@ TEST(Scheduler, PeriodicTasksAtSameTimeRunInPhaseThenRegistrationOrder) {
   s.add_periodic("c", Period::of(SimTime::from_ms(6)), -1,
                  [&](SimTime t) { order.push_back("c" + std::to_string(t.ns() / 1000000)); });
   s.run_until(SimTime::from_ms(6));
-  EXPECT_EQ(order, (std::vector<std::string>{"c0", "b0", "a0", "a2", "b3", "a4", "c6", "b6",
-                                             "a6"}));
+  EXPECT_EQ(order,
+            (std::vector<std::string>{"c0", "b0", "a0", "a2", "b3", "a4", "c6", "b6", "a6"}));
 }
 
 TEST(Scheduler, CoprimePeriodsInterleaveExactly) {
@@ -52,8 +52,10 @@ TEST(Scheduler, CoprimePeriodsInterleaveExactly) {
   s.run_until(SimTime::from_ns(77 * 10));
   ASSERT_EQ(times_a.size(), 111U);
   ASSERT_EQ(times_b.size(), 71U);
-  for (std::size_t k = 0; k < times_a.size(); ++k) EXPECT_EQ(times_a[k], 7 * static_cast<int>(k));
-  for (std::size_t k = 0; k < times_b.size(); ++k) EXPECT_EQ(times_b[k], 11 * static_cast<int>(k));
+  for (std::size_t k = 0; k < times_a.size(); ++k)
+    EXPECT_EQ(times_a[k], 7 * static_cast<int>(k));
+  for (std::size_t k = 0; k < times_b.size(); ++k)
+    EXPECT_EQ(times_b[k], 11 * static_cast<int>(k));
 }
 
 TEST(Scheduler, NonDivisibleRateHasNoDriftAfterTenMillionTicks) {
@@ -73,6 +75,24 @@ TEST(Scheduler, NonDivisibleRateHasNoDriftAfterTenMillionTicks) {
   EXPECT_EQ(last.ns(), expected);
   // A naive 333333333 ns period would be 3.33 ms early by now.
   EXPECT_NE(last.ns(), last_tick * 333333333);
+}
+
+// Every tick (not only the last) is at start + floor(k num / den): the scheduler steps the
+// offset with a carry instead of dividing, which must never be off by one.
+TEST(Scheduler, EveryTickOfARationalPeriodIsExact) {
+  for (const Period p : {Period{1000000007, 13}, Period{999, 1000}, Period::hz(7)}) {
+    Scheduler s;
+    const SimTime start = SimTime::from_ns(12345);
+    std::vector<std::int64_t> times;
+    s.add_periodic(
+        "p", p, 0, [&](SimTime t) { times.push_back(t.ns()); }, start);
+    s.run_until(SimTime::from_ns(12345 + 100000 * p.num_ns / p.den));
+    ASSERT_GE(times.size(), 100000U);
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      const auto off = static_cast<std::int64_t>(static_cast<Int128>(k) * p.num_ns / p.den);
+      ASSERT_EQ(times[k], 12345 + off) << p.num_ns << "/" << p.den << " tick " << k;
+    }
+  }
 }
 
 TEST(Scheduler, OneShotsScheduledFromCallbacksAndStop) {
