@@ -252,6 +252,10 @@ class Takeoff final : public MissionAction {
 /// trusted (position_trusted) the descent holds zero horizontal velocity instead of the xy
 /// position: holding a diverging position estimate would chase its drift into the ground
 /// (PX4's position-loss "Descend" behaves alike). Once untrusted it stays so for this descent.
+/// With `forward_speed` > 0 (rapid only) the descent glides along the heading it started with
+/// at that speed while above emergency_flare_agl, so the forward-tilted depth camera sweeps new
+/// ground at ever lower heights (where it resolves rocks) instead of the same patch; it costs
+/// no time (the vertical rate is unchanged) and no thrust beyond hover's. The heading is held.
 class DescendBase : public MissionAction {
  public:
   DescendBase(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx,
@@ -261,6 +265,9 @@ class DescendBase : public MissionAction {
  private:
   NodeStatus on_start() override {
     xy_ = tm().estimate.p_W;
+    yaw_ = heading();
+    forward_speed_ = 0.0;
+    if (rapid_) get_input("forward_speed", &forward_speed_);
     untrusted_ = false;
     start_clock();
     return on_running();
@@ -275,10 +282,18 @@ class DescendBase : public MissionAction {
       return NodeStatus::kSuccess;
     }
     untrusted_ = untrusted_ || !position_trusted(tm(), cfg().min_confidence);
-    Setpoint sp;
-    sp.type = untrusted_ ? Setpoint::Type::kVelocity : Setpoint::Type::kPositionXyVelocityZ;
-    sp.p_W = xy_;
     const bool fast = rapid_ && agl > cfg().emergency_flare_agl;
+    const bool glide = fast && forward_speed_ > 0.0;
+    Setpoint sp;
+    sp.type =
+        untrusted_ || glide ? Setpoint::Type::kVelocity : Setpoint::Type::kPositionXyVelocityZ;
+    if (glide) {
+      sp.v_W.x() = forward_speed_ * std::cos(yaw_);
+      sp.v_W.y() = forward_speed_ * std::sin(yaw_);
+      xy_ = tm().estimate.p_W;  // below the flare height: hold where the glide ended
+    }
+    sp.p_W = xy_;
+    sp.yaw = yaw_;
     sp.v_W.z() = -(fast ? cfg().emergency_descent_speed : cfg().descend_speed);
     vehicle().send_setpoint(sp);
     if (tm().mode != FlightMode::kOffboard) {
@@ -291,6 +306,7 @@ class DescendBase : public MissionAction {
   void on_halted() override {}
   bool rapid_;
   bool untrusted_ = false;
+  double forward_speed_ = 0.0;  // [m/s]
   Eigen::Vector3d xy_ = Eigen::Vector3d::Zero();
 };
 
@@ -301,14 +317,17 @@ class Descend final : public DescendBase {
       : DescendBase(name, config, ctx, false) {}
 };
 
-/// EmergencyDescend [to_agl]: rapid descent at the current position down to the ground, or
-/// down to to_agl above it (then it holds there and succeeds).
+/// EmergencyDescend [to_agl] [forward_speed]: rapid descent at the current position down to
+/// the ground, or down to to_agl above it (then it holds there and succeeds); with
+/// forward_speed it glides along the heading while above the flare height.
 class EmergencyDescend final : public DescendBase {
  public:
   EmergencyDescend(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
       : DescendBase(name, config, ctx, true) {}
   static PortsList provided_ports() {
-    return {bt::optional_input_port<double>("to_agl", "stop this high above ground [m]")};
+    return {bt::optional_input_port<double>("to_agl", "stop this high above ground [m]"),
+            bt::optional_input_port<double>("forward_speed",
+                                            "glide along the heading above the flare [m/s]")};
   }
 };
 

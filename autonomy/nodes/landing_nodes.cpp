@@ -2,6 +2,7 @@
 // bt::detail::make_port<Eigen::Vector3d> value-initialises with T{} (Eigen leaves it
 // uninitialised): GCC 12 flags it at -O3. Reported to the BT engine's owner.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -25,12 +26,13 @@ bool usable(const MissionContext& ctx, const lsd::LandingSite& site) {
   return ctx.landing_sites == nullptr || !ctx.landing_sites->is_rejected(site.id);
 }
 
-/// True if at least one published site is usable.
-bool any_usable(const MissionContext& ctx) {
+/// True if at least one published site is usable and within `max_distance` (horizontal) of
+/// p_W.
+bool any_usable(const MissionContext& ctx, const Eigen::Vector3d& p_W, double max_distance) {
   const auto* sites = published_sites(ctx);
   if (sites == nullptr) return false;
   for (const auto& s : *sites) {
-    if (usable(ctx, s)) return true;
+    if (usable(ctx, s) && (s.position - p_W).head<2>().norm() <= max_distance) return true;
   }
   return false;
 }
@@ -106,16 +108,24 @@ class FinalSiteCheck final : public bt::SyncActionNode {
   MissionContext* ctx_;
 };
 
-/// LandingSiteSearch altitude radius spacing: flies a lawnmower pattern around the current
-/// position at the (lower) search altitude; Success as soon as a site is published, Failure
-/// when the pattern is done without one.
+/// LandingSiteSearch altitude radius spacing [max_distance]: descends to the (lower) search
+/// altitude while flying `radius` ahead along the heading, then flies a lawnmower pattern
+/// around the start position; Success as soon as a usable site within max_distance (default
+/// twice the radius) of the vehicle is published, Failure when the pattern is done without
+/// one. The forward leg comes first because the depth camera looks ahead, tilted down: going
+/// straight ahead it sees new ground every frame, at the heights where it resolves rocks,
+/// while the lawnmower's first legs (towards the pattern's far corner, and back along rows
+/// already seen) show little new. A far site (the takeoff point, seen at low height) does not
+/// end the search: it is not within this landing's reach.
 class LandingSiteSearch final : public MissionAction {
  public:
   using MissionAction::MissionAction;
   static PortsList provided_ports() {
-    return {bt::optional_input_port<double>("altitude", "search altitude [m]"),
-            bt::optional_input_port<double>("radius", "pattern radius [m]"),
-            bt::optional_input_port<double>("spacing", "row spacing [m]")};
+    return {
+        bt::optional_input_port<double>("altitude", "search altitude [m]"),
+        bt::optional_input_port<double>("radius", "pattern radius [m]"),
+        bt::optional_input_port<double>("spacing", "row spacing [m]"),
+        bt::optional_input_port<double>("max_distance", "a site this close ends the search [m]")};
   }
 
  private:
@@ -127,9 +137,15 @@ class LandingSiteSearch final : public MissionAction {
     get_input("altitude", &task.altitude_m);
     get_input("radius", &task.radius_m);
     get_input("spacing", &task.spacing_m);
+    max_distance_ = 2.0 * task.radius_m;
+    get_input("max_distance", &max_distance_);
     const Eigen::Vector3d centre = tm().estimate.p_W;
+    yaw_ = heading();
+    const Eigen::Vector3d ahead(std::cos(yaw_), std::sin(yaw_), 0.0);
     points_.clear();
-    points_.push_back(Eigen::Vector3d(centre.x(), centre.y(), task.altitude_m));  // descend
+    // Glide down along the heading (the camera sweeps the ground ahead as it gets lower).
+    points_.push_back(Eigen::Vector3d(centre.x(), centre.y(), task.altitude_m) +
+                      task.radius_m * ahead);
     for (const auto& p : search_pattern(task, centre))
       points_.push_back(p);
     next_ = 0;
@@ -138,7 +154,7 @@ class LandingSiteSearch final : public MissionAction {
   }
   NodeStatus on_running() override {
     if (!tm().armed || tm().mode != FlightMode::kOffboard) return finish(false);
-    if (any_usable(*ctx_)) return finish(true);
+    if (any_usable(*ctx_, tm().estimate.p_W, max_distance_)) return finish(true);
     if (next_ >= points_.size()) return finish(false);
     if (fly_towards(points_[next_], cfg().search_speed) <= cfg().point_tolerance) ++next_;
     return NodeStatus::kRunning;
@@ -147,11 +163,14 @@ class LandingSiteSearch final : public MissionAction {
     if (ctx_->landing_sites != nullptr) ctx_->landing_sites->end_search(clock());
   }
   NodeStatus finish(bool found) {
-    if (ctx_->landing_sites != nullptr) found = ctx_->landing_sites->end_search(clock()) || found;
+    // end_search raises NoLandingSitesFound when nothing at all is offered; a site offered
+    // beyond reach does not make this search a success.
+    if (ctx_->landing_sites != nullptr) ctx_->landing_sites->end_search(clock());
     return found ? NodeStatus::kSuccess : NodeStatus::kFailure;
   }
   std::vector<Eigen::Vector3d> points_;
   size_t next_ = 0;
+  double max_distance_ = 0.0;  // [m]
 };
 
 }  // namespace

@@ -25,6 +25,13 @@ class MissionAction : public bt::StatefulActionNode {
   void start_clock() { started_ = clock(); }
   /// Seconds since start_clock() [s].
   [[nodiscard]] double elapsed() const { return static_cast<double>(clock() - started_) / kNsPerS; }
+  /// The vehicle's heading from the attitude estimate, ENU (0 = east, CCW) [rad]. The depth
+  /// camera looks along it (tilted down), so this is where new ground comes into view.
+  [[nodiscard]] double heading() const {
+    const Eigen::Quaterniond& q = tm().estimate.q_WB;
+    return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                      1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+  }
   /// Streams a position setpoint holding `p_W` (keeps OFFBOARD alive).
   void hold(const Eigen::Vector3d& p_W) {
     Setpoint sp;

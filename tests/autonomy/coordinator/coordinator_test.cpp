@@ -143,8 +143,11 @@ TEST(Coordinator, BatteryCriticalMidMissionGivesEmergencyLandThenTerminate) {
   ASSERT_GE(log.size(), 2U);
   EXPECT_EQ(log[log.size() - 2], "Mission>BatteryCritical>EmergencyLand");
   EXPECT_EQ(log.back(), "EmergencyLand>Success>Terminate");
-  // Rapid descent at the current position.
-  EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.x(), at_event.x(), 0.5);
+  // Rapid descent where it was, gliding ahead (east: the heading) only while above the 4 m
+  // flare height, at 1 m/s, so the camera sees new ground; no site came within reach.
+  const double ahead = rig.vehicle.telemetry().estimate.p_W.x() - at_event.x();
+  EXPECT_GT(ahead, 0.3);
+  EXPECT_LT(ahead, 2.0);
   EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.y(), at_event.y(), 0.5);
   EXPECT_EQ(rig.vehicle.telemetry().landed, LandedState::kOnGround);
   EXPECT_FALSE(rig.vehicle.telemetry().armed);

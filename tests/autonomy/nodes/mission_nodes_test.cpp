@@ -152,6 +152,56 @@ TEST(MissionNodes, EmergencyDescendHoldsVelocityWhenThePositionIsNotTrusted) {
   EXPECT_EQ(rig.vehicle.last_setpoint().type, Setpoint::Type::kVelocity);
 }
 
+TEST(MissionNodes, EmergencyDescendGlidesAlongTheHeadingAboveTheFlare) {
+  Rig rig;
+  auto& tm = rig.airborne_at({7.0, -3.0, 20.0});
+  const double yaw = 0.5 * 3.141592653589793;  // facing north
+  tm.estimate.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  bt::Tree t = rig.tree("<EmergencyDescend to_agl=\"8\" forward_speed=\"1.5\"/>");
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
+  const Eigen::Vector3d p = rig.vehicle.telemetry().estimate.p_W;
+  EXPECT_NEAR(p.z(), 8.0, 0.2);
+  // 12 m at 1.2 m/s = 10 s at 1.5 m/s ahead (north): ~15 m, not sideways, heading held.
+  EXPECT_NEAR(p.y(), -3.0 + 15.0, 1.0);
+  EXPECT_NEAR(p.x(), 7.0, 0.1);
+  EXPECT_NEAR(rig.vehicle.last_setpoint().yaw, yaw, 1e-9);
+
+  // Below the flare height it goes straight down: no horizontal speed at touchdown.
+  bt::Tree low = rig.tree("<EmergencyDescend forward_speed=\"1.5\"/>");
+  tm.estimate.p_W.z() = 3.0;
+  rig.vehicle.advance(50 * kMs);  // the range finder reads the new height
+  EXPECT_EQ(low.tick_once(), bt::NodeStatus::kRunning);
+  EXPECT_EQ(rig.vehicle.last_setpoint().type, Setpoint::Type::kPositionXyVelocityZ);
+  EXPECT_EQ(rig.run(low), bt::NodeStatus::kSuccess);
+  EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.y(), p.y(), 0.1);
+}
+
+TEST(MissionNodes, LandingSiteSearchFliesAheadFirstAndIgnoresSitesOutOfReach) {
+  Rig rig;
+  auto& tm = rig.airborne_at({0.0, 0.0, 20.0});
+  tm.mode = FlightMode::kOffboard;
+  lsd::LandingSite home;  // the takeoff point, far behind
+  home.id = 1;
+  home.position = {-200.0, 0.0, 0.0};
+  home.confidence = 0.9;
+  rig.blackboard.set("landing_sites", std::vector<lsd::LandingSite>{home});
+  bt::Tree t = rig.tree("<LandingSiteSearch radius=\"15\"/>");
+  for (int i = 0; i < 100; ++i) {  // 5 s
+    ASSERT_EQ(t.tick_once(), bt::NodeStatus::kRunning) << "tick " << i;
+    rig.vehicle.advance(50 * kMs);
+  }
+  // The first leg heads along the heading (east) while descending to the search altitude.
+  EXPECT_GT(tm.estimate.p_W.x(), 3.0);
+  EXPECT_NEAR(tm.estimate.p_W.y(), 0.0, 0.5);
+  EXPECT_LT(tm.estimate.p_W.z(), 19.0);
+  // A site within twice the radius ends the search.
+  lsd::LandingSite near = home;
+  near.id = 2;
+  near.position = tm.estimate.p_W + Eigen::Vector3d(20.0, 0.0, 0.0);
+  rig.blackboard.set("landing_sites", std::vector<lsd::LandingSite>{home, near});
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kSuccess);
+}
+
 TEST(MissionNodes, PositionTrustedFollowsValidityAndConfidence) {
   Rig rig;
   auto& tm = rig.vehicle.mutable_telemetry();
