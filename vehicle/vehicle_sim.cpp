@@ -38,6 +38,13 @@ enum GeomKind : int { kFoot = 0, kBody = 1, kRotor = 2, kGround = 3 };
 // 400-1000 Hz for 2-30 kg bodies (ODE manual, "Soft constraint and constraint force mixing").
 constexpr double kContactErp = 0.2;
 constexpr double kContactCfm = 1e-5;
+// Penetration is corrected at most this fast (ODE's default: without limit). ERP turns a
+// contact's depth d into a separating velocity ERP d / dt — at 400 Hz a foot 0.3 m inside a
+// rock's step that the heightfield collider reports at once is 24 m/s, which threw a landed
+// vehicle 3 m up (paper-events trial 120). Non-penetration itself is a velocity constraint and
+// stops any approach speed; this only bounds the numerical push-out. ODE manual: "reducing
+// this value can help prevent popping of deeply embedded objects".
+constexpr double kContactMaxCorrectingVel = 0.2;  // [m/s]
 constexpr int kMaxContacts = 8;
 
 double tilt_of(const Eigen::Quaterniond& q) {
@@ -94,6 +101,7 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
                                        o.threading);
   dWorldSetGravity(o.world, 0.0, 0.0, -kMarsGravity);
   dWorldSetAutoDisableFlag(o.world, 0);
+  dWorldSetContactMaxCorrectingVel(o.world, kContactMaxCorrectingVel);
   o.space = dSimpleSpaceCreate(nullptr);  // insertion-ordered: deterministic pair order
   o.contacts = dJointGroupCreate(0);
   o.body = dBodyCreate(o.world);

@@ -19,6 +19,7 @@ struct ReplayArgs {
   std::uint64_t seed = 0;
   std::string digest;
   std::int64_t trial = -1;
+  std::string out;
 };
 
 int compare(const std::string& expected, const msh::scenarios::TrialRecord& r) {
@@ -39,6 +40,7 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--seed", a->seed, "trial seed (scenario mode)");
   sub.add_option("--digest", a->digest, "expected digest (scenario mode)");
   sub.add_option("--trial", a->trial, "trial index (campaign-directory mode)");
+  sub.add_option("--out", a->out, "write the re-run's trace.csv, series.csv, events.csv here");
   return [a] {
     if (fs::is_directory(a->target)) {
       if (a->trial < 0) throw msh::app::BadInput("replay of a campaign directory needs --trial K");
@@ -63,7 +65,10 @@ std::function<int()> setup(CLI::App& sub) {
       req.index = plan.index;
       req.seed = plan.seed;
       req.overrides = plan.overrides;
-      return compare(recorded, msh::scenarios::run_trial(*model, req));
+      msh::engine::Trace trace(!a->out.empty());
+      const auto r = msh::scenarios::run_trial(*model, req, &trace);
+      if (!a->out.empty()) msh::app::write_trial_outputs(a->out, trace, r);
+      return compare(recorded, r);
     }
     if (!fs::is_regular_file(a->target)) {
       throw msh::app::BadInput(a->target + ": no such scenario file or campaign directory");
@@ -71,7 +76,10 @@ std::function<int()> setup(CLI::App& sub) {
     const auto model = msh::scenarios::ScenarioModel::load(a->target);
     msh::scenarios::TrialRequest req;
     req.seed = a->seed != 0 ? a->seed : model->spec().seed;
-    return compare(a->digest, msh::scenarios::run_trial(*model, req));
+    msh::engine::Trace trace(!a->out.empty());
+    const auto r = msh::scenarios::run_trial(*model, req, &trace);
+    if (!a->out.empty()) msh::app::write_trial_outputs(a->out, trace, r);
+    return compare(a->digest, r);
   };
 }
 

@@ -12,6 +12,29 @@
 #include "reports/csv.hpp"
 #include "scenarios/simulation.hpp"
 
+namespace msh::app {
+
+void write_trial_outputs(const std::filesystem::path& dir, const engine::Trace& trace,
+                         const scenarios::TrialRecord& r) {
+  std::filesystem::create_directories(dir);
+  std::ofstream tf(dir / "trace.csv");
+  trace.write_csv(tf);
+  std::vector<std::vector<reports::CsvCell>> rows;
+  for (const auto& s : r.series) {
+    rows.push_back(
+        {s.time_s, s.x, s.y, s.z, s.est_x, s.est_y, s.est_z, s.agl, s.soc, s.voltage, s.state});
+  }
+  reports::CsvWriter::write_atomic(dir / "series.csv", montecarlo::kSeriesHeader, rows);
+  rows.clear();
+  for (const auto& e : r.events)
+    rows.push_back({e.time_s, e.source, e.name, e.state, e.detail});
+  reports::CsvWriter::write_atomic(dir / "events.csv",
+                                   {"time_s", "source", "name", "state", "detail"}, rows);
+  spdlog::info("wrote {}/trace.csv, series.csv, events.csv", dir.string());
+}
+
+}  // namespace msh::app
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -47,24 +70,7 @@ std::function<int()> setup(CLI::App& sub) {
         wall > 0 ? r.sim_time_s / wall : 0.0, r.transitions, r.incorrect_transitions,
         r.landing_verdict.c_str(), r.digest.c_str());
     if (!r.error.empty()) std::printf("error        %s\n", r.error.c_str());
-    if (!a->out.empty()) {
-      fs::create_directories(a->out);
-      std::ofstream tf(fs::path(a->out) / "trace.csv");
-      trace.write_csv(tf);
-      std::vector<std::vector<msh::reports::CsvCell>> rows;
-      for (const auto& s : r.series) {
-        rows.push_back(
-            {s.time_s, s.x, s.y, s.z, s.est_x, s.est_y, s.est_z, s.agl, s.soc, s.voltage, s.state});
-      }
-      msh::reports::CsvWriter::write_atomic(fs::path(a->out) / "series.csv",
-                                            msh::montecarlo::kSeriesHeader, rows);
-      rows.clear();
-      for (const auto& e : r.events)
-        rows.push_back({e.time_s, e.source, e.name, e.state, e.detail});
-      msh::reports::CsvWriter::write_atomic(fs::path(a->out) / "events.csv",
-                                            {"time_s", "source", "name", "state", "detail"}, rows);
-      spdlog::info("wrote {}/trace.csv, series.csv, events.csv", a->out);
-    }
+    if (!a->out.empty()) msh::app::write_trial_outputs(a->out, trace, r);
     return r.outcome == msh::scenarios::Outcome::kError ? static_cast<int>(msh::app::kExitRunFailed)
                                                         : static_cast<int>(msh::app::kExitOk);
   };

@@ -1,4 +1,5 @@
 #pragma once
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -7,14 +8,20 @@
 namespace CLI {
 class App;
 }
+namespace msh::engine {
+class Trace;
+}
+namespace msh::scenarios {
+struct TrialRecord;
+}
 
 namespace msh::app {
 
 /// Exit codes of `msh` (documented in the README).
 enum ExitCode : int {
-  kExitOk = 0,          // the job ran and succeeded
-  kExitRunFailed = 1,   // the job ran and failed (a trial error, a digest mismatch, findings)
-  kExitBadInput = 2,    // bad input or usage, or a subcommand not built yet
+  kExitOk = 0,         // the job ran and succeeded
+  kExitRunFailed = 1,  // the job ran and failed (a trial error, a digest mismatch, findings)
+  kExitBadInput = 2,   // bad input or usage, or a subcommand not built yet
 };
 
 /// Thrown by a subcommand for bad user input; main prints the message and exits 2.
@@ -37,5 +44,10 @@ std::vector<CommandSpec>& command_registry();
 struct CommandRegistrar {
   explicit CommandRegistrar(CommandSpec spec) { command_registry().push_back(std::move(spec)); }
 };
+
+/// Writes a trial's trace.csv, series.csv and events.csv into dir (`msh run --out`,
+/// `msh replay --out`).
+void write_trial_outputs(const std::filesystem::path& dir, const engine::Trace& trace,
+                         const scenarios::TrialRecord& record);
 
 }  // namespace msh::app

@@ -37,6 +37,25 @@ TEST(Flight, RestsOnGroundDisarmed) {
 
 // Resting freezes the body on the ground and wakes it for takeoff: the flight after a rest is
 // the flight without one (the only difference is the sub-mm/s creep the rest zeroes).
+// A foot found deep in the ground (a heightfield step reported at once) is pushed out at most
+// at the contact's max correcting velocity, not thrown: ERP d / dt would be 12 m/s here.
+TEST(Flight, EmbeddedFeetArePushedOutGently) {
+  const double z_rest = VehicleSim(config(preset("msh_hexacopter"))).truth().p_W.z();
+  auto c = config(preset("msh_hexacopter"));
+  c.start_on_ground = false;
+  c.start_p_W = Eigen::Vector3d(0, 0, z_rest - 0.15);
+  VehicleSim sim(c);
+  double max_up = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    sim.step_physics(engine::SimTime::from_ns(2500000));
+    max_up = std::max(max_up, sim.truth().v_W.z());
+  }
+  EXPECT_LE(max_up, 0.25);
+  EXPECT_GT(max_up, 0.05);  // it is pushed out, though
+  EXPECT_FALSE(sim.contact().crashed);
+  EXPECT_GT(sim.truth().p_W.z(), z_rest - 0.05);  // out within 1 s at 0.2 m/s
+}
+
 TEST(Flight, RestOnTheGroundThenTakeOffAsWithoutTheRest) {
   auto fly = [](bool allow_rest, bool* rested) {
     auto c = config(preset("msh_hexacopter"));
