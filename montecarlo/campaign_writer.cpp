@@ -1,5 +1,7 @@
 #include "montecarlo/campaign_writer.hpp"
 
+#include "reports/campaign_columns.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -54,41 +56,13 @@ void filter_rows(const fs::path& file, const std::string& trial_column,
 
 }  // namespace
 
-const std::vector<std::string> kEventsHeader = {"trial", "time_s", "source",
-                                                "name",  "state",  "detail"};
-const std::vector<std::string> kTransitionsHeader = {"trial", "time_s", "from",
-                                                     "to",    "event",  "correct"};
-const std::vector<std::string> kTimingHeader = {"index", "wall_time_s", "real_time_factor"};
-const std::vector<std::string> kSeriesHeader = {"time_s", "x",   "y",   "z",       "est_x", "est_y",
-                                                "est_z",  "agl", "soc", "voltage", "state"};
+const std::vector<std::string>& kEventsHeader = reports::kEventColumns;
+const std::vector<std::string>& kTransitionsHeader = reports::kTransitionColumns;
+const std::vector<std::string>& kTimingHeader = reports::kTimingColumns;
+const std::vector<std::string>& kSeriesHeader = reports::kSeriesColumns;
 
 std::vector<std::string> trials_header(const std::vector<std::string>& dispersed_names) {
-  std::vector<std::string> h = {"index",
-                                "seed",
-                                "outcome",
-                                "final_state",
-                                "injected_event",
-                                "injected_state",
-                                "injected_time_s",
-                                "fault_kind",
-                                "fault_onset_s",
-                                "fault_magnitude",
-                                "detected",
-                                "detection_latency_s",
-                                "false_alarms",
-                                "transitions",
-                                "incorrect_transitions",
-                                "waypoints",
-                                "planned_distance_m",
-                                "distance_flown_m",
-                                "mission_completion",
-                                "energy_used_wh",
-                                "landing_x",
-                                "landing_y",
-                                "landing_verdict",
-                                "sim_time_s",
-                                "digest",
-                                "error"};
+  std::vector<std::string> h = reports::kTrialColumns;
   for (const auto& d : dispersed_names)
     h.push_back("disp." + d);
   return h;

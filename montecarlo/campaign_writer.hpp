@@ -57,10 +57,11 @@ class CampaignWriter {
 };
 
 /// Header of events.csv / transitions.csv / timing.csv / series files.
-extern const std::vector<std::string> kEventsHeader;
-extern const std::vector<std::string> kTransitionsHeader;
-extern const std::vector<std::string> kTimingHeader;
-extern const std::vector<std::string> kSeriesHeader;
+/// (reports/campaign_columns.hpp holds the lists.)
+extern const std::vector<std::string>& kEventsHeader;
+extern const std::vector<std::string>& kTransitionsHeader;
+extern const std::vector<std::string>& kTimingHeader;
+extern const std::vector<std::string>& kSeriesHeader;
 
 /// Merges shard directories into `out`: rows of every file ordered by trial index, series files
 /// copied. The result is byte-identical to one unsharded run. Throws on overlapping shards or

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "reports/campaign_columns.hpp"
 #include "reports/csv.hpp"
 
 namespace msh::reports {
@@ -18,39 +19,6 @@ using nlohmann::json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-const std::vector<std::string> kTrialColumns = {"index",
-                                                "seed",
-                                                "outcome",
-                                                "final_state",
-                                                "injected_event",
-                                                "injected_state",
-                                                "injected_time_s",
-                                                "fault_kind",
-                                                "fault_onset_s",
-                                                "fault_magnitude",
-                                                "detected",
-                                                "detection_latency_s",
-                                                "false_alarms",
-                                                "transitions",
-                                                "incorrect_transitions",
-                                                "waypoints",
-                                                "planned_distance_m",
-                                                "distance_flown_m",
-                                                "mission_completion",
-                                                "energy_used_wh",
-                                                "landing_x",
-                                                "landing_y",
-                                                "landing_verdict",
-                                                "sim_time_s",
-                                                "digest",
-                                                "error"};
-const std::vector<std::string> kEventColumns = {"trial", "time_s", "source",
-                                                "name",  "state",  "detail"};
-const std::vector<std::string> kTransitionColumns = {"trial", "time_s", "from",
-                                                     "to",    "event",  "correct"};
-const std::vector<std::string> kSeriesColumns = {
-    "time_s", "x", "y", "z", "est_x", "est_y", "est_z", "agl", "soc", "voltage", "state"};
-const std::vector<std::string> kTimingColumns = {"index", "wall_time_s", "real_time_factor"};
 const std::set<std::string> kOutcomes = {"completed", "landed_early", "emergency_landed",
                                          "crash",     "hung",         "error"};
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "reports/campaign_columns.hpp"
 #include "reports/csv.hpp"
 
 namespace msh::reports::testing {
@@ -139,34 +140,9 @@ Fixture write_fixture_campaign(const fs::path& dir) {
   }
 
   // trials.csv, written with the CsvWriter (append mode, a row at a time as the runner does).
-  const std::vector<std::string> header = {"index",
-                                           "seed",
-                                           "outcome",
-                                           "final_state",
-                                           "injected_event",
-                                           "injected_state",
-                                           "injected_time_s",
-                                           "fault_kind",
-                                           "fault_onset_s",
-                                           "fault_magnitude",
-                                           "detected",
-                                           "detection_latency_s",
-                                           "false_alarms",
-                                           "transitions",
-                                           "incorrect_transitions",
-                                           "waypoints",
-                                           "planned_distance_m",
-                                           "distance_flown_m",
-                                           "mission_completion",
-                                           "energy_used_wh",
-                                           "landing_x",
-                                           "landing_y",
-                                           "landing_verdict",
-                                           "sim_time_s",
-                                           "digest",
-                                           "error",
-                                           "disp.wind_mps",
-                                           "disp.waypoints"};
+  std::vector<std::string> header = kTrialColumns;
+  header.push_back("disp.wind_mps");
+  header.push_back("disp.waypoints");
   fs::remove(dir / "trials.csv");
   {
     CsvWriter w = CsvWriter::open_append(dir / "trials.csv", header);

@@ -1,0 +1,44 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace msh::reports {
+
+/// The columns of a campaign directory's files: written by montecarlo's CampaignWriter, read
+/// by CampaignData (docs/campaign-outputs.md). One list, so writer and reader cannot drift apart.
+/// trials.csv: these, then one `disp.NAME` column per dispersed parameter.
+inline const std::vector<std::string> kTrialColumns = {"index",
+                                                       "seed",
+                                                       "outcome",
+                                                       "final_state",
+                                                       "injected_event",
+                                                       "injected_state",
+                                                       "injected_time_s",
+                                                       "fault_kind",
+                                                       "fault_onset_s",
+                                                       "fault_magnitude",
+                                                       "detected",
+                                                       "detection_latency_s",
+                                                       "false_alarms",
+                                                       "transitions",
+                                                       "incorrect_transitions",
+                                                       "waypoints",
+                                                       "planned_distance_m",
+                                                       "distance_flown_m",
+                                                       "mission_completion",
+                                                       "energy_used_wh",
+                                                       "landing_x",
+                                                       "landing_y",
+                                                       "landing_verdict",
+                                                       "sim_time_s",
+                                                       "digest",
+                                                       "error"};
+inline const std::vector<std::string> kEventColumns = {"trial", "time_s", "source",
+                                                       "name",  "state",  "detail"};
+inline const std::vector<std::string> kTransitionColumns = {"trial", "time_s", "from",
+                                                            "to",    "event",  "correct"};
+inline const std::vector<std::string> kTimingColumns = {"index", "wall_time_s", "real_time_factor"};
+inline const std::vector<std::string> kSeriesColumns = {
+    "time_s", "x", "y", "z", "est_x", "est_y", "est_z", "agl", "soc", "voltage", "state"};
+
+}  // namespace msh::reports
