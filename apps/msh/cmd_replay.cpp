@@ -42,6 +42,7 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--trial", a->trial, "trial index (campaign-directory mode)");
   sub.add_option("--out", a->out, "write the re-run's trace.csv, series.csv, events.csv here");
   return [a] {
+    if (!a->out.empty()) msh::app::prepare_out_dir("--out", a->out);
     if (fs::is_directory(a->target)) {
       if (a->trial < 0) throw msh::app::BadInput("replay of a campaign directory needs --trial K");
       const fs::path dir = a->target;

@@ -14,6 +14,15 @@
 
 namespace msh::app {
 
+void prepare_out_dir(const std::string& option, const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw BadInput(option + " '" + dir.string() + "': cannot create the directory" +
+                   (ec ? ": " + ec.message() : std::string()));
+  }
+}
+
 void write_trial_outputs(const std::filesystem::path& dir, const engine::Trace& trace,
                          const scenarios::TrialRecord& r) {
   std::filesystem::create_directories(dir);
@@ -53,6 +62,7 @@ std::function<int()> setup(CLI::App& sub) {
       ->each([a](const std::string&) { a->seed_given = true; });
   sub.add_option("--out", a->out, "write trace.csv, series.csv, events.csv here");
   return [a] {
+    if (!a->out.empty()) msh::app::prepare_out_dir("--out", a->out);
     const auto model = msh::scenarios::ScenarioModel::load(a->scenario);
     msh::scenarios::TrialRequest req;
     req.seed = a->seed_given ? a->seed : model->spec().seed;

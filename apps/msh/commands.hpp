@@ -45,6 +45,9 @@ struct CommandRegistrar {
   explicit CommandRegistrar(CommandSpec spec) { command_registry().push_back(std::move(spec)); }
 };
 
+/// Creates an output directory up front (before a long run), or throws BadInput saying why.
+void prepare_out_dir(const std::string& option, const std::filesystem::path& dir);
+
 /// Writes a trial's trace.csv, series.csv and events.csv into dir (`msh run --out`,
 /// `msh replay --out`).
 void write_trial_outputs(const std::filesystem::path& dir, const engine::Trace& trace,
