@@ -391,57 +391,76 @@ bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double wi
   if (box.empty()) return false;
   const Window s{std::max(0, box.c0 - 2 * rad), std::max(0, box.r0 - 2 * rad),
                  std::min(n, box.c1 + 2 * rad), std::min(n, box.r1 + 2 * rad)};
-  const auto sw = static_cast<std::size_t>(s.width());
-  const auto sh = static_cast<std::size_t>(s.height());
-  const std::size_t stride = sw + 1;
-  // Summed-area tables over s (integer sums: exact whatever the corner); windows are clipped
-  // to the map and to s, which only drops cells without finest data.
-  fine_sat_.assign(stride * (sh + 1), 0);
-  for (std::size_t r = 0; r < sh; ++r) {
+  // Summed-area tables over s padded by one window of zeros on every side (beyond the map and
+  // beyond s there is no finest data), so that every window of a cell of s lies inside the
+  // table: integer sums, exact, without clamping.
+  const int pw = s.width() + 2 * rad;
+  const int ph = s.height() + 2 * rad;
+  const auto stride = static_cast<std::size_t>(pw) + 1;
+  const auto sat_size = stride * (static_cast<std::size_t>(ph) + 1);
+  fine_sat_.assign(sat_size, 0);
+  for (int r = s.r0; r < s.r1; ++r) {
+    const unsigned char* src = &fine[static_cast<std::size_t>(r) * un];
+    const std::size_t at0 = static_cast<std::size_t>(r - s.r0 + rad + 1) * stride;
+    int* dst = &fine_sat_[at0];
+    const int* up = dst - stride;
     int row = 0;
-    const unsigned char* src =
-        &fine[(static_cast<std::size_t>(s.r0) + r) * un + static_cast<std::size_t>(s.c0)];
-    for (std::size_t c = 0; c < sw; ++c) {
-      row += src[c];
-      const std::size_t at = (r + 1) * stride + c + 1;
-      fine_sat_[at] = fine_sat_[at - stride] + row;
+    // Padding columns: zero cells, the running row sum stays 0, the table copies the row above.
+    for (int pc = 1; pc <= pw; ++pc) {
+      const int c = s.c0 + pc - 1 - rad;
+      if (c >= s.c0 && c < s.c1) row += src[c];
+      dst[pc] = up[pc] + row;
     }
   }
-  auto window_sum = [&](const std::vector<int>& sat, int c, int r) {
-    const auto r0 = static_cast<std::size_t>(std::max(s.r0, r - rad) - s.r0);
-    const auto r1 = static_cast<std::size_t>(std::min(s.r1 - 1, r + rad) + 1 - s.r0);
-    const auto c0 = static_cast<std::size_t>(std::max(s.c0, c - rad) - s.c0);
-    const auto c1 = static_cast<std::size_t>(std::min(s.c1 - 1, c + rad) + 1 - s.c0);
-    return sat[r1 * stride + c1] - sat[r1 * stride + c0] - sat[r0 * stride + c1] +
-           sat[r0 * stride + c0];
+  // Rows below s (padding): copy the last row so the sums stay the prefix sums.
+  for (int pr = s.height() + rad + 1; pr <= ph; ++pr) {
+    std::copy_n(&fine_sat_[static_cast<std::size_t>(pr - 1) * stride], stride,
+                &fine_sat_[static_cast<std::size_t>(pr) * stride]);
+  }
+  const auto w = static_cast<std::size_t>(2 * rad + 1);
+  // Window sum of the cell at padded position (pc, pr) (1-based table corner at pc + rad + 1).
+  auto window_sum = [&](const std::vector<int>& sat, std::size_t pc, std::size_t pr) {
+    const std::size_t hi = (pr + w) * stride;
+    const std::size_t lo = pr * stride;
+    return sat[hi + pc + w] - sat[hi + pc] - sat[lo + pc + w] + sat[lo + pc];
   };
   // Observable cells (the same float comparison as h.observed: coverage = fine / window
   // cells), then the fit cells: every cell with an observable one in its window (the max filter
-  // of the rock test), from a second table.
-  obs_sat_.assign(stride * (sh + 1), 0);
+  // of the rock test), from a second table laid out the same way.
+  obs_sat_.assign(sat_size, 0);
   bool any = false;
   for (int r = s.r0; r < s.r1; ++r) {
+    const auto pr = static_cast<std::size_t>(r - s.r0);
+    int* dst = &obs_sat_[(pr + static_cast<std::size_t>(rad) + 1) * stride];
+    const int* up = dst - stride;
     int row = 0;
-    for (int c = s.c0; c < s.c1; ++c) {
-      const int cov = window_sum(fine_sat_, c, r);
-      const bool obs =
-          everywhere_ || static_cast<float>(static_cast<double>(cov) / window_cells) >= min_cov;
-      row += obs ? 1 : 0;
-      any = any || obs;
-      const std::size_t at =
-          static_cast<std::size_t>(r - s.r0 + 1) * stride + static_cast<std::size_t>(c - s.c0) + 1;
-      obs_sat_[at] = obs_sat_[at - stride] + row;
+    for (int pc = 1; pc <= pw; ++pc) {
+      const int c = s.c0 + pc - 1 - rad;
+      if (c >= s.c0 && c < s.c1) {
+        const int cov = window_sum(fine_sat_, static_cast<std::size_t>(c - s.c0), pr);
+        const bool obs =
+            everywhere_ || static_cast<float>(static_cast<double>(cov) / window_cells) >= min_cov;
+        row += obs ? 1 : 0;
+        any = any || obs;
+      }
+      dst[pc] = up[pc] + row;
     }
   }
   if (!any) {
     return false;
   }
+  for (int pr = s.height() + rad + 1; pr <= ph; ++pr) {
+    std::copy_n(&obs_sat_[static_cast<std::size_t>(pr - 1) * stride], stride,
+                &obs_sat_[static_cast<std::size_t>(pr) * stride]);
+  }
   fit_.assign(un * un, 0);
   Window fit{n, n, 0, 0};
   for (int r = s.r0; r < s.r1; ++r) {
+    const auto pr = static_cast<std::size_t>(r - s.r0);
+    unsigned char* out = &fit_[static_cast<std::size_t>(r) * un];
     for (int c = s.c0; c < s.c1; ++c) {
-      if (window_sum(obs_sat_, c, r) > 0) {
-        fit_[static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c)] = 1;
+      if (window_sum(obs_sat_, static_cast<std::size_t>(c - s.c0), pr) > 0) {
+        out[c] = 1;
         fit.c0 = std::min(fit.c0, c);
         fit.r0 = std::min(fit.r0, r);
         fit.c1 = std::max(fit.c1, c + 1);
