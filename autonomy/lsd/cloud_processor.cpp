@@ -2,6 +2,7 @@
 #include "autonomy/lsd/cloud_processor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -46,6 +47,7 @@ struct CloudProcessor::Impl {
   pcl::VoxelGrid<pcl::PointXYZ> voxel;
   float inverse_leaf = 10.0F;
   std::vector<std::pair<unsigned, unsigned>> keys;  // (voxel index, point index)
+  std::vector<std::pair<unsigned, unsigned>> sorted;
 
   /// The voxel grid's output when no two points share a voxel: the points themselves, in
   /// ascending voxel index — exactly what pcl::VoxelGrid::applyFilter gives then (its keys, as
@@ -83,7 +85,19 @@ bool CloudProcessor::Impl::downsample_unique(const Cloud& in, Cloud* out) {
       idx += static_cast<int>(std::floor(v[a] * inv) - static_cast<float>(min_b[a])) * mul[a];
     keys.emplace_back(static_cast<unsigned>(idx), static_cast<unsigned>(i));
   }
-  std::sort(keys.begin(), keys.end());
+  // Least-significant-digit radix sort by voxel index (three 11-bit digits): with distinct
+  // indices any sort gives the one ascending order, and this one is linear.
+  sorted.resize(keys.size());
+  for (int shift = 0; shift < 33; shift += 11) {
+    std::array<unsigned, 2049> count{};
+    for (const auto& k : keys)
+      ++count[((k.first >> shift) & 2047U) + 1];
+    for (std::size_t b = 1; b < count.size(); ++b)
+      count[b] += count[b - 1];
+    for (const auto& k : keys)
+      sorted[count[(k.first >> shift) & 2047U]++] = k;
+    keys.swap(sorted);
+  }
   for (std::size_t i = 1; i < keys.size(); ++i)
     if (keys[i].first == keys[i - 1].first) return false;
   out->clear();
