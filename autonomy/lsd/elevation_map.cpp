@@ -8,10 +8,11 @@ namespace msh::autonomy::lsd {
 void ElevationCell::add(double z, double w, double ox, double oy) {
   // Weighted incremental mean and sum of squares (West 1979).
   const double new_sum_w = sum_w + w;
-  dx = static_cast<float>(dx + (ox - dx) * w / new_sum_w);
-  dy = static_cast<float>(dy + (oy - dy) * w / new_sum_w);
+  const double gain = w / new_sum_w;  // this point's share of the cell's weight
+  dx = static_cast<float>(dx + (ox - dx) * gain);
+  dy = static_cast<float>(dy + (oy - dy) * gain);
   const double delta = z - mean;
-  const double r = delta * w / new_sum_w;
+  const double r = delta * gain;
   mean += r;
   m2 += sum_w * delta * r;
   sum_w = new_sum_w;
@@ -156,6 +157,7 @@ void ElevationMap::insert(std::span<const HeightSample> samples) {
   for (int l = 0; l < levels_; ++l) {
     const Eigen::Vector2d o = origin(l);
     const double res = resolution(l);
+    const double inv_res = 1.0 / res;
     // Schoppmann 2021: a measurement updates the layers whose cells are coarse enough for its
     // uncertainty.
     const double max_sigma = params_.level_sigma_ratio * res;
@@ -165,8 +167,8 @@ void ElevationMap::insert(std::span<const HeightSample> samples) {
       if (sigma > max_sigma) {
         continue;
       }
-      const double fc = std::floor((s.p_W.x() - o.x()) / res);
-      const double fr = std::floor((s.p_W.y() - o.y()) / res);
+      const double fc = std::floor((s.p_W.x() - o.x()) * inv_res);
+      const double fr = std::floor((s.p_W.y() - o.y()) * inv_res);
       if (!(fc >= 0.0 && fr >= 0.0 && fc < cells_ && fr < cells_)) {
         continue;
       }
