@@ -28,20 +28,24 @@ enum class LandedState : std::uint8_t { kUnknown, kOnGround, kTakingOff, kInAir,
 
 /// Pose and velocity estimate from the state estimator (xVIO on the vehicle), world frame ENU.
 struct PoseEstimate {
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();                // [m]
-  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();                // [m/s]
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();     // body (FLU) to world
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();             // [m]
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();             // [m/s]
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  // body (FLU) to world
   double position_sigma = 0.0;  // 1-sigma horizontal position uncertainty [m]
   double confidence = 1.0;      // estimator self-assessed quality, 1 good .. 0 lost [-]
   double innovation = 0.0;      // normalised innovation of the latest update [-]
   bool valid = false;
+  // Set by the autonomy's NavigationFrame only: p_W is dead-reckoned on the velocity estimate
+  // (the estimator's position is no longer trusted) and still within its budget, so it can be
+  // navigated on although confidence is low. Connectors leave it false.
+  bool dead_reckoned = false;
 };
 
 /// Battery telemetry (BATTERY_STATUS on PX4).
 struct BatteryStatus {
-  double voltage = 0.0;         // pack voltage [V]
-  double current = 0.0;         // discharge current, positive out of the pack [A]
-  double state_of_charge = 0.0; // remaining charge fraction [0..1]
+  double voltage = 0.0;          // pack voltage [V]
+  double current = 0.0;          // discharge current, positive out of the pack [A]
+  double state_of_charge = 0.0;  // remaining charge fraction [0..1]
   bool valid = false;
 };
 
@@ -83,18 +87,18 @@ struct VehicleTelemetry {
 /// z forward: OpenCV's convention), with the estimated camera pose when it was taken.
 struct DepthFrame {
   TimeNs stamp = 0;
-  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();             // camera position, estimated [m]
-  Eigen::Quaterniond q_WC = Eigen::Quaterniond::Identity();   // camera to world, estimated
-  std::vector<Eigen::Vector3f> points_C;                      // [m]
+  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();            // camera position, estimated [m]
+  Eigen::Quaterniond q_WC = Eigen::Quaterniond::Identity();  // camera to world, estimated
+  std::vector<Eigen::Vector3f> points_C;                     // [m]
   float range_sigma_per_m = 0.0F;  // depth noise grows with range: sigma = k * range^2 [1/m]
 };
 
 /// Setpoint to the flight controller in OFFBOARD mode (SET_POSITION_TARGET_LOCAL_NED).
 struct Setpoint {
   enum class Type : std::uint8_t {
-    kPosition,            // p_W and yaw
-    kVelocity,            // v_W and yaw
-    kPositionXyVelocityZ, // p_W.x/y, v_W.z and yaw (the paper's takeoff control)
+    kPosition,             // p_W and yaw
+    kVelocity,             // v_W and yaw
+    kPositionXyVelocityZ,  // p_W.x/y, v_W.z and yaw (the paper's takeoff control)
   };
   Type type = Type::kPosition;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // [m]

@@ -1,6 +1,7 @@
 #include "autonomy/coordinator.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "autonomy/fsm/bt_state.hpp"
 #include "autonomy/lsd/landing_site_manager.hpp"
@@ -26,6 +27,7 @@ CoordinatorConfig CoordinatorConfig::from_params(const ParameterServer& p) {
 void Coordinator::declare_parameters(ParameterServer* params) {
   CoordinatorConfig::declare_parameters(params);
   nodes::MissionNodeConfig::declare_parameters(params);
+  DeadReckoningConfig::declare_parameters(params);
   HealthguardConfig::declare_parameters(params);
 }
 
@@ -59,11 +61,13 @@ Coordinator::Coordinator(const std::string& config_path, Connector& connector,
     : table_(fsm::TransitionTable::load_file(config_path)),
       connector_(connector),
       config_(CoordinatorConfig::from_params(params)),
+      nav_(connector, DeadReckoningConfig::from_params(params),
+           nodes::MissionNodeConfig::from_params(params).min_confidence),
       plan_(std::move(plan)),
       healthguard_(HealthguardConfig::from_params(params)),
       queue_(table_, 64) {
   if (config_.lsd_enabled) lsd_ = std::make_unique<lsd::LandingSiteManager>();
-  context_.connector = &connector_;
+  context_.connector = &nav_;
   context_.blackboard = &blackboard_;
   context_.plan = &plan_;
   context_.landing_sites = lsd_.get();
@@ -129,7 +133,7 @@ void Coordinator::dispatch_pending(TimeNs now) {
 void Coordinator::run_lsd() {
   if (!lsd_) return;
   bool updated = false;
-  while (connector_.poll_depth_frame(&frame_)) {
+  while (nav_.poll_depth_frame(&frame_)) {
     lsd_->update(frame_);
     updated = true;
   }
@@ -144,12 +148,25 @@ void Coordinator::step(TimeNs now) {
     fsm_->start(now);
     next_tick_ = now;
   }
-  // External events: Healthguard, LSD.
+  // The navigation frame first: at the switch to dead reckoning the landing-site map, built on
+  // frames posed by the drifting estimate, is dropped (NavigationFrame).
+  nav_.update();
+  if (nav_.switched() && lsd_) {
+    lsd_->clear_map();
+    blackboard_.set(nodes::keys::kLandingSites, lsd_->sites());
+  }
+  // External events: Healthguard (on the estimator's own telemetry), LSD.
   scratch_events_.clear();
   const VehicleTelemetry& tm = connector_.telemetry();
-  // The landing-site map's ground under the vehicle: the altimeter's second reference.
-  healthguard_.set_map_ground(
-      lsd_ && tm.estimate.valid ? lsd_->ground_height(tm.estimate.p_W.head<2>()) : std::nullopt);
+  const PoseEstimate& nav = nav_.telemetry().estimate;
+  // The landing-site map's ground under the vehicle: the altimeter's second reference. The map
+  // is in the navigation frame; its height is handed over in the estimator's (z offset).
+  std::optional<double> map_ground;
+  if (lsd_ && nav.valid) {
+    map_ground = lsd_->ground_height(nav.p_W.head<2>());
+    if (map_ground) *map_ground += tm.estimate.p_W.z() - nav.p_W.z();
+  }
+  healthguard_.set_map_ground(map_ground);
   healthguard_.step(now, tm, &scratch_events_);
   for (const Event& e : scratch_events_)
     queue(e, fsm::Fsm::kAnyEpoch);

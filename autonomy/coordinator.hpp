@@ -14,6 +14,7 @@
 #include "autonomy/fsm/transition_table.hpp"
 #include "autonomy/healthguard/healthguard.hpp"
 #include "autonomy/mission/mission_plan.hpp"
+#include "autonomy/navigation_frame.hpp"
 #include "autonomy/nodes/mission_context.hpp"
 #include "autonomy/params.hpp"
 
@@ -66,7 +67,9 @@ struct CoordinatorConfig {
 /// parameters, and runs them when the caller steps it (the simulator's scheduler or the
 /// vehicle's loop; it never starts a thread or reads a clock other than the Connector's).
 ///
-/// step(now): telemetry -> Healthguard -> events; depth frames -> LSD -> sites published on
+/// step(now): telemetry -> NavigationFrame (dead reckoning once the position estimate is not
+/// trusted; the trees, the LSD and the setpoints go through it; the Healthguard sees the
+/// estimator's own telemetry) -> Healthguard -> events; depth frames -> LSD -> sites published on
 /// the GlobalBlackboard (`landing_sites`) + LSD events; queued events applied to the FSM most
 /// urgent first (the table's priorities); the current state's BT ticked if due (bt_rate_hz);
 /// its Success/Failure (and events its nodes post) applied at once. Everything is reported to
@@ -118,6 +121,8 @@ class Coordinator {
   [[nodiscard]] GlobalBlackboard& blackboard() { return blackboard_; }
   /// The Healthguard.
   [[nodiscard]] const Healthguard& healthguard() const { return healthguard_; }
+  /// The navigation frame the trees and the LSD work in (dead-reckoned after the switch).
+  [[nodiscard]] const NavigationFrame& navigation() const { return nav_; }
   /// The Landing Site Manager (nullptr when disabled).
   [[nodiscard]] lsd::LandingSiteManager* landing_site_manager() { return lsd_.get(); }
   /// At most this many transitions are kept by transitions().
@@ -139,6 +144,7 @@ class Coordinator {
   fsm::TransitionTable table_;
   Connector& connector_;
   CoordinatorConfig config_;
+  NavigationFrame nav_;  // wraps connector_; what the nodes and the LSD use
   MissionPlan plan_;
   GlobalBlackboard blackboard_;
   Healthguard healthguard_;

@@ -5,6 +5,12 @@ autonomy:
   bt_rate_hz: 20.0          # BT tick rate [Hz]
   lsd:
     enabled: true
+  # Once the position estimate is not trusted (confidence < nodes.min_confidence), navigate on
+  # the integrated velocity estimate for max_s (autonomy/navigation_frame.hpp, docs/autonomy.md).
+  dead_reckoning:
+    enabled: true
+    max_s: 60.0            # [s]
+    velocity_sigma: 0.05   # assumed velocity error, sigma growth [m/s]
   nodes:
     takeoff_altitude: 5.0         # used when the plan has no takeoff waypoint [m]
     climb_speed: 1.0              # [m/s]

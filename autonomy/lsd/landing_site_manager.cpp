@@ -376,6 +376,16 @@ bool LandingSiteManager::end_search(TimeNs now, Event* event) {
   return false;
 }
 
+void LandingSiteManager::clear_map() {
+  Impl& m = *impl_;
+  m.map.clear();
+  m.segmenter.segment(m.map, &m.grid);  // an empty hazard layer, consistent with the map
+  m.recent.clear();
+  m.site_points.clear();
+  m.rejected_xy.clear();
+  sites_.clear();
+}
+
 std::vector<Event> LandingSiteManager::take_events() {
   std::vector<Event> out;
   out.swap(impl_->events);

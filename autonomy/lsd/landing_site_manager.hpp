@@ -62,6 +62,12 @@ class LandingSiteManager {
   /// writes it to *event when given).
   bool end_search(TimeNs now, Event* event = nullptr);
 
+  /// Forgets everything placed in the world frame: the elevation map, hazards, sites, their raw
+  /// points and the places of rejected sites (the world frame changed, e.g. the Coordinator
+  /// switched to dead reckoning). Rejected ids stay rejected, ids are never reused, a search
+  /// in progress and queued events are kept.
+  void clear_map();
+
   /// Drains the queued events, oldest first.
   [[nodiscard]] std::vector<Event> take_events();
 

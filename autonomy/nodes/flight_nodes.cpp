@@ -50,13 +50,14 @@ class HealthCheck final : public bt::ConditionNode {
   MissionContext* ctx_;
 };
 
-/// True when the position estimate can be navigated on: valid and at least `min_confidence`.
+/// True when the position estimate can be navigated on: valid and at least `min_confidence`,
+/// or dead-reckoned within its budget (NavigationFrame: p_W is then the dead-reckoned position).
 bool position_trusted(const VehicleTelemetry& t, double min_confidence) {
-  return t.estimate.valid && t.estimate.confidence >= min_confidence;
+  return t.estimate.valid && (t.estimate.dead_reckoned || t.estimate.confidence >= min_confidence);
 }
 
 /// PositionTrusted [min_confidence]: the position estimate is valid and confident enough to
-/// fly to a place (a fallback landing site) on it.
+/// fly to a place (a fallback landing site) on it, or dead-reckoned within its budget.
 class PositionTrusted final : public bt::ConditionNode {
  public:
   PositionTrusted(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
