@@ -282,7 +282,12 @@ class DescendBase : public MissionAction {
       hold(tm().estimate.p_W);
       return NodeStatus::kSuccess;
     }
-    untrusted_ = untrusted_ || !position_trusted(tm(), cfg().min_confidence);
+    // Dead-reckoned (NavigationFrame): the flight controller still holds position on the
+    // diverging estimate, corrected once per tick, so a position hold carries a sawtooth of
+    // drift x tick period into the touchdown; holding zero velocity (which the dead reckoning
+    // itself trusts) is exact to the velocity error. The tree still flies to sites on p_W.
+    untrusted_ =
+        untrusted_ || !position_trusted(tm(), cfg().min_confidence) || tm().estimate.dead_reckoned;
     const bool fast = rapid_ && agl > cfg().emergency_flare_agl;
     const bool glide = fast && forward_speed_ > 0.0;
     Setpoint sp;
