@@ -4,7 +4,7 @@ endif()
 # Whole trials: slower than unit tests (seconds each), label integration.
 msh_test(trial_tests
   SOURCES trial_test.cpp
-  LIBS msh_scenarios
+  LIBS msh_scenarios msh_montecarlo
   LABELS integration)
 
 # SITL endpoint vs the hardware Connector (tests/integration/sitl, owned by the SITL work).

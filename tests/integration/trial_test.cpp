@@ -2,9 +2,12 @@
 // fault detection, determinism.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 
+#include "montecarlo/campaign_spec.hpp"
 #include "scenarios/simulation.hpp"
 #include "scenarios/transition_oracle.hpp"
 
@@ -161,6 +164,56 @@ TEST(Trial, SameSeedSameDigestDifferentSeedDifferentDigest) {
   y.join();
   EXPECT_EQ(t1.digest, a.digest);
   EXPECT_EQ(t2.digest, a.digest);
+}
+
+// paper-health trials whose estimator diverges (error growing at 1.8-2.0 m/s in one direction,
+// the velocity estimate good) and which crashed on unsafe ground before the NavigationFrame:
+// the EmergencyLand tree could only descend in place on the untrusted estimate. Dead reckoning
+// on the velocity lets it look for and fly to a site. The same trial with dead reckoning off
+// (a copy of default.yaml with autonomy.dead_reckoning.enabled false) still crashes, so the
+// test sees the mechanism, not a lucky change elsewhere.
+TrialRecord run_campaign_trial(const std::string& scenario, std::uint64_t index) {
+  const auto spec = montecarlo::load_campaign_spec(kData + "campaigns/paper-health.yaml");
+  const auto plan = montecarlo::plan_trial(spec, index);
+  const auto model = ScenarioModel::load(scenario);
+  TrialRequest req;
+  req.index = plan.index;
+  req.seed = plan.seed;
+  req.overrides = plan.overrides;
+  return run_trial(*model, req);
+}
+
+std::string default_without_dead_reckoning() {
+  std::ifstream in(kData + "default.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto replace = [&text](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("default.yaml: no '" + from + "'");
+    text.replace(at, from.size(), to);
+  };
+  replace("preset: ../../vehicle", "preset: " + kData + "../../vehicle");
+  replace("mission: plans/", "mission: " + kData + "plans/");
+  replace("config: ../../autonomy", "config: " + kData + "../../autonomy");
+  replace("  params:\n", "  params:\n    autonomy.dead_reckoning.enabled: false\n");
+  const std::string path = ::testing::TempDir() + "msh_default_no_dr.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Trial, DivergingEstimatorLandsSafelyOnDeadReckoning) {
+  for (const std::uint64_t index : {36U, 66U}) {
+    const TrialRecord r = run_campaign_trial(kData + "default.yaml", index);
+    ASSERT_EQ(r.fault_kind, "estimator.degraded") << index;
+    EXPECT_EQ(r.outcome, Outcome::kEmergencyLanded) << index << ": " << describe(r);
+    EXPECT_EQ(r.landing_verdict, "safe") << index << ": " << describe(r);
+    EXPECT_EQ(r.incorrect_transitions, 0) << index;
+    EXPECT_EQ(r.false_alarms, 0) << index << ": " << describe(r);
+  }
+  const TrialRecord off = run_campaign_trial(default_without_dead_reckoning(), 66);
+  EXPECT_EQ(off.outcome, Outcome::kCrash) << describe(off);
+  EXPECT_EQ(off.landing_verdict, "unsafe");
 }
 
 }  // namespace
