@@ -50,13 +50,14 @@ class HealthCheck final : public bt::ConditionNode {
   MissionContext* ctx_;
 };
 
-/// True when the position estimate can be navigated on: valid and at least `min_confidence`.
+/// True when the position estimate can be navigated on: valid and at least `min_confidence`,
+/// or dead-reckoned within its budget (NavigationFrame: p_W is then the dead-reckoned position).
 bool position_trusted(const VehicleTelemetry& t, double min_confidence) {
-  return t.estimate.valid && t.estimate.confidence >= min_confidence;
+  return t.estimate.valid && (t.estimate.dead_reckoned || t.estimate.confidence >= min_confidence);
 }
 
 /// PositionTrusted [min_confidence]: the position estimate is valid and confident enough to
-/// fly to a place (a fallback landing site) on it.
+/// fly to a place (a fallback landing site) on it, or dead-reckoned within its budget.
 class PositionTrusted final : public bt::ConditionNode {
  public:
   PositionTrusted(const std::string& name, const bt::NodeConfig& config, MissionContext* ctx)
@@ -281,7 +282,12 @@ class DescendBase : public MissionAction {
       hold(tm().estimate.p_W);
       return NodeStatus::kSuccess;
     }
-    untrusted_ = untrusted_ || !position_trusted(tm(), cfg().min_confidence);
+    // Dead-reckoned (NavigationFrame): the flight controller still holds position on the
+    // diverging estimate, corrected once per tick, so a position hold carries a sawtooth of
+    // drift x tick period into the touchdown; holding zero velocity (which the dead reckoning
+    // itself trusts) is exact to the velocity error. The tree still flies to sites on p_W.
+    untrusted_ =
+        untrusted_ || !position_trusted(tm(), cfg().min_confidence) || tm().estimate.dead_reckoned;
     const bool fast = rapid_ && agl > cfg().emergency_flare_agl;
     const bool glide = fast && forward_speed_ > 0.0;
     Setpoint sp;
