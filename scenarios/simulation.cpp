@@ -122,6 +122,29 @@ class Simulation final : public autonomy::CoordinatorObserver {
     trace_->event(SimTime::from_ns(c.stamp), "bt", c.path, autonomy::bt::to_string(c.status));
   }
 
+  /// The autonomy's navigation frame switching to dead reckoning, and its budget running out,
+  /// as events of their own (trace and events.csv): not FSM events, but what a reviewer of an
+  /// estimator-failure trial needs to see.
+  void note_navigation(SimTime now) {
+    const autonomy::NavigationFrame& nav = coordinator_->navigation();
+    if (nav.dead_reckoning() == nav_dead_reckoning_ && nav.trusted() == nav_trusted_) return;
+    const char* name = nullptr;
+    const char* detail = nullptr;
+    if (nav.dead_reckoning() && !nav_dead_reckoning_) {
+      name = "DeadReckoningStarted";
+      detail = nav.trusted() ? "position estimate not trusted: dead reckoning on the velocity "
+                               "estimate; landing-site map cleared"
+                             : "position estimate not trusted and no velocity to integrate";
+    } else {
+      name = "DeadReckoningExpired";
+      detail = "dead reckoning past its budget or the estimate invalid: position not trusted";
+    }
+    nav_dead_reckoning_ = nav.dead_reckoning();
+    nav_trusted_ = nav.trusted();
+    trace_->event(now, "navigation", name, detail);
+    rec_.events.push_back({now.seconds(), "navigation", name, state_, detail});
+  }
+
   void on_event(const autonomy::Event& e, bool known) override {
     const SimTime t = SimTime::from_ns(e.stamp);
     trace_->event(t, source_name(e.source), e.name, e.detail);
@@ -241,6 +264,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
       inject(now);
       conn_->refresh(now);
       coordinator_->step(now.ns());
+      note_navigation(now);
       check_end(now);
     });
     sched_.add_periodic("record", Period::hz(r.trace_hz), kPhaseRecord, [this](SimTime now) {
@@ -432,6 +456,8 @@ class Simulation final : public autonomy::CoordinatorObserver {
   std::vector<bool> injected_;
   TrialRecord rec_;
   std::string state_;
+  bool nav_dead_reckoning_ = false;
+  bool nav_trusted_ = false;
   SimTime state_entered_;
   SimTime last_physics_;
   bool first_physics_ = true;

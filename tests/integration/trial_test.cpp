@@ -210,10 +210,21 @@ TEST(Trial, DivergingEstimatorLandsSafelyOnDeadReckoning) {
     EXPECT_EQ(r.landing_verdict, "safe") << index << ": " << describe(r);
     EXPECT_EQ(r.incorrect_transitions, 0) << index;
     EXPECT_EQ(r.false_alarms, 0) << index << ": " << describe(r);
+    // The switch is on record, before the Healthguard's StateEstimatorFailure.
+    double started = -1.0;
+    double failure = -1.0;
+    for (const auto& e : r.events) {
+      if (e.name == "DeadReckoningStarted" && started < 0) started = e.time_s;
+      if (e.name == "StateEstimatorFailure" && failure < 0) failure = e.time_s;
+    }
+    EXPECT_GE(started, 0.0) << index;
+    EXPECT_LT(started, failure) << index;
   }
   const TrialRecord off = run_campaign_trial(default_without_dead_reckoning(), 66);
   EXPECT_EQ(off.outcome, Outcome::kCrash) << describe(off);
   EXPECT_EQ(off.landing_verdict, "unsafe");
+  for (const auto& e : off.events)
+    EXPECT_NE(e.name, "DeadReckoningStarted");
 }
 
 }  // namespace
