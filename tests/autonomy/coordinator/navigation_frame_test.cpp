@@ -45,6 +45,17 @@ struct Script {
   }
 };
 
+/// Steps the script and the frame at 20 Hz over [from, to]; returns the last stamp.
+TimeNs run(const Script& s, FakeConnector* fc, NavigationFrame* nav, TimeNs from, TimeNs to) {
+  TimeNs last = from;
+  for (TimeNs t = from; t <= to; t += 50 * kMs) {
+    s.apply(fc, t);
+    nav->update();
+    last = t;
+  }
+  return last;
+}
+
 DeadReckoningConfig defaults() {
   return DeadReckoningConfig{};
 }
@@ -53,10 +64,7 @@ TEST(NavigationFrame, PassesThroughWhileTrusted) {
   FakeConnector fc;
   NavigationFrame nav(fc, defaults(), 0.5);
   const Script s;
-  for (TimeNs t = 0; t < 11 * kS; t += 50 * kMs) {
-    s.apply(&fc, t);
-    nav.update();
-  }
+  run(s, &fc, &nav, 0, 11 * kS - 50 * kMs);
   EXPECT_FALSE(nav.dead_reckoning());
   EXPECT_FALSE(nav.telemetry().estimate.dead_reckoned);
   // The drift that started at 10 s is not known yet: the estimate is passed as it is.
@@ -104,10 +112,7 @@ TEST(NavigationFrame, DeadReckonsOnVelocityAndShiftsSetpointsWithTheDrift) {
   EXPECT_NEAR((fc.last_setpoint().p_W - Eigen::Vector3d(5.0, 23.0, 10.0)).norm(), 0.0, 1e-6);
   EXPECT_EQ(fc.last_setpoint().v_W, sp.v_W);
   // One second later the drift is 1 m larger, and so is the shift of the same target.
-  for (t += 50 * kMs; t <= 31 * kS; t += 50 * kMs) {
-    s.apply(&fc, t);
-    nav.update();
-  }
+  run(s, &fc, &nav, t + 50 * kMs, 31 * kS);
   nav.send_setpoint(sp);
   EXPECT_NEAR((fc.last_setpoint().p_W - Eigen::Vector3d(5.0, 24.0, 10.0)).norm(), 0.0, 1e-6);
 }
@@ -116,12 +121,7 @@ TEST(NavigationFrame, RePosesDepthFramesAndDropsThoseFromBeforeTheSwitch) {
   FakeConnector fc;
   NavigationFrame nav(fc, defaults(), 0.5);
   const Script s;
-  TimeNs t = 0;
-  for (; t <= 20 * kS; t += 50 * kMs) {
-    s.apply(&fc, t);
-    nav.update();
-  }
-  t -= 50 * kMs;
+  const TimeNs t = run(s, &fc, &nav, 0, 20 * kS);
   const Eigen::Vector3d cam(0.1, 0.0, -0.05);
   DepthFrame before;
   before.stamp = s.untrusted_from - 100 * kMs;
@@ -152,10 +152,7 @@ TEST(NavigationFrame, BudgetEndsTheTrust) {
   c.max_s = 20.0;
   NavigationFrame nav(fc, c, 0.5);
   const Script s;
-  for (TimeNs t = 0; t <= 32 * kS; t += 50 * kMs) {
-    s.apply(&fc, t);
-    nav.update();
-  }
+  run(s, &fc, &nav, 0, 32 * kS);
   EXPECT_TRUE(nav.telemetry().estimate.dead_reckoned);  // 20 s after the switch at 12 s
   s.apply(&fc, 32 * kS + 50 * kMs);
   nav.update();
@@ -167,21 +164,14 @@ TEST(NavigationFrame, AnInvalidEstimateEndsTheTrustForGood) {
   FakeConnector fc;
   NavigationFrame nav(fc, defaults(), 0.5);
   const Script s;
-  TimeNs t = 0;
-  for (; t <= 15 * kS; t += 50 * kMs) {
-    s.apply(&fc, t);
-    nav.update();
-  }
+  const TimeNs t = run(s, &fc, &nav, 0, 15 * kS) + 50 * kMs;
   ASSERT_TRUE(nav.telemetry().estimate.dead_reckoned);
   const Eigen::Vector3d held = nav.telemetry().estimate.p_W;
   fc.advance_to(t);
   fc.mutable_telemetry().estimate.valid = false;
   nav.update();
   EXPECT_FALSE(nav.telemetry().estimate.valid);
-  for (t += 50 * kMs; t <= 18 * kS; t += 50 * kMs) {
-    s.apply(&fc, t);
-    nav.update();
-  }
+  run(s, &fc, &nav, t + 50 * kMs, 18 * kS);
   EXPECT_FALSE(nav.telemetry().estimate.dead_reckoned);
   EXPECT_EQ(nav.telemetry().estimate.p_W, held);  // nothing integrated over the gap
 }
@@ -194,10 +184,7 @@ TEST(NavigationFrame, NeverSwitchesWhenDisabledOrDisarmed) {
     NavigationFrame nav(fc, c, 0.5);
     Script s;
     s.armed = enabled ? false : true;  // enabled but disarmed, or armed but disabled
-    for (TimeNs t = 0; t <= 20 * kS; t += 50 * kMs) {
-      s.apply(&fc, t);
-      nav.update();
-    }
+    run(s, &fc, &nav, 0, 20 * kS);
     EXPECT_FALSE(nav.dead_reckoning()) << enabled;
     EXPECT_EQ(nav.telemetry().estimate.p_W, fc.telemetry().estimate.p_W);
   }
