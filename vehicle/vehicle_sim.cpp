@@ -60,7 +60,12 @@ struct VehicleSim::Ode {
   dBodyID body = nullptr;
   dGeomID ground_plane = nullptr;
   std::unique_ptr<OdeTerrain::Geom> terrain_geom;
+  // The vehicle's collision shapes are not attached to the body: ODE's step would re-pose every
+  // attached geom (11 of them, with a lock each) at every step, ~200 instructions a geom, while
+  // collide() needs them only near the ground. collide() poses them from the body there, with
+  // ODE's own formula for a geom offset from its body (dxGeom::computePosr).
   std::vector<dGeomID> vehicle_geoms;
+  std::vector<Eigen::Vector3d> geom_offsets_B;
   // A world without its own threading implementation steps through ODE's process-wide default
   // one, which is not safe when several trials step at once (seen: "ODE INTERNAL ERROR 1:
   // current_job->m_dependencies_count != 0" with -j2). Each world gets a self-threaded one.
@@ -114,10 +119,9 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
   // Collision shapes: feet (spheres), the body box, and a thin disc per rotor.
   const auto& g = params_.gear;
   auto attach = [&](dGeomID geom, const Eigen::Vector3d& offset, GeomKind kind) {
-    dGeomSetBody(geom, o.body);
-    dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
     dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::intptr_t>(kind)));
     o.vehicle_geoms.push_back(geom);
+    o.geom_offsets_B.push_back(offset);
   };
   double lowest_foot = 0.0;
   for (const auto& f : g.feet_B) {
@@ -236,6 +240,24 @@ void VehicleSim::apply_forces(double dt) {
   dBodyAddForce(b, drag.x(), drag.y(), drag.z());
 }
 
+void VehicleSim::pose_geoms() {
+  Ode& o = *ode_;
+  const dReal* p = dBodyGetPosition(o.body);
+  const dReal* r = dBodyGetRotation(o.body);  // 3 x 4, row-major
+  for (std::size_t k = 0; k < o.vehicle_geoms.size(); ++k) {
+    const Eigen::Vector3d& f = o.geom_offsets_B[k];
+    // ODE's dxGeom::computePosr: pos = R offset + p (dMultiply0_331, then the sum), and the
+    // rotation R (the shapes have no offset rotation).
+    double w[3];
+    for (int i = 0; i < 3; ++i) {
+      w[i] = r[4 * i] * f.x() + r[4 * i + 1] * f.y() + r[4 * i + 2] * f.z();
+      w[i] += p[i];
+    }
+    dGeomSetPosition(o.vehicle_geoms[k], w[0], w[1], w[2]);
+    dGeomSetRotation(o.vehicle_geoms[k], r);
+  }
+}
+
 void VehicleSim::collide() {
   contact_this_step_ = false;
   // Far above the terrain nothing can touch: skip the narrow phase entirely.
@@ -251,6 +273,7 @@ void VehicleSim::collide() {
   if (low > top + 0.05) return;
   Ode& o = *ode_;
   const dGeomID ground = terrain_ != nullptr ? o.terrain_geom->geom() : o.ground_plane;
+  pose_geoms();
   dContactGeom cg[kMaxContacts];
   for (dGeomID g : o.vehicle_geoms) {
     // Per-shape cull: skip a shape whose bounding box is above the terrain under it (most

@@ -120,6 +120,8 @@ class VehicleSim {
  private:
   struct Ode;
   void apply_forces(double dt);
+  /// Places the (body-less) collision shapes where the body's pose puts them.
+  void pose_geoms();
   void collide();
   void read_truth();
   void check_contacts(const Eigen::Vector3d& v_before, double dt);
