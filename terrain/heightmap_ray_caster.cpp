@@ -16,6 +16,8 @@ struct RayConsts {
   double du, dv;      // unit direction's x, y over the cell size
   double lox, loy;    // grid origin [m]
   double res;         // cell size [m]
+  double inv_res;     // 1 / res, used instead of dividing when res is a power of two
+  bool pow2;          // res is a power of two: x / res == x * inv_res exactly
 };
 
 // Ray z minus surface height in patch (i, j) over [ta, tb]: its first root, if any, in *t_hit.
@@ -29,8 +31,10 @@ bool solve_patch(const Heightmap& hm, int i, int j, double ta, double tb, const 
   const double h01 = hm.cell(i, j + 1);
   const double h11 = hm.cell(i + 1, j + 1);
   const double res = r.res;
-  const double u0 = (r.ox - (r.lox + i * res)) / res;
-  const double v0 = (r.oy - (r.loy + j * res)) / res;
+  const double u0 =
+      r.pow2 ? (r.ox - (r.lox + i * res)) * r.inv_res : (r.ox - (r.lox + i * res)) / res;
+  const double v0 =
+      r.pow2 ? (r.oy - (r.loy + j * res)) * r.inv_res : (r.oy - (r.loy + j * res)) / res;
   const double du = r.du;
   const double dv = r.dv;
   const double e = h00 - h10 - h01 + h11;
@@ -94,6 +98,17 @@ bool clip(double o, double d, double lo, double hi, double& t0, double& t1) {
   return t0 <= t1;
 }
 
+// clip() with lo - o and hi - o given.
+bool clip_rel(double lo_rel, double hi_rel, double d, double& t0, double& t1) {
+  if (d == 0.0) return lo_rel <= 0.0 && hi_rel >= 0.0;
+  double a = lo_rel / d;
+  double b = hi_rel / d;
+  if (a > b) std::swap(a, b);
+  t0 = std::max(t0, a);
+  t1 = std::min(t1, b);
+  return t0 <= t1;
+}
+
 // floor(x) clamped to [lo, hi], for 0 <= lo <= hi (truncation is floor there).
 int floor_clamp(double x, int lo, int hi) {
   return static_cast<int>(std::clamp(x, static_cast<double>(lo), static_cast<double>(hi)));
@@ -109,6 +124,10 @@ HeightmapRayCaster::HeightmapRayCaster(const Heightmap& heightmap) : heightmap_(
   z_max_ = range.y();
   eps_ = 1e-6 * (1.0 + std::max(std::abs(z_min_), std::abs(z_max_)));
   inv_res_ = 1.0 / heightmap_.resolution();
+  // A power-of-two cell size (0.25, 0.5, 1 m...): dividing by it and multiplying by its
+  // reciprocal are the same correctly rounded operation, so the caster multiplies.
+  int exponent = 0;
+  pow2_res_ = std::frexp(heightmap_.resolution(), &exponent) == 0.5;
   inv_block_ = 1.0 / (kBlock * heightmap_.resolution());
   cell_max_.resize(static_cast<std::size_t>(cols - 1) * static_cast<std::size_t>(rows - 1));
   for (int r = 0; r + 1 < rows; ++r) {
@@ -143,6 +162,18 @@ HeightmapRayCaster::Origin HeightmapRayCaster::prepare(const Eigen::Vector3d& or
   // Inside the grid (the ray's parameter interval then starts at 0) and below the surface.
   o.below = o.valid && heightmap_.contains(origin.x(), origin.y()) &&
             origin.z() <= heightmap_.height_at(origin.x(), origin.y());
+  // The origin's max_range square strictly inside the grid: clipping a unit-direction ray to
+  // the grid's xy extent leaves [0, max_range] unchanged (the exit parameters are farther than
+  // max_range), so cast_from skips those four divisions. The margin covers a unit vector's
+  // components rounding a hair above 1.
+  const Eigen::Vector2d lo = heightmap_.min_xy();
+  const Eigen::Vector2d hi = heightmap_.max_xy();
+  const double reach = max_range * (1.0 + 1e-9) + 1e-9;
+  o.inside = o.valid && origin.x() - lo.x() > reach && hi.x() - origin.x() > reach &&
+             origin.y() - lo.y() > reach && hi.y() - origin.y() > reach;
+  // The slab's ends relative to the origin, as clip() forms them.
+  o.slab_lo = (z_min_ - eps_) - origin.z();
+  o.slab_hi = (z_max_ + eps_) - origin.z();
   return o;
 }
 
@@ -184,16 +215,28 @@ RayHit HeightmapRayCaster::cast_from(const Origin& org, const Eigen::Vector3d& d
   // below the surface hits at its entry).
   double t0 = 0.0;
   double t1 = org.max_range;
-  if (!clip(ox, dx, lo.x(), hi.x(), t0, t1) || !clip(oy, dy, lo.y(), hi.y(), t0, t1)) {
+  if (!org.inside &&
+      (!clip(ox, dx, lo.x(), hi.x(), t0, t1) || !clip(oy, dy, lo.y(), hi.y(), t0, t1))) {
     return none;
   }
   // Below the surface at the first point inside the grid: hit there.
   if (t0 == 0.0 && org.below) return RayHit{origin, 0.0, true};
   // Only the slab z_min <= z <= z_max can hold a hit.
   const double eps = eps_;
-  if (!clip(oz, dz, z_min_ - eps, z_max_ + eps, t0, t1)) return none;
+  if (!clip_rel(org.slab_lo, org.slab_hi, dz, t0, t1)) return none;
 
-  const RayConsts rc{ox, oy, oz, dz, dx / res, dy / res, lo.x(), lo.y(), res};
+  const bool pow2 = pow2_res_;
+  const RayConsts rc{ox,
+                     oy,
+                     oz,
+                     dz,
+                     pow2 ? dx * inv_res_ : dx / res,
+                     pow2 ? dy * inv_res_ : dy / res,
+                     lo.x(),
+                     lo.y(),
+                     res,
+                     inv_res_,
+                     pow2};
   const int pc = hm.cols() - 1;
   const int pr = hm.rows() - 1;
   const int bc = block_cols_;

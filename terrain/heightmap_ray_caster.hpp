@@ -37,8 +37,11 @@ class HeightmapRayCaster final : public RayCaster {
   struct Origin {
     Eigen::Vector3d p;
     double max_range = 0.0;
-    bool valid = false;  // finite origin, max_range >= 0
-    bool below = false;  // inside the grid's xy extent and at or below the surface
+    bool valid = false;    // finite origin, max_range >= 0
+    bool below = false;    // inside the grid's xy extent and at or below the surface
+    bool inside = false;   // every point within max_range lies inside the grid's xy extent
+    double slab_lo = 0.0;  // (z_min - eps) - origin z [m]
+    double slab_hi = 0.0;  // (z_max + eps) - origin z [m]
   };
   [[nodiscard]] Origin prepare(const Eigen::Vector3d& origin, double max_range) const;
   [[nodiscard]] RayHit cast_from(const Origin& origin, const Eigen::Vector3d& direction) const;
@@ -48,6 +51,7 @@ class HeightmapRayCaster final : public RayCaster {
   double z_max_ = 0.0;
   double eps_ = 0.0;        // slack of the max-height tests [m]
   double inv_res_ = 1.0;    // 1 / cell size
+  bool pow2_res_ = false;   // the cell size is a power of two
   double inv_block_ = 1.0;  // 1 / block size
   int block_cols_ = 0;
   int block_rows_ = 0;

@@ -382,6 +382,44 @@ TEST(HeightmapRayCasterReference, BatchIsIdenticalToSingleCasts) {
   }
 }
 
+// Frames whose whole max range lies inside the grid (the caster then skips the xy clip), on a
+// power-of-two cell size (it multiplies by the reciprocal) and on one that is not (it divides):
+// hits identical to the reference's, which clips and divides everywhere.
+TEST(HeightmapRayCasterReference, ShortRangeFramesInsideTheGridAreIdentical) {
+  for (const Heightmap& hm : {mars(4), bumpy(161, 0.3)}) {
+    const HeightmapRayCaster fast(hm);
+    const ReferenceCaster ref(hm);
+    engine::Rng rng(18);
+    const Eigen::Vector2d mid = 0.5 * (hm.min_xy() + hm.max_xy());
+    int hits = 0;
+    for (int frame = 0; frame < 12; ++frame) {
+      const double range = rng.uniform(4.0, 15.0);
+      const double half =
+          0.5 * std::min(hm.max_xy().x() - hm.min_xy().x(), hm.max_xy().y() - hm.min_xy().y());
+      const double span = half - range - 1.0;
+      ASSERT_GT(span, 0.0);
+      const Eigen::Vector3d o(mid.x() + rng.uniform(-span, span),
+                              mid.y() + rng.uniform(-span, span),
+                              hm.height_at(mid.x(), mid.y()) + rng.uniform(1.0, 8.0));
+      std::vector<Eigen::Vector3d> dirs;
+      for (int k = 0; k < 600; ++k) {
+        dirs.push_back(Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 0.2))
+                           .normalized());
+      }
+      dirs.emplace_back(0.0, 0.0, -1.0);  // zero x and y
+      dirs.emplace_back(1.0, 0.0, -0.3);  // zero y
+      std::vector<RayHit> out(dirs.size());
+      fast.cast_batch(o, dirs, range, out);
+      for (std::size_t i = 0; i < dirs.size(); ++i) {
+        ASSERT_TRUE(identical(out[i], ref.cast(o, dirs[i], range))) << frame << " " << i;
+        ASSERT_TRUE(identical(out[i], fast.cast(o, dirs[i], range))) << frame << " " << i;
+        hits += out[i].hit ? 1 : 0;
+      }
+    }
+    EXPECT_GT(hits, 1000);  // the frames see terrain
+  }
+}
+
 // Independent of the reference: a hit lies on the surface, and a dense march finds the ray
 // above the surface everywhere before it (a missed earlier crossing would show).
 TEST(HeightmapRayCasterReference, HitsAreTheFirstSurfaceCrossingOfADenseMarch) {
