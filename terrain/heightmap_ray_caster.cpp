@@ -98,6 +98,14 @@ bool clip(double o, double d, double lo, double hi, double& t0, double& t1) {
   return t0 <= t1;
 }
 
+// Two doubles in one register (SSE2 on x86-64, NEON on aarch64).
+using V2 = double __attribute__((vector_size(16)));
+
+void store2(double* dst, V2 v) {
+  dst[0] = v[0];
+  dst[1] = v[1];
+}
+
 // clip() with lo - o and hi - o given.
 bool clip_rel(double lo_rel, double hi_rel, double d, double& t0, double& t1) {
   if (d == 0.0) return lo_rel <= 0.0 && hi_rel >= 0.0;
@@ -186,8 +194,95 @@ void HeightmapRayCaster::cast_batch(const Eigen::Vector3d& origin,
                                     std::span<const Eigen::Vector3d> directions, double max_range,
                                     std::span<RayHit> hits) const {
   const Origin o = prepare(origin, max_range);
-  for (std::size_t i = 0; i < directions.size(); ++i)
-    hits[i] = cast_from(o, directions[i]);
+  if (!o.inside || o.below) {
+    for (std::size_t i = 0; i < directions.size(); ++i)
+      hits[i] = cast_from(o, directions[i]);
+    return;
+  }
+  // The common case (a camera frame over the grid, above the surface): every ray's set-up of
+  // cast_from — length, unit direction, reciprocals, the slab clip — in one branch-free pass over
+  // a chunk of rays, which the compiler vectorises and whose divisions overlap; then the
+  // traversals. The same operations as cast_from, so the same hits (tested).
+  constexpr std::size_t kChunk = 64;  // even
+  alignas(16) double len[kChunk];
+  alignas(16) double ux[kChunk];
+  alignas(16) double uy[kChunk];
+  alignas(16) double uz[kChunk];
+  alignas(16) double ix[kChunk];
+  alignas(16) double iy[kChunk];
+  alignas(16) double iz[kChunk];
+  alignas(16) double ta[kChunk];
+  alignas(16) double tb[kChunk];
+  const double slab_lo = o.slab_lo;
+  const double slab_hi = o.slab_hi;
+  const double t_max = o.max_range;
+  for (std::size_t start = 0; start < directions.size(); start += kChunk) {
+    const std::size_t m = std::min(kChunk, directions.size() - start);
+    const Eigen::Vector3d* dir = directions.data() + start;
+    for (std::size_t k = 0; k < m; ++k)
+      len[k] = dir[k].norm();
+    // Two rays at a time in GCC vector types (SSE2 / NEON lanes: the same IEEE operations as
+    // scalar code, so the same values). The divisions are done whatever their operands (a zero
+    // component gives an infinity or a NaN that the selects drop), where cast_from divides only
+    // when it uses the result. An odd last ray fills both lanes; the arrays have room for it.
+    for (std::size_t k = 0; k < m; k += 2) {
+      const std::size_t k1 = std::min(k + 1, m - 1);
+      const V2 x = {dir[k].x(), dir[k1].x()};
+      const V2 y = {dir[k].y(), dir[k1].y()};
+      const V2 z = {dir[k].z(), dir[k1].z()};
+      const V2 l = {len[k], len[k1]};
+      const V2 zero = {0.0, 0.0};
+      const V2 inf = {kInf, kInf};
+      const V2 dx = x / l;
+      const V2 dy = y / l;
+      const V2 dz = z / l;
+      const V2 rx = l / x;
+      const V2 ry = l / y;
+      const V2 rz = l / z;
+      const V2 vix = dx != zero ? rx : inf;
+      const V2 viy = dy != zero ? ry : inf;
+      const V2 viz = dz != zero ? rz : inf;
+      // clip_rel(slab_lo, slab_hi, dz, 0, max_range); a zero dz is decided in the second pass.
+      const V2 va = V2{slab_lo, slab_lo} / dz;
+      const V2 vb = V2{slab_hi, slab_hi} / dz;
+      const auto swap = va > vb;
+      const V2 a2 = swap ? vb : va;
+      const V2 b2 = swap ? va : vb;
+      const V2 tmax = {t_max, t_max};
+      const V2 v0 = zero < a2 ? a2 : zero;  // std::max(0.0, a2)
+      const V2 v1 = b2 < tmax ? b2 : tmax;  // std::min(t_max, b2)
+      store2(ux + k, dx);
+      store2(uy + k, dy);
+      store2(uz + k, dz);
+      store2(ix + k, vix);
+      store2(iy + k, viy);
+      store2(iz + k, viz);
+      store2(ta + k, v0);
+      store2(tb + k, v1);
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const double l = len[k];
+      RayHit& out = hits[start + k];
+      if (!(l > 0.0) || !std::isfinite(l)) {
+        out = RayHit{};
+        continue;
+      }
+      double t0 = ta[k];
+      double t1 = tb[k];
+      if (uz[k] == 0.0) {
+        t0 = 0.0;
+        t1 = t_max;
+        if (!(slab_lo <= 0.0 && slab_hi >= 0.0)) {
+          out = RayHit{};
+          continue;
+        }
+      } else if (!(t0 <= t1)) {
+        out = RayHit{};
+        continue;
+      }
+      out = traverse(o, Eigen::Vector3d(ux[k], uy[k], uz[k]), ix[k], iy[k], iz[k], t0, t1);
+    }
+  }
 }
 
 RayHit HeightmapRayCaster::cast_from(const Origin& org, const Eigen::Vector3d& direction) const {
@@ -197,12 +292,10 @@ RayHit HeightmapRayCaster::cast_from(const Origin& org, const Eigen::Vector3d& d
   const Eigen::Vector3d& origin = org.p;
   const Eigen::Vector3d d = direction / len;
   const Heightmap& hm = heightmap_;
-  const double res = hm.resolution();
   const Eigen::Vector2d lo = hm.min_xy();
   const Eigen::Vector2d hi = hm.max_xy();
   const double ox = origin.x();
   const double oy = origin.y();
-  const double oz = origin.z();
   const double dx = d.x();
   const double dy = d.y();
   const double dz = d.z();
@@ -222,9 +315,24 @@ RayHit HeightmapRayCaster::cast_from(const Origin& org, const Eigen::Vector3d& d
   // Below the surface at the first point inside the grid: hit there.
   if (t0 == 0.0 && org.below) return RayHit{origin, 0.0, true};
   // Only the slab z_min <= z <= z_max can hold a hit.
-  const double eps = eps_;
   if (!clip_rel(org.slab_lo, org.slab_hi, dz, t0, t1)) return none;
+  return traverse(org, d, ix, iy, iz, t0, t1);
+}
 
+RayHit HeightmapRayCaster::traverse(const Origin& org, const Eigen::Vector3d& d, double ix,
+                                    double iy, double iz, double t0, double t1) const {
+  const RayHit none;
+  const Eigen::Vector3d& origin = org.p;
+  const Heightmap& hm = heightmap_;
+  const double res = hm.resolution();
+  const Eigen::Vector2d lo = hm.min_xy();
+  const double ox = origin.x();
+  const double oy = origin.y();
+  const double oz = origin.z();
+  const double dx = d.x();
+  const double dy = d.y();
+  const double dz = d.z();
+  const double eps = eps_;
   const bool pow2 = pow2_res_;
   const RayConsts rc{ox,
                      oy,

@@ -45,6 +45,10 @@ class HeightmapRayCaster final : public RayCaster {
   };
   [[nodiscard]] Origin prepare(const Eigen::Vector3d& origin, double max_range) const;
   [[nodiscard]] RayHit cast_from(const Origin& origin, const Eigen::Vector3d& direction) const;
+  /// The traversal of cast_from for the unit direction d (ix, iy, iz: 1 / its components, or
+  /// infinity for a zero one) over the parameter interval [t0, t1] the clips left.
+  [[nodiscard]] RayHit traverse(const Origin& origin, const Eigen::Vector3d& d, double ix,
+                                double iy, double iz, double t0, double t1) const;
 
   Heightmap heightmap_;
   double z_min_ = 0.0;
