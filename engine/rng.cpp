@@ -7,7 +7,6 @@
 namespace msh::engine {
 namespace {
 constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
-constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 }  // namespace
 
 std::uint64_t derive_seed(std::uint64_t campaign_seed, std::uint64_t trial_index,
@@ -26,21 +25,9 @@ Rng::Rng(std::uint64_t seed) {
   }
 }
 
-std::uint64_t Rng::next_u64() {
-  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17U;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
+double Rng::uniform(double lo, double hi) {
+  return lo + (hi - lo) * uniform();
 }
-
-double Rng::uniform() { return static_cast<double>(next_u64() >> 11U) * 0x1.0p-53; }
-
-double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
 std::uint64_t Rng::uniform_index(std::uint64_t n) {
   if (n == 0) throw std::invalid_argument("Rng::uniform_index: n must be > 0");
@@ -63,11 +50,7 @@ std::int64_t Rng::uniform_int(std::int64_t lo, std::int64_t hi) {
   return lo + static_cast<std::int64_t>(uniform_index(span));
 }
 
-double Rng::normal() {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_normal_;
-  }
+double Rng::normal_pair() {
   double u = 0.0;
   double v = 0.0;
   double s = 0.0;
@@ -82,15 +65,15 @@ double Rng::normal() {
   return u * f;
 }
 
-double Rng::normal(double mean, double sigma) { return mean + sigma * normal(); }
+double Rng::normal(double mean, double sigma) {
+  return mean + sigma * normal();
+}
 
 double Rng::exponential(double rate) {
   if (!(rate > 0.0)) throw std::invalid_argument("Rng::exponential: rate must be > 0");
   // 1 - uniform() is in (0, 1], so the log is finite.
   return -std::log(1.0 - uniform()) / rate;
 }
-
-bool Rng::bernoulli(double p) { return uniform() < p; }
 
 std::size_t Rng::choose_weighted(std::span<const double> weights) {
   double total = 0.0;

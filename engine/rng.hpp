@@ -39,9 +39,19 @@ class Rng {
   explicit Rng(std::uint64_t seed);
 
   /// Next raw 64-bit output.
-  std::uint64_t next_u64();
+  std::uint64_t next_u64() {
+    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17U;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
   /// Uniform on [0, 1) with 53 bits of resolution.
-  double uniform();
+  double uniform() { return static_cast<double>(next_u64() >> 11U) * 0x1.0p-53; }
   /// Uniform on [lo, hi).
   double uniform(double lo, double hi);
   /// Uniform integer on [0, n), unbiased (Lemire's multiply-and-reject). n must be > 0.
@@ -49,17 +59,27 @@ class Rng {
   /// Uniform integer on [lo, hi] inclusive.
   std::int64_t uniform_int(std::int64_t lo, std::int64_t hi);
   /// Standard normal by the Marsaglia polar method (the spare value is kept).
-  double normal();
+  double normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_normal_;
+    }
+    return normal_pair();
+  }
   /// Normal with mean and standard deviation sigma >= 0.
   double normal(double mean, double sigma);
   /// Exponential with the given rate (> 0), by inversion.
   double exponential(double rate);
   /// True with probability p.
-  bool bernoulli(double p);
+  bool bernoulli(double p) { return uniform() < p; }
   /// Index i with probability weights[i] / sum(weights). Weights must be >= 0, sum > 0.
   std::size_t choose_weighted(std::span<const double> weights);
 
  private:
+  // (The hot draws are inline: a depth frame makes two per pixel.)
+  static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  /// Draws a pair by the polar method, keeps one as the spare, returns the other.
+  double normal_pair();
   std::uint64_t s_[4] = {0, 0, 0, 0};
   double spare_normal_ = 0.0;
   bool has_spare_ = false;
