@@ -100,6 +100,7 @@ bool clip(double o, double d, double lo, double hi, double& t0, double& t1) {
 
 // Two doubles in one register (SSE2 on x86-64, NEON on aarch64).
 using V2 = double __attribute__((vector_size(16)));
+using V2L = long long __attribute__((vector_size(16)));
 
 void store2(double* dst, V2 v) {
   dst[0] = v[0];
@@ -213,6 +214,21 @@ void HeightmapRayCaster::cast_batch(const Eigen::Vector3d& origin,
   alignas(16) double iz[kChunk];
   alignas(16) double ta[kChunk];
   alignas(16) double tb[kChunk];
+  alignas(16) double btxs[kChunk];
+  alignas(16) double btys[kChunk];
+  int bi[kChunk];
+  int bj[kChunk];
+  const Eigen::Vector2d lo = heightmap_.min_xy();
+  const double lox = lo.x();
+  const double loy = lo.y();
+  const double ox = origin.x();
+  const double oy = origin.y();
+  const double ox0 = ox - lox;
+  const double oy0 = oy - loy;
+  const double bs = kBlock * heightmap_.resolution();
+  const double step_c1 = 1e-9 * bs;
+  const auto max_bi = static_cast<double>(block_cols_ - 1);
+  const auto max_bj = static_cast<double>(block_rows_ - 1);
   const double slab_lo = o.slab_lo;
   const double slab_hi = o.slab_hi;
   const double t_max = o.max_range;
@@ -257,8 +273,35 @@ void HeightmapRayCaster::cast_batch(const Eigen::Vector3d& origin,
       store2(ix + k, vix);
       store2(iy + k, viy);
       store2(iz + k, viz);
-      store2(ta + k, v0);
-      store2(tb + k, v1);
+      // A zero dz: the slab test is decided in the second pass, the interval is [0, max_range].
+      const V2 t0v = dz == zero ? zero : v0;
+      const V2 t1v = dz == zero ? tmax : v1;
+      store2(ta + k, t0v);
+      store2(tb + k, t1v);
+      // block_start(), both lanes at once.
+      const V2 near = (t0v + V2{step_c1, step_c1}) + V2{1e-12, 1e-12};
+      const V2 tm = V2{0.5, 0.5} * (t0v + (near < t1v ? near : t1v));
+      const V2 fx = (V2{ox0, ox0} + tm * dx) * V2{inv_block_, inv_block_};
+      const V2 fy = (V2{oy0, oy0} + tm * dy) * V2{inv_block_, inv_block_};
+      const V2 hx = {max_bi, max_bi};
+      const V2 hy = {max_bj, max_bj};
+      const V2 cx = fx < zero ? zero : (hx < fx ? hx : fx);  // std::clamp
+      const V2 cy = fy < zero ? zero : (hy < fy ? hy : fy);
+      const V2L vbi = __builtin_convertvector(cx, V2L);  // truncation, as static_cast<int>
+      const V2L vbj = __builtin_convertvector(cy, V2L);
+      const V2L one = {1, 1};
+      const V2L nil = {0, 0};
+      const V2 ex = __builtin_convertvector(vbi + (dx > zero ? one : nil), V2);
+      const V2 ey = __builtin_convertvector(vbj + (dy > zero ? one : nil), V2);
+      const V2 vbs = {bs, bs};
+      const V2 btx = dx != zero ? ((V2{lox, lox} + ex * vbs) - V2{ox, ox}) * vix : inf;
+      const V2 bty = dy != zero ? ((V2{loy, loy} + ey * vbs) - V2{oy, oy}) * viy : inf;
+      bi[k] = static_cast<int>(vbi[0]);
+      bi[k + 1] = static_cast<int>(vbi[1]);
+      bj[k] = static_cast<int>(vbj[0]);
+      bj[k + 1] = static_cast<int>(vbj[1]);
+      store2(btxs + k, btx);
+      store2(btys + k, bty);
     }
     for (std::size_t k = 0; k < m; ++k) {
       const double l = len[k];
@@ -267,20 +310,14 @@ void HeightmapRayCaster::cast_batch(const Eigen::Vector3d& origin,
         out = RayHit{};
         continue;
       }
-      double t0 = ta[k];
-      double t1 = tb[k];
-      if (uz[k] == 0.0) {
-        t0 = 0.0;
-        t1 = t_max;
-        if (!(slab_lo <= 0.0 && slab_hi >= 0.0)) {
-          out = RayHit{};
-          continue;
-        }
-      } else if (!(t0 <= t1)) {
+      const double t0 = ta[k];
+      const double t1 = tb[k];
+      if (uz[k] == 0.0 ? !(slab_lo <= 0.0 && slab_hi >= 0.0) : !(t0 <= t1)) {
         out = RayHit{};
         continue;
       }
-      out = traverse(o, Eigen::Vector3d(ux[k], uy[k], uz[k]), ix[k], iy[k], iz[k], t0, t1);
+      out = traverse(o, Eigen::Vector3d(ux[k], uy[k], uz[k]), ix[k], iy[k], iz[k], t0, t1,
+                     BlockStart{bi[k], bj[k], btxs[k], btys[k]});
     }
   }
 }
@@ -316,11 +353,32 @@ RayHit HeightmapRayCaster::cast_from(const Origin& org, const Eigen::Vector3d& d
   if (t0 == 0.0 && org.below) return RayHit{origin, 0.0, true};
   // Only the slab z_min <= z <= z_max can hold a hit.
   if (!clip_rel(org.slab_lo, org.slab_hi, dz, t0, t1)) return none;
-  return traverse(org, d, ix, iy, iz, t0, t1);
+  return traverse(org, d, ix, iy, iz, t0, t1, block_start(org, d, ix, iy, t0, t1));
+}
+
+HeightmapRayCaster::BlockStart HeightmapRayCaster::block_start(const Origin& org,
+                                                               const Eigen::Vector3d& d, double ix,
+                                                               double iy, double t0,
+                                                               double t1) const {
+  // The block just after t0 and the parameters at which the ray leaves its column and row.
+  const Eigen::Vector2d lo = heightmap_.min_xy();
+  const double bs = kBlock * heightmap_.resolution();
+  const double dx = d.x();
+  const double dy = d.y();
+  const int ex = dx > 0.0 ? 1 : 0;
+  const int ey = dy > 0.0 ? 1 : 0;
+  const double tm = 0.5 * (t0 + std::min(t1, t0 + 1e-9 * bs + 1e-12));
+  BlockStart b;
+  b.bi = floor_clamp((org.p.x() - lo.x() + tm * dx) * inv_block_, 0, block_cols_ - 1);
+  b.bj = floor_clamp((org.p.y() - lo.y() + tm * dy) * inv_block_, 0, block_rows_ - 1);
+  b.btx = dx != 0.0 ? (lo.x() + (b.bi + ex) * bs - org.p.x()) * ix : kInf;
+  b.bty = dy != 0.0 ? (lo.y() + (b.bj + ey) * bs - org.p.y()) * iy : kInf;
+  return b;
 }
 
 RayHit HeightmapRayCaster::traverse(const Origin& org, const Eigen::Vector3d& d, double ix,
-                                    double iy, double iz, double t0, double t1) const {
+                                    double iy, double iz, double t0, double t1,
+                                    const BlockStart& start) const {
   const RayHit none;
   const Eigen::Vector3d& origin = org.p;
   const Heightmap& hm = heightmap_;
@@ -362,12 +420,12 @@ RayHit HeightmapRayCaster::traverse(const Origin& org, const Eigen::Vector3d& d,
   const double ox0 = ox - lo.x();
   const double oy0 = oy - lo.y();
 
-  // Blocks along [t0, t1], starting in the one just after t0.
-  double tm = 0.5 * (t0 + std::min(t1, t0 + 1e-9 * bs + 1e-12));
-  int bi = floor_clamp((ox0 + tm * dx) * inv_block_, 0, bc - 1);
-  int bj = floor_clamp((oy0 + tm * dy) * inv_block_, 0, br - 1);
-  double btx = dx != 0.0 ? (lo.x() + (bi + ex) * bs - ox) * ix : kInf;
-  double bty = dy != 0.0 ? (lo.y() + (bj + ey) * bs - oy) * iy : kInf;
+  // Blocks along [t0, t1], from the start block_start() (or cast_batch's pass) found.
+  int bi = start.bi;
+  int bj = start.bj;
+  double btx = start.btx;
+  double bty = start.bty;
+  double tm = 0.0;
   double ta = t0;
   for (;;) {
     const double tb = std::max(ta, std::min(std::min(btx, bty), t1));

@@ -45,10 +45,21 @@ class HeightmapRayCaster final : public RayCaster {
   };
   [[nodiscard]] Origin prepare(const Eigen::Vector3d& origin, double max_range) const;
   [[nodiscard]] RayHit cast_from(const Origin& origin, const Eigen::Vector3d& direction) const;
+  /// Where the block traversal of a ray starts: the block after t0, and the ray parameters at
+  /// which it leaves that block's column (btx) and row (bty).
+  struct BlockStart {
+    int bi = 0;
+    int bj = 0;
+    double btx = 0.0;
+    double bty = 0.0;
+  };
+  [[nodiscard]] BlockStart block_start(const Origin& origin, const Eigen::Vector3d& d, double ix,
+                                       double iy, double t0, double t1) const;
   /// The traversal of cast_from for the unit direction d (ix, iy, iz: 1 / its components, or
-  /// infinity for a zero one) over the parameter interval [t0, t1] the clips left.
+  /// infinity for a zero one) over the parameter interval [t0, t1] the clips left, from `start`.
   [[nodiscard]] RayHit traverse(const Origin& origin, const Eigen::Vector3d& d, double ix,
-                                double iy, double iz, double t0, double t1) const;
+                                double iy, double iz, double t0, double t1,
+                                const BlockStart& start) const;
 
   Heightmap heightmap_;
   double z_min_ = 0.0;
