@@ -51,6 +51,12 @@ ElevationMap::ElevationMap(const LsdParams& params)
                  std::vector<ElevationCell>(static_cast<std::size_t>(cells_) *
                                             static_cast<std::size_t>(cells_)));
   fine_mask_.assign(static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_), 0);
+  derived_.assign(
+      static_cast<std::size_t>(levels_),
+      std::vector<FusedCell>(static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_)));
+  derived_done_.assign(static_cast<std::size_t>(levels_),
+                       std::vector<unsigned char>(static_cast<std::size_t>(cells_) *
+                                                  static_cast<std::size_t>(cells_)));
 }
 
 double ElevationMap::resolution(int level) const {
@@ -85,6 +91,13 @@ void ElevationMap::clear() {
   }
   std::fill(fine_mask_.begin(), fine_mask_.end(), 0);
   fine_count_ = 0;
+  forget_derived();
+}
+
+void ElevationMap::forget_derived() {
+  for (auto& done : derived_done_) {
+    std::fill(done.begin(), done.end(), 0);
+  }
 }
 
 bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
@@ -117,6 +130,8 @@ bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
       shift(l, static_cast<int>(dc), static_cast<int>(dr));
     }
   }
+  // The derived cache is by cell index: rarer than a frame, so simply recomputed.
+  forget_derived();
   centre_ +=
       Eigen::Vector2d(static_cast<double>(steps_x) * snap, static_cast<double>(steps_y) * snap);
   return true;
@@ -174,6 +189,7 @@ void ElevationMap::insert(std::span<const HeightSample> samples) {
       }
       const std::size_t i = index(static_cast<int>(fc), static_cast<int>(fr));
       ElevationCell& e = layer[i];
+      derived_done_[static_cast<std::size_t>(l)][i] = 0;
       e.add(s.p_W.z(), 1.0 / (sigma * sigma), s.p_W.x() - (o.x() + (fc + 0.5) * res),
             s.p_W.y() - (o.y() + (fr + 0.5) * res));
       if (l == 0 && e.count == params_.min_cell_points) {
@@ -211,14 +227,9 @@ void ElevationMap::fuse(std::vector<FusedCell>* out, int c_lo, int r_lo, int c_h
   r_hi = std::min(cells_, r_hi);
   const int half = cells_ / 2;
   const double r0 = resolution(0);
-  // Each layer cell's derived values are computed once, when the first fine cell needs them (a
-  // coarse cell of layer l fills up to 4^l fine cells).
-  derived_.resize(static_cast<std::size_t>(levels_));
-  derived_done_.resize(static_cast<std::size_t>(levels_));
-  for (int l = 1; l < levels_; ++l) {
-    derived_[static_cast<std::size_t>(l)].resize(total);
-    derived_done_[static_cast<std::size_t>(l)].assign(total, 0);
-  }
+  // Each layer cell's derived values are computed when the first fine cell needs them and kept
+  // until the cell changes (insert, follow, clear): most cells of a frame's window got no new
+  // point, and a coarse cell of layer l fills up to 4^l fine cells.
   for (int r = r_lo; r < r_hi; ++r) {
     for (int c = c_lo; c < c_hi; ++c) {
       FusedCell& f = (*out)[index(c, r)];
@@ -235,15 +246,11 @@ void ElevationMap::fuse(std::vector<FusedCell>* out, int c_lo, int r_lo, int c_h
         if (e.count < params_.min_cell_points) {
           continue;
         }
-        if (l == 0) {
-          f = derive(e, 0);
-        } else {
-          if (derived_done_[lu][li] == 0) {
-            derived_[lu][li] = derive(e, l);
-            derived_done_[lu][li] = 1;
-          }
-          f = derived_[lu][li];
+        if (derived_done_[lu][li] == 0) {
+          derived_[lu][li] = derive(e, l);
+          derived_done_[lu][li] = 1;
         }
+        f = derived_[lu][li];
         // The mean was measured at the source cell's centroid. Centres from the shared map
         // centre: fine (c + 0.5 - half) r0, coarse (lc + 0.5 - half) res.
         const double res = r0 * static_cast<double>(1 << l);

@@ -122,7 +122,11 @@ class ElevationMap {
   std::vector<unsigned char> fine_mask_;  // see fine_mask()
   std::vector<unsigned char> fine_scratch_;
   int fine_count_ = 0;
-  // fuse()'s per-layer cache of derived cell values (scratch, not state).
+  /// Drops the whole derived cache.
+  void forget_derived();
+  // fuse()'s per-layer cache of derived cell values: derive(cell) while derived_done_ is 1;
+  // insert / follow / clear reset the flags of the cells they change. A memo of the layers, not
+  // state of its own.
   mutable std::vector<std::vector<FusedCell>> derived_;
   mutable std::vector<std::vector<unsigned char>> derived_done_;
 };
