@@ -121,7 +121,16 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   cells_ = n;
   resolution_ = res;
   origin_ = out->origin;
-  has_plane_.assign(un * un, 0);
+  // Planes of the last call lie in its fit box: only that is cleared.
+  if (has_plane_.size() != un * un) {
+    has_plane_.assign(un * un, 0);
+  } else {
+    for (int r = plane_box_.r0; r < plane_box_.r1; ++r) {
+      const auto row = has_plane_.begin() + static_cast<std::ptrdiff_t>(r) * n;
+      std::fill(row + plane_box_.c0, row + plane_box_.c1, 0);
+    }
+  }
+  plane_box_ = Window{};
 
   // 0. Where can a cell be observed at all (its window's finest-layer coverage reaching
   // min_coverage, exactly as h.observed below)? Planes and steps are needed only there and
@@ -138,6 +147,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   const Window w{std::max(0, fit_box_.c0 - rad - 1), std::max(0, fit_box_.r0 - rad - 1),
                  std::min(n, fit_box_.c1 + rad + 1), std::min(n, fit_box_.r1 + rad + 1)};
   written_ = w;
+  plane_box_ = fit_box_;
   const int ww = w.width();
   const int wh = w.height();
   const auto uww = static_cast<std::size_t>(ww);
@@ -296,7 +306,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
 
   // 3. Rocks and holes: the largest step of any cell in the footprint (max filter). Steps are
   // zero outside the fit cells, so W's edge (a zero border) changes nothing.
-  sub_rock_.assign(uww * uwh, 0.0F);
+  sub_rock_.resize(uww * uwh);  // cv::max writes every entry
   {
     cv::Mat top(wh, ww, CV_32F, top_.data());
     cv::Mat bottom(wh, ww, CV_32F, bottom_.data());
@@ -312,7 +322,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
 
   // 4. Safe mask: every test at value + margin * sigma; the border ring (truncated windows) is
   // never safe.
-  sub_mask_.assign(uww * uwh, 0);
+  sub_mask_.resize(uww * uwh);  // every entry is written below
   const double k = params_.hazard_sigma_margin;
   // Rocks are tested against the limit less the resolution margin (LsdParams::rock_test_limit).
   const double rock_limit = params_.rock_test_limit();
@@ -322,6 +332,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
           static_cast<std::size_t>(r - w.r0) * uww + static_cast<std::size_t>(c - w.c0);
       HazardCell& h = out->data[at(c, r)];
       h.rock = sub_rock_[wi];
+      sub_mask_[wi] = 0;
       if (!h.observed) {
         continue;
       }
@@ -342,7 +353,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   // 5. Clearance: OpenCV distance transform of the safe mask (distance to the nearest zero).
   // W has a ring of unsafe cells inside it (or is the map's edge, whose ring is never safe), so
   // the nearest zero of any cell of W is in W.
-  sub_dist_.assign(uww * uwh, 0.0F);
+  sub_dist_.resize(uww * uwh);  // the distance transform writes every entry
   const float max_dist = static_cast<float>(n) * static_cast<float>(res);
   {
     cv::Mat mask(wh, ww, CV_8U, sub_mask_.data());
@@ -530,12 +541,22 @@ std::vector<SiteCandidate> HazardSegmenter::candidates(const HazardGrid& grid) c
     float conf;
     std::size_t index;
   };
+  // On this segmenter's own output grid only the window of the last segment() can hold a safe
+  // cell (every other cell is HazardCell{}): the blocks are scanned over it alone, in the same
+  // order, which gives the same bests.
+  Window scan{0, 0, n, n};
+  if (&grid == written_to_ && n == cells_) {
+    scan = written_;
+    if (scan.empty()) {
+      return out;
+    }
+  }
   std::vector<Best> bests;
-  for (int br = 0; br < n; br += block) {
-    for (int bc = 0; bc < n; bc += block) {
+  for (int br = scan.r0 / block * block; br < scan.r1; br += block) {
+    for (int bc = scan.c0 / block * block; bc < scan.c1; bc += block) {
       Best best{-1.0F, 0};
-      for (int r = br; r < std::min(n, br + block); ++r) {
-        for (int c = bc; c < std::min(n, bc + block); ++c) {
+      for (int r = std::max(br, scan.r0); r < std::min(scan.r1, br + block); ++r) {
+        for (int c = std::max(bc, scan.c0); c < std::min(scan.c1, bc + block); ++c) {
           const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
           const HazardCell& h = grid.data[i];
           if (!h.safe || static_cast<double>(h.clearance) < params_.min_clearance ||

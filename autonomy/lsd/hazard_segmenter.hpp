@@ -108,8 +108,9 @@ class HazardSegmenter {
     [[nodiscard]] int width() const { return c1 - c0; }
     [[nodiscard]] int height() const { return r1 - r0; }
   };
-  Window fit_box_;  // bounding box of the fit_ cells
-  Window written_;  // cells of the last output grid that may differ from HazardCell{}
+  Window fit_box_;    // bounding box of the fit_ cells
+  Window plane_box_;  // cells where has_plane_ may be set
+  Window written_;    // cells of the last output grid that may differ from HazardCell{}
   const HazardGrid* written_to_ = nullptr;
   std::vector<unsigned char> sub_mask_;  // scratch of the work window
   std::vector<float> sub_dist_;
