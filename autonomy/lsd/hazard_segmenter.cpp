@@ -373,11 +373,51 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   }
 }
 
+void HazardSegmenter::window_counts(const unsigned char* grid, std::size_t stride,
+                                    const Window& src, const Window& dst, int rad,
+                                    std::vector<int>* col, int* out) {
+  // Running sums: per column over the window's rows, then along the row over its columns. The
+  // grid is zero outside src, so only src's columns and rows are summed.
+  const int ca = std::max(src.c0, dst.c0 - rad);
+  const int cb = std::min(src.c1, dst.c1 + rad);
+  const auto width = static_cast<std::size_t>(dst.width());
+  if (ca >= cb) {
+    std::fill_n(out, width * static_cast<std::size_t>(dst.height()), 0);
+    return;
+  }
+  const auto span = static_cast<std::size_t>(cb - ca);
+  col->assign(span, 0);
+  int* sum = col->data();
+  auto add_row = [&](int r, int sign) {
+    if (r < src.r0 || r >= src.r1) return;
+    const unsigned char* g = grid + static_cast<std::size_t>(r - src.r0) * stride +
+                             static_cast<std::size_t>(ca - src.c0);
+    for (std::size_t i = 0; i < span; ++i)
+      sum[i] += sign * g[i];
+  };
+  for (int r = dst.r0 - rad; r < dst.r0 + rad; ++r)
+    add_row(r, 1);
+  for (int r = dst.r0; r < dst.r1; ++r) {
+    add_row(r + rad, 1);  // sum now covers rows [r - rad, r + rad]
+    int* o = out + static_cast<std::size_t>(r - dst.r0) * width;
+    int run = 0;
+    for (int c = std::max(ca, dst.c0 - rad); c < std::min(cb, dst.c0 + rad); ++c)
+      run += sum[c - ca];
+    for (int c = dst.c0; c < dst.c1; ++c) {
+      if (c + rad >= ca && c + rad < cb) run += sum[c + rad - ca];
+      o[c - dst.c0] = run;  // columns [c - rad, c + rad]
+      if (c - rad >= ca && c - rad < cb) run -= sum[c - rad - ca];
+    }
+    add_row(r - rad, -1);
+  }
+}
+
 bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double window_cells) {
   const int n = map.cells();
   const auto un = static_cast<std::size_t>(n);
   const auto min_cov = static_cast<float>(params_.min_coverage);
   fit_box_ = Window{};
+  cov_box_ = Window{};
   // Fewer finest-layer cells in the whole map than one window needs: no cell can qualify.
   if (!everywhere_ &&
       static_cast<float>(static_cast<double>(map.fine_count()) / window_cells) < min_cov) {
@@ -402,81 +442,57 @@ bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double wi
   if (box.empty()) return false;
   const Window s{std::max(0, box.c0 - 2 * rad), std::max(0, box.r0 - 2 * rad),
                  std::min(n, box.c1 + 2 * rad), std::min(n, box.r1 + 2 * rad)};
-  // Summed-area tables over s padded by one window of zeros on every side (beyond the map and
-  // beyond s there is no finest data), so that every window of a cell of s lies inside the
-  // table: integer sums, exact, without clamping.
-  const int pw = s.width() + 2 * rad;
-  const int ph = s.height() + 2 * rad;
-  const auto stride = static_cast<std::size_t>(pw) + 1;
-  const auto sat_size = stride * (static_cast<std::size_t>(ph) + 1);
-  fine_sat_.assign(sat_size, 0);
-  for (int r = s.r0; r < s.r1; ++r) {
-    const unsigned char* src = &fine[static_cast<std::size_t>(r) * un];
-    const std::size_t at0 = static_cast<std::size_t>(r - s.r0 + rad + 1) * stride;
-    int* dst = &fine_sat_[at0];
-    const int* up = dst - stride;
-    int row = 0;
-    // Padding columns: zero cells, the running row sum stays 0, the table copies the row above.
-    for (int pc = 1; pc <= pw; ++pc) {
-      const int c = s.c0 + pc - 1 - rad;
-      if (c >= s.c0 && c < s.c1) row += src[c];
-      dst[pc] = up[pc] + row;
+  const auto sw = static_cast<std::size_t>(s.width());
+  const auto cells = sw * static_cast<std::size_t>(s.height());
+  // A cell is observable when its coverage (fine / window cells, the float comparison of
+  // h.observed) reaches min_coverage; that grows with the count, so it is a count threshold.
+  const int window_n = (2 * rad + 1) * (2 * rad + 1);
+  cov_min_ = window_n + 1;
+  for (int k = 0; k <= window_n; ++k) {
+    if (static_cast<float>(static_cast<double>(k) / window_cells) >= min_cov) {
+      cov_min_ = k;
+      break;
     }
   }
-  // Rows below s (padding): copy the last row so the sums stay the prefix sums.
-  for (int pr = s.height() + rad + 1; pr <= ph; ++pr) {
-    std::copy_n(&fine_sat_[static_cast<std::size_t>(pr - 1) * stride], stride,
-                &fine_sat_[static_cast<std::size_t>(pr) * stride]);
-  }
-  const auto w = static_cast<std::size_t>(2 * rad + 1);
-  // Window sum of the cell at padded position (pc, pr) (1-based table corner at pc + rad + 1).
-  auto window_sum = [&](const std::vector<int>& sat, std::size_t pc, std::size_t pr) {
-    const std::size_t hi = (pr + w) * stride;
-    const std::size_t lo = pr * stride;
-    return sat[hi + pc + w] - sat[hi + pc] - sat[lo + pc + w] + sat[lo + pc];
-  };
-  // Observable cells (the same float comparison as h.observed: coverage = fine / window
-  // cells), then the fit cells: every cell with an observable one in its window (the max filter
-  // of the rock test), from a second table laid out the same way.
-  obs_sat_.assign(sat_size, 0);
+  // Finest-layer cells in every window of s (the coverage segment() reports), exact integers.
+  fine_cov_.resize(cells);
+  window_counts(&fine[static_cast<std::size_t>(box.r0) * un + static_cast<std::size_t>(box.c0)], un,
+                box, s, rad, &col_sums_, fine_cov_.data());
+  cov_box_ = s;
+  obs_.resize(cells);
   bool any = false;
-  for (int r = s.r0; r < s.r1; ++r) {
-    const auto pr = static_cast<std::size_t>(r - s.r0);
-    int* dst = &obs_sat_[(pr + static_cast<std::size_t>(rad) + 1) * stride];
-    const int* up = dst - stride;
-    int row = 0;
-    for (int pc = 1; pc <= pw; ++pc) {
-      const int c = s.c0 + pc - 1 - rad;
-      if (c >= s.c0 && c < s.c1) {
-        const int cov = window_sum(fine_sat_, static_cast<std::size_t>(c - s.c0), pr);
-        const bool obs =
-            everywhere_ || static_cast<float>(static_cast<double>(cov) / window_cells) >= min_cov;
-        row += obs ? 1 : 0;
-        any = any || obs;
-      }
-      dst[pc] = up[pc] + row;
-    }
+  for (std::size_t i = 0; i < cells; ++i) {
+    const bool obs = everywhere_ || fine_cov_[i] >= cov_min_;
+    obs_[i] = obs ? 1 : 0;
+    any = any || obs;
   }
   if (!any) {
     return false;
   }
-  for (int pr = s.height() + rad + 1; pr <= ph; ++pr) {
-    std::copy_n(&obs_sat_[static_cast<std::size_t>(pr - 1) * stride], stride,
-                &obs_sat_[static_cast<std::size_t>(pr) * stride]);
-  }
-  fit_.assign(un * un, 0);
+  // Fit cells: every cell of s with an observable one in its window (the max filter of the rock
+  // test). fit_ is read inside fit_box_ only, which lies in s: only s is written.
+  fit_count_.resize(cells);
+  window_counts(obs_.data(), sw, s, s, rad, &col_sums_, fit_count_.data());
+  fit_.resize(un * un);
   Window fit{n, n, 0, 0};
   for (int r = s.r0; r < s.r1; ++r) {
-    const auto pr = static_cast<std::size_t>(r - s.r0);
-    unsigned char* out = &fit_[static_cast<std::size_t>(r) * un];
-    for (int c = s.c0; c < s.c1; ++c) {
-      if (window_sum(obs_sat_, static_cast<std::size_t>(c - s.c0), pr) > 0) {
-        out[c] = 1;
-        fit.c0 = std::min(fit.c0, c);
-        fit.r0 = std::min(fit.r0, r);
-        fit.c1 = std::max(fit.c1, c + 1);
-        fit.r1 = std::max(fit.r1, r + 1);
+    const int* cnt = &fit_count_[static_cast<std::size_t>(r - s.r0) * sw];
+    unsigned char* out = &fit_[static_cast<std::size_t>(r) * un + static_cast<std::size_t>(s.c0)];
+    int first = -1;
+    int last = -1;
+    for (std::size_t i = 0; i < sw; ++i) {
+      const bool f = cnt[i] > 0;
+      out[i] = f ? 1 : 0;
+      if (f) {
+        if (first < 0) first = static_cast<int>(i);
+        last = static_cast<int>(i);
       }
+    }
+    if (first >= 0) {
+      fit.c0 = std::min(fit.c0, s.c0 + first);
+      fit.c1 = std::max(fit.c1, s.c0 + last + 1);
+      fit.r0 = std::min(fit.r0, r);
+      fit.r1 = r + 1;
     }
   }
   fit_box_ = fit;

@@ -95,8 +95,6 @@ class HazardSegmenter {
   std::vector<unsigned char> mask_;
   std::vector<float> distance_;
   bool everywhere_ = false;
-  std::vector<int> fine_sat_;       // summed-area table of finest-layer observed cells
-  std::vector<int> obs_sat_;        // summed-area table of the observable cells
   std::vector<unsigned char> fit_;  // cells whose plane and steps are computed
   /// A window of cells [c0, c1) x [r0, r1).
   struct Window {
@@ -108,16 +106,27 @@ class HazardSegmenter {
     [[nodiscard]] int width() const { return c1 - c0; }
     [[nodiscard]] int height() const { return r1 - r0; }
   };
-  Window fit_box_;    // bounding box of the fit_ cells
-  Window plane_box_;  // cells where has_plane_ may be set
-  Window written_;    // cells of the last output grid that may differ from HazardCell{}
+  Window fit_box_;                  // bounding box of the fit_ cells
+  Window cov_box_;                  // region s of mark_fit_cells: where fine_cov_ is known
+  std::vector<int> fine_cov_;       // finest-layer cells in each cell's window, over cov_box_
+  int cov_min_ = 0;                 // fine_cov_ from which a cell is observable (h.observed)
+  std::vector<unsigned char> obs_;  // observable cells, over cov_box_
+  std::vector<int> fit_count_;      // observable cells in each cell's window, over cov_box_
+  std::vector<int> col_sums_;       // window_counts scratch
+  Window plane_box_;                // cells where has_plane_ may be set
+  Window written_;  // cells of the last output grid that may differ from HazardCell{}
   const HazardGrid* written_to_ = nullptr;
   std::vector<unsigned char> sub_mask_;  // scratch of the work window
   std::vector<float> sub_dist_;
   std::vector<float> sub_rock_;
 
-  /// Marks fit_ and fit_box_; false when no cell can be observed.
+  /// Marks fit_ and fit_box_ (and fine_cov_ over cov_box_); false when no cell can be observed.
   bool mark_fit_cells(const ElevationMap& map, int rad, double window_cells);
+  /// out[dst cell] = sum of a 0/1 grid over the cell's (2 rad + 1)^2 window clipped to the map.
+  /// The grid is given over src (row-major, stride per row) and is zero outside it; out is
+  /// dst.width() x dst.height(), row-major. Exact (integers).
+  static void window_counts(const unsigned char* grid, std::size_t stride, const Window& src,
+                            const Window& dst, int rad, std::vector<int>* col, int* out);
   /// Resets out to cells x cells of HazardCell{} (only what the last call wrote, when it can).
   void reset_output(HazardGrid* out, int cells);
 };
