@@ -12,22 +12,7 @@ namespace msh::autonomy::lsd {
 namespace {
 
 // Summed-area-table channels.
-enum Channel : int {
-  kN,
-  kX,
-  kY,
-  kZ,
-  kXX,
-  kXY,
-  kYY,
-  kXZ,
-  kYZ,
-  kZZ,
-  kVar,
-  kSpread,
-  kFine,
-  kChannels
-};
+enum Channel : int { kN, kX, kY, kZ, kXX, kXY, kYY, kXZ, kYZ, kZZ, kVar, kSpread, kChannels };
 
 double clamp01(double v) {
   return std::min(1.0, std::max(0.0, v));
@@ -208,7 +193,6 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
         row[kZZ] += z * z;
         row[kVar] += f.variance;
         row[kSpread] += f.intrinsic_std * f.intrinsic_std;
-        row[kFine] += f.level == 0 ? 1.0 : 0.0;
       }
       const double* up = sat(c + 1, r);
       double* dst = sat(c + 1, r + 1);
@@ -224,7 +208,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   grad_.resize(2 * un * un);
   plane_.resize(un * un);
   const double tan_unit = 1.0 / res;
+  const auto cov_stride = static_cast<std::size_t>(cov_box_.width());
   for (int r = fit_box_.r0; r < fit_box_.r1; ++r) {
+    const int* cov_row = &fine_cov_[static_cast<std::size_t>(r - cov_box_.r0) * cov_stride];
     const auto r0 = static_cast<std::size_t>(std::max(0, r - rad) - w.r0);
     const auto r1 = static_cast<std::size_t>(std::min(n - 1, r + rad) + 1 - w.r0);
     for (int c = fit_box_.c0; c < fit_box_.c1; ++c) {
@@ -269,24 +255,29 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       const double ga = (m00 * suz + m01 * svz + m02 * sz) / det;
       const double gb = (m01 * suz + m11 * svz + m12 * sz) / det;
       const double z0 = (m02 * suz + m12 * svz + m22 * sz) / det;
-      const double rss = s[kZZ] - (ga * suz + gb * svz + z0 * sz);
       const std::size_t i = at(c, r);
-      HazardCell& h = out->data[i];
       grad_[2 * i] = static_cast<float>(ga);
       grad_[2 * i + 1] = static_cast<float>(gb);
       plane_[i] = static_cast<float>(z0);
       has_plane_[i] = 1;
       // Coverage counts the cells the finest layer observed: coarse fills give a plane, not the
-      // sampling density that small rocks need.
-      h.coverage = static_cast<float>(s[kFine] / window_cells);
-      h.slope = static_cast<float>(std::atan(std::sqrt(ga * ga + gb * gb) * tan_unit));
-      // Roughness of the terrain: the residual less what the cell-mean noise explains, plus the
-      // spread inside the cells.
-      h.roughness = static_cast<float>(
-          std::sqrt(std::max(0.0, (rss - s[kVar]) / cnt) + std::max(0.0, s[kSpread]) / cnt));
-      h.sigma = static_cast<float>(std::sqrt(std::max(0.0, s[kVar]) / cnt));
-      h.plane_z = static_cast<float>(z0 + z_ref);
-      h.observed = h.coverage >= static_cast<float>(params_.min_coverage);
+      // sampling density that small rocks need. An unobserved cell's plane serves only its
+      // neighbours' rock test (the steps below) and its hazard values are never read (only
+      // observed cells are tested, offered or re-assessed): they stay HazardCell{}.
+      const int fine_cells = cov_row[c - cov_box_.c0];
+      if (fine_cells >= cov_min_) {
+        HazardCell& h = out->data[i];
+        const double rss = s[kZZ] - (ga * suz + gb * svz + z0 * sz);
+        h.coverage = static_cast<float>(static_cast<double>(fine_cells) / window_cells);
+        h.slope = static_cast<float>(std::atan(std::sqrt(ga * ga + gb * gb) * tan_unit));
+        // Roughness of the terrain: the residual less what the cell-mean noise explains, plus
+        // the spread inside the cells.
+        h.roughness = static_cast<float>(
+            std::sqrt(std::max(0.0, (rss - s[kVar]) / cnt) + std::max(0.0, s[kSpread]) / cnt));
+        h.sigma = static_cast<float>(std::sqrt(std::max(0.0, s[kVar]) / cnt));
+        h.plane_z = static_cast<float>(z0 + z_ref);
+        h.observed = h.coverage >= static_cast<float>(params_.min_coverage);  // true
+      }
       const FusedCell& f = fused_[i];
       if (f.level >= 0) {
         const double z = f.mean - z_ref;

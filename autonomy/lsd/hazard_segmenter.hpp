@@ -8,7 +8,8 @@
 
 namespace msh::autonomy::lsd {
 
-/// Hazard assessment of one fine cell as the centre of a landing footprint.
+/// Hazard assessment of one fine cell as the centre of a landing footprint. Only observed cells
+/// carry slope, roughness, sigma, coverage, plane_z (0 elsewhere: nothing reads them there).
 struct HazardCell {
   float slope = 0.0F;         // tilt of the plane fitted over the footprint [rad]
   float roughness = 0.0F;     // RMS residual of that fit [m]

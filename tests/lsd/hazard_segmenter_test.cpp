@@ -193,8 +193,20 @@ TEST(HazardSegmenter, FittingOnlyNearObservableCellsChangesNoObservedCell) {
     const HazardCell& x = a.data[i];
     const HazardCell& y = b.data[i];
     ASSERT_EQ(x.observed, y.observed) << i;
-    skipped += !y.observed && y.slope != x.slope ? 1 : 0;
-    if (!y.observed) continue;
+    if (!y.observed) {
+      // Unobserved cells carry no hazard values, fitted or not.
+      EXPECT_EQ(x.slope, 0.0F) << i;
+      EXPECT_EQ(y.slope, 0.0F) << i;
+      EXPECT_EQ(x.coverage, 0.0F) << i;
+      // A plane the reference fitted and the fast path did not: footprint_deviation says +inf.
+      const Eigen::Vector2d xy =
+          a.centre(static_cast<int>(i) % a.cells, static_cast<int>(i) / a.cells);
+      skipped += std::isinf(fast.footprint_deviation(xy)) &&
+                         std::isfinite(reference.footprint_deviation(xy))
+                     ? 1
+                     : 0;
+      continue;
+    }
     ++observed;
     safe += y.safe ? 1 : 0;
     EXPECT_FLOAT_EQ(x.slope, y.slope) << i;
