@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -48,6 +49,7 @@ struct CloudProcessor::Impl {
   float inverse_leaf = 10.0F;
   std::vector<std::pair<unsigned, unsigned>> keys;  // (voxel index, point index)
   std::vector<std::pair<unsigned, unsigned>> sorted;
+  std::vector<unsigned> histogram;  // per radix pass, buckets + 1 counts
 
   /// The voxel grid's output when no two points share a voxel: the points themselves, in
   /// ascending voxel index — exactly what pcl::VoxelGrid::applyFilter gives then (its keys, as
@@ -85,26 +87,41 @@ bool CloudProcessor::Impl::downsample_unique(const Cloud& in, Cloud* out) {
       idx += static_cast<int>(std::floor(v[a] * inv) - static_cast<float>(min_b[a])) * mul[a];
     keys.emplace_back(static_cast<unsigned>(idx), static_cast<unsigned>(i));
   }
-  // Least-significant-digit radix sort by voxel index (three 11-bit digits): with distinct
-  // indices any sort gives the one ascending order, and this one is linear.
-  sorted.resize(keys.size());
-  for (int shift = 0; shift < 33; shift += 11) {
-    std::array<unsigned, 2049> count{};
-    for (const auto& k : keys)
-      ++count[((k.first >> shift) & 2047U) + 1];
-    for (std::size_t b = 1; b < count.size(); ++b)
-      count[b] += count[b - 1];
-    for (const auto& k : keys)
-      sorted[count[(k.first >> shift) & 2047U]++] = k;
-    keys.swap(sorted);
+  // Least-significant-digit radix sort by voxel index, with as few digits of at most 12 bits as
+  // the largest index needs (all histograms from one pass): with distinct indices any sort gives
+  // the one ascending order, and this one is linear.
+  unsigned all_bits = 0;
+  for (const auto& k : keys)
+    all_bits |= k.first;
+  const int bits = std::bit_width(all_bits);
+  const int passes = (bits + 11) / 12;
+  if (passes > 0) {
+    const int digit = (bits + passes - 1) / passes;
+    const unsigned mask = (1U << digit) - 1U;
+    const std::size_t buckets = (std::size_t{1} << digit) + 1;
+    histogram.assign(static_cast<std::size_t>(passes) * buckets, 0U);
+    for (const auto& k : keys) {
+      unsigned v = k.first;
+      for (int p = 0; p < passes; ++p, v >>= digit)
+        ++histogram[static_cast<std::size_t>(p) * buckets + (v & mask) + 1];
+    }
+    sorted.resize(keys.size());
+    for (int p = 0; p < passes; ++p) {
+      unsigned* count = &histogram[static_cast<std::size_t>(p) * buckets];
+      for (std::size_t b = 1; b < buckets; ++b)
+        count[b] += count[b - 1];
+      const int shift = p * digit;
+      for (const auto& k : keys)
+        sorted[count[(k.first >> shift) & mask]++] = k;
+      keys.swap(sorted);
+    }
   }
   for (std::size_t i = 1; i < keys.size(); ++i)
     if (keys[i].first == keys[i - 1].first) return false;
   out->clear();
-  out->reserve(keys.size());
-  for (const auto& k : keys)
-    out->push_back(in.points[k.second]);
-  out->height = 1;
+  out->resize(keys.size());  // width = size, height = 1, as push_back leaves them
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    out->points[i] = in.points[keys[i].second];
   out->is_dense = true;
   return true;
 }

@@ -40,17 +40,25 @@ TEST(CloudProcessor, DownsamplesTransformsAndAssignsRangeSigma) {
 }
 
 // Sparse frames (pixels farther apart than the leaf) skip pcl::VoxelGrid; dense ones do not.
-// Either way the samples are bit for bit what VoxelGrid + transformPointCloud give.
+// Either way the samples are bit for bit what VoxelGrid + transformPointCloud give. The patch
+// sizes give voxel indices of one, two and three radix digits.
 TEST(CloudProcessor, SamplesEqualPclVoxelGridBitForBit) {
   LsdParams p;
-  for (const double spacing : {0.23, 0.031}) {
+  struct Case {
+    double spacing;
+    double half;   // half side of the patch [m]
+    bool oblique;  // camera 30 deg down (depths to max_range), else nadir
+  };
+  for (const auto [spacing, half, oblique] : {Case{0.23, 10.0, false}, Case{0.031, 10.0, false},
+                                              Case{0.23, 1.2, false}, Case{0.6, 40.0, true}}) {
     CloudProcessor cp(p);
     test::FrameSpec spec;
     spec.p_WC = Eigen::Vector3d(40.0, 7.0, 9.0);
-    spec.min_xy = Eigen::Vector2d(30.0, -3.0);
-    spec.max_xy = Eigen::Vector2d(50.0, 17.0);
+    if (oblique) spec.q_WC = test::tilted(M_PI / 6.0, 0.0);
+    spec.min_xy = Eigen::Vector2d(40.0 - half, 7.0 - half);
+    spec.max_xy = Eigen::Vector2d(40.0 + half, 7.0 + half);
     spec.spacing = spacing;
-    spec.k = 0.0002F;
+    spec.k = oblique ? 0.0001F : 0.0002F;  // no point beyond max_point_sigma
     const DepthFrame f = test::make_frame(
         [](double x, double y) { return 0.3 * std::sin(0.7 * x) + 0.02 * y; }, spec);
     std::vector<HeightSample> out;
