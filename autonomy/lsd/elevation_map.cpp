@@ -1,6 +1,7 @@
 #include "autonomy/lsd/elevation_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace msh::autonomy::lsd {
@@ -51,6 +52,14 @@ ElevationMap::ElevationMap(const LsdParams& params)
                  std::vector<ElevationCell>(static_cast<std::size_t>(cells_) *
                                             static_cast<std::size_t>(cells_)));
   fine_mask_.assign(static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_), 0);
+  // Cell centres per layer, from the shared map centre [m].
+  const int half = cells_ / 2;
+  for (int l = 0; l < levels_; ++l) {
+    const double res = resolution(0) * static_cast<double>(1 << l);
+    for (int k = 0; k < cells_; ++k) {
+      centres_.push_back((k + 0.5 - half) * res);
+    }
+  }
   derived_.assign(
       static_cast<std::size_t>(levels_),
       std::vector<FusedCell>(static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_)));
@@ -225,39 +234,52 @@ void ElevationMap::fuse(std::vector<FusedCell>* out, int c_lo, int r_lo, int c_h
   r_lo = std::max(0, r_lo);
   c_hi = std::min(cells_, c_hi);
   r_hi = std::min(cells_, r_hi);
-  const int half = cells_ / 2;
-  const double r0 = resolution(0);
+  const auto n = static_cast<std::size_t>(cells_);
+  const auto levels = static_cast<std::size_t>(levels_);
+  const int min_points = params_.min_cell_points;
+  // Fine cell (c, r) lies in cell ((c + half (2^l - 1)) >> l, ...) of layer l: the layers share
+  // their centre.
+  std::array<int, kMaxLevels> off{};
+  for (std::size_t l = 0; l < levels; ++l) {
+    off[l] = (cells_ / 2) * ((1 << l) - 1);
+  }
   // Each layer cell's derived values are computed when the first fine cell needs them and kept
   // until the cell changes (insert, follow, clear): most cells of a frame's window got no new
   // point, and a coarse cell of layer l fills up to 4^l fine cells.
   for (int r = r_lo; r < r_hi; ++r) {
+    std::array<int, kMaxLevels> lr{};                    // row r in layer l
+    std::array<const ElevationCell*, kMaxLevels> row{};  // its cells
+    for (std::size_t l = 0; l < levels; ++l) {
+      lr[l] = (r + off[l]) >> l;
+      row[l] = &layers_[l][index(0, lr[l])];
+    }
+    FusedCell* dst = &(*out)[index(0, r)];
     for (int c = c_lo; c < c_hi; ++c) {
-      FusedCell& f = (*out)[index(c, r)];
-      f = FusedCell{};
-      for (int l = 0; l < levels_; ++l) {
-        // Fine cell (c, r) lies in cell ((c + half (2^l - 1)) >> l, ...) of layer l: the layers
-        // share their centre.
-        const int off = half * ((1 << l) - 1);
-        const int lc = (c + off) >> l;
-        const int lr = (r + off) >> l;
-        const std::size_t li = index(lc, lr);
-        const auto lu = static_cast<std::size_t>(l);
-        const ElevationCell& e = layers_[lu][li];
-        if (e.count < params_.min_cell_points) {
-          continue;
-        }
-        if (derived_done_[lu][li] == 0) {
-          derived_[lu][li] = derive(e, l);
-          derived_done_[lu][li] = 1;
-        }
-        f = derived_[lu][li];
-        // The mean was measured at the source cell's centroid. Centres from the shared map
-        // centre: fine (c + 0.5 - half) r0, coarse (lc + 0.5 - half) res.
-        const double res = r0 * static_cast<double>(1 << l);
-        f.dx = (lc + 0.5 - half) * res + e.dx - (c + 0.5 - half) * r0;
-        f.dy = (lr + 0.5 - half) * res + e.dy - (r + 0.5 - half) * r0;
-        break;
+      // The finest layer that observed the cell.
+      std::size_t l = 0;
+      int lc = c;
+      while (row[l][lc].count < min_points) {
+        if (++l == levels) break;
+        lc = (c + off[l]) >> l;
       }
+      if (l == levels) {
+        dst[c] = FusedCell{};
+        continue;
+      }
+      const ElevationCell& e = row[l][lc];
+      const std::size_t li = index(lc, lr[l]);
+      if (derived_done_[l][li] == 0) {
+        derived_[l][li] = derive(e, static_cast<int>(l));
+        derived_done_[l][li] = 1;
+      }
+      FusedCell& f = dst[c];
+      f = derived_[l][li];
+      // The mean was measured at the source cell's centroid. Centres from the shared map
+      // centre: fine (c + 0.5 - half) r0, coarse (lc + 0.5 - half) res.
+      f.dx = centres_[l * n + static_cast<std::size_t>(lc)] + e.dx -
+             centres_[static_cast<std::size_t>(c)];
+      f.dy = centres_[l * n + static_cast<std::size_t>(lr[l])] + e.dy -
+             centres_[static_cast<std::size_t>(r)];
     }
   }
 }

@@ -122,6 +122,10 @@ class ElevationMap {
   std::vector<unsigned char> fine_mask_;  // see fine_mask()
   std::vector<unsigned char> fine_scratch_;
   int fine_count_ = 0;
+  static constexpr int kMaxLevels = 6;  // LsdParams::validate
+  // (k + 0.5 - cells / 2) * resolution(l) at [l * cells + k]: layer l's cell centres along
+  // either axis, from the map centre [m].
+  std::vector<double> centres_;
   /// Drops the whole derived cache.
   void forget_derived();
   // fuse()'s per-layer cache of derived cell values: derive(cell) while derived_done_ is 1;

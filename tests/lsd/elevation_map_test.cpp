@@ -1,4 +1,5 @@
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -158,4 +159,65 @@ TEST(ElevationMap, FineMaskMatchesARecountThroughInsertsAndShifts) {
 }
 
 }  // namespace
+// fuse() keeps each layer cell's derived values until insert / follow / clear change the cell:
+// fused after every step (partly over sub-windows), the map must give bit for bit what a fresh
+// map given the same steps fuses once.
+TEST(ElevationMap, CachedFuseEqualsAFreshFuseThroughInsertsAndShifts) {
+  LsdParams p;
+  p.min_cell_points = 2;
+  std::vector<std::function<void(ElevationMap&)>> steps;
+  auto patch = [](double cx, double cy, float sigma, float z) {
+    std::vector<HeightSample> s;
+    for (int j = 0; j < 50; ++j) {
+      for (int i = 0; i < 50; ++i) {
+        const double x = cx + 0.13 * i;
+        const double y = cy + 0.11 * j;
+        s.push_back({Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y),
+                                     z + 0.01F * static_cast<float>((i * 7 + j * 3) % 5)),
+                     sigma});
+      }
+    }
+    return s;
+  };
+  steps.push_back([](ElevationMap& m) { m.follow(Eigen::Vector2d::Zero()); });
+  steps.push_back([&](ElevationMap& m) { m.insert(patch(-4.0, -3.0, 0.01F, 1.0F)); });
+  steps.push_back([&](ElevationMap& m) { m.insert(patch(-6.0, -1.0, 0.15F, 1.2F)); });
+  steps.push_back([&](ElevationMap& m) { m.insert(patch(-2.0, -5.0, 0.01F, 0.9F)); });
+  steps.push_back([&](ElevationMap& m) { m.insert(patch(0.0, 0.0, 0.3F, 1.5F)); });
+  steps.push_back([](ElevationMap& m) { m.follow(Eigen::Vector2d(6.0, -5.0)); });
+  steps.push_back([&](ElevationMap& m) { m.insert(patch(2.0, -6.0, 0.01F, 1.1F)); });
+  steps.push_back([&](ElevationMap& m) { m.insert(patch(-3.0, -4.0, 0.15F, 0.8F)); });
+  steps.push_back([](ElevationMap& m) { m.clear(); });
+  steps.push_back([&](ElevationMap& m) { m.insert(patch(1.0, -4.0, 0.01F, 1.0F)); });
+  ElevationMap cached(p);
+  std::vector<FusedCell> got;
+  std::vector<FusedCell> want;
+  int observed = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    steps[k](cached);
+    cached.fuse(&got, 20, 30, 70, 90);  // part of the map first: the rest stays uncached
+    cached.fuse(&got);
+    ElevationMap fresh(p);
+    for (std::size_t j = 0; j <= k; ++j) {
+      steps[j](fresh);
+    }
+    fresh.fuse(&want);
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      const FusedCell& a = got[i];
+      const FusedCell& b = want[i];
+      ASSERT_EQ(a.level, b.level) << k << " " << i;
+      ASSERT_EQ(a.mean, b.mean) << k << " " << i;
+      ASSERT_EQ(a.variance, b.variance) << k << " " << i;
+      ASSERT_EQ(a.intrinsic_std, b.intrinsic_std) << k << " " << i;
+      ASSERT_EQ(a.mean_sigma, b.mean_sigma) << k << " " << i;
+      ASSERT_EQ(a.rock_spread, b.rock_spread) << k << " " << i;
+      ASSERT_EQ(a.dx, b.dx) << k << " " << i;
+      ASSERT_EQ(a.dy, b.dy) << k << " " << i;
+      observed += a.level >= 0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(observed, 10000);
+}
+
 }  // namespace msh::autonomy::lsd
