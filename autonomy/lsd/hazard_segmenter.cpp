@@ -13,6 +13,7 @@ namespace {
 
 // Summed-area-table channels.
 enum Channel : int { kN, kX, kY, kZ, kXX, kXY, kYY, kXZ, kYZ, kZZ, kVar, kSpread, kChannels };
+using Moments = Eigen::Array<double, kChannels, 1>;
 
 double clamp01(double v) {
   return std::min(1.0, std::max(0.0, v));
@@ -56,7 +57,7 @@ double HazardGrid::hazard_distance(const Eigen::Vector2d& xy, double max_radius)
 }
 
 HazardSegmenter::HazardSegmenter(const LsdParams& params, bool everywhere)
-    : params_(params), everywhere_(everywhere) {
+    : params_(params), rock_limit_(params.rock_test_limit()), everywhere_(everywhere) {
   // DESIGN.md: OpenCV inside a trial runs single-threaded.
   cv::setNumThreads(1);
 }
@@ -67,7 +68,7 @@ float HazardSegmenter::confidence(const HazardCell& h) const {
   const double c_slope = clamp01(1.0 - static_cast<double>(h.slope) / params_.max_slope);
   const double c_rough =
       clamp01(1.0 - std::max((static_cast<double>(h.roughness) + k) / params_.max_roughness,
-                             (static_cast<double>(h.rock) + k) / params_.rock_test_limit()));
+                             (static_cast<double>(h.rock) + k) / rock_limit_));
   const double c_unc =
       std::min(clamp01(1.0 - static_cast<double>(h.sigma) / params_.max_height_sigma),
                clamp01(static_cast<double>(h.coverage)));
@@ -172,33 +173,34 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
                 0.0);
   }
   auto sat = [&](std::size_t c, std::size_t r) { return &integral_[(r * stride + c) * kChannels]; };
+  // Whole-channel vector operations (Eigen packets): the same per-channel additions, fewer
+  // instructions.
   for (std::size_t r = 0; r < uwh; ++r) {
-    double row[kChannels] = {};
+    Moments row = Moments::Zero();
+    const FusedCell* src = &fused_[at(w.c0, w.r0 + static_cast<int>(r))];
     for (std::size_t c = 0; c < uww; ++c) {
-      const FusedCell& f = fused_[at(w.c0 + static_cast<int>(c), w.r0 + static_cast<int>(r))];
+      const FusedCell& f = src[c];
       if (f.level >= 0) {
         // Cell units, at the centroid of the points behind the mean.
         const double x = static_cast<double>(c) + f.dx / res;
         const double y = static_cast<double>(r) + f.dy / res;
         const double z = f.mean - z_ref;
-        row[kN] += 1.0;
-        row[kX] += x;
-        row[kY] += y;
-        row[kZ] += z;
-        row[kXX] += x * x;
-        row[kXY] += x * y;
-        row[kYY] += y * y;
-        row[kXZ] += x * z;
-        row[kYZ] += y * z;
-        row[kZZ] += z * z;
-        row[kVar] += f.variance;
-        row[kSpread] += f.intrinsic_std * f.intrinsic_std;
+        Moments m;
+        m[kN] = 1.0;
+        m[kX] = x;
+        m[kY] = y;
+        m[kZ] = z;
+        m[kXX] = x * x;
+        m[kXY] = x * y;
+        m[kYY] = y * y;
+        m[kXZ] = x * z;
+        m[kYZ] = y * z;
+        m[kZZ] = z * z;
+        m[kVar] = f.variance;
+        m[kSpread] = f.intrinsic_std * f.intrinsic_std;
+        row += m;
       }
-      const double* up = sat(c + 1, r);
-      double* dst = sat(c + 1, r + 1);
-      for (int k = 0; k < kChannels; ++k) {
-        dst[k] = up[k] + row[k];
-      }
+      Eigen::Map<Moments>(sat(c + 1, r + 1)) = Eigen::Map<const Moments>(sat(c + 1, r)) + row;
     }
   }
 
@@ -219,14 +221,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       }
       const auto c0 = static_cast<std::size_t>(std::max(0, c - rad) - w.c0);
       const auto c1 = static_cast<std::size_t>(std::min(n - 1, c + rad) + 1 - w.c0);
-      double s[kChannels];
-      const double* a = sat(c1, r1);
-      const double* b = sat(c0, r1);
-      const double* d = sat(c1, r0);
-      const double* e = sat(c0, r0);
-      for (int k = 0; k < kChannels; ++k) {
-        s[k] = a[k] - b[k] - d[k] + e[k];
-      }
+      const Moments s =
+          Eigen::Map<const Moments>(sat(c1, r1)) - Eigen::Map<const Moments>(sat(c0, r1)) -
+          Eigen::Map<const Moments>(sat(c1, r0)) + Eigen::Map<const Moments>(sat(c0, r0));
       const double cnt = s[kN];
       if (cnt < 6.0) {
         continue;
@@ -316,7 +313,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   sub_mask_.resize(uww * uwh);  // every entry is written below
   const double k = params_.hazard_sigma_margin;
   // Rocks are tested against the limit less the resolution margin (LsdParams::rock_test_limit).
-  const double rock_limit = params_.rock_test_limit();
+  const double rock_limit = rock_limit_;
   for (int r = w.r0; r < w.r1; ++r) {
     for (int c = w.c0; c < w.c1; ++c) {
       const std::size_t wi =

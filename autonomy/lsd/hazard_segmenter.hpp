@@ -81,6 +81,7 @@ class HazardSegmenter {
 
  private:
   LsdParams params_;
+  double rock_limit_ = 0.0;  // params_.rock_test_limit(), once (confidence runs per safe cell)
   std::vector<FusedCell> fused_;
   std::vector<double> integral_;  // summed-area tables, interleaved channels
   std::vector<float> top_;        // per-cell step above its own local plane [m]
