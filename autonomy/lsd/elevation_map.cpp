@@ -178,29 +178,45 @@ void ElevationMap::shift_grid(std::vector<T>* grid, std::vector<T>* scratch, int
 }
 
 void ElevationMap::insert(std::span<const HeightSample> samples) {
-  for (int l = 0; l < levels_; ++l) {
-    const Eigen::Vector2d o = origin(l);
-    const double res = resolution(l);
-    const double inv_res = 1.0 / res;
+  const auto levels = static_cast<std::size_t>(levels_);
+  std::array<Eigen::Vector2d, kMaxLevels> o;
+  std::array<double, kMaxLevels> res{};
+  std::array<double, kMaxLevels> inv_res{};
+  std::array<double, kMaxLevels> max_sigma{};
+  for (std::size_t l = 0; l < levels; ++l) {
+    o[l] = origin(static_cast<int>(l));
+    res[l] = resolution(static_cast<int>(l));
+    inv_res[l] = 1.0 / res[l];
     // Schoppmann 2021: a measurement updates the layers whose cells are coarse enough for its
     // uncertainty.
-    const double max_sigma = params_.level_sigma_ratio * res;
-    auto& layer = layers_[static_cast<std::size_t>(l)];
-    for (const HeightSample& s : samples) {
-      const double sigma = std::max(static_cast<double>(s.sigma), params_.min_point_sigma);
-      if (sigma > max_sigma) {
+    max_sigma[l] = params_.level_sigma_ratio * res[l];
+  }
+  const auto cells = static_cast<double>(cells_);
+  // Sample by sample, each layer in turn: every cell still sees its points in sample order, and
+  // a sample's sigma and weight are computed once.
+  for (const HeightSample& s : samples) {
+    const double sigma = std::max(static_cast<double>(s.sigma), params_.min_point_sigma);
+    const double w = 1.0 / (sigma * sigma);
+    for (std::size_t l = 0; l < levels; ++l) {
+      if (sigma > max_sigma[l]) {
         continue;
       }
-      const double fc = std::floor((s.p_W.x() - o.x()) * inv_res);
-      const double fr = std::floor((s.p_W.y() - o.y()) * inv_res);
-      if (!(fc >= 0.0 && fr >= 0.0 && fc < cells_ && fr < cells_)) {
+      // floor(u) lies in [0, cells) exactly when u does (NaN: neither), and there floor is the
+      // truncation.
+      const double u = (s.p_W.x() - o[l].x()) * inv_res[l];
+      const double v = (s.p_W.y() - o[l].y()) * inv_res[l];
+      if (!(u >= 0.0 && v >= 0.0 && u < cells && v < cells)) {
         continue;
       }
-      const std::size_t i = index(static_cast<int>(fc), static_cast<int>(fr));
-      ElevationCell& e = layer[i];
-      derived_done_[static_cast<std::size_t>(l)][i] = 0;
-      e.add(s.p_W.z(), 1.0 / (sigma * sigma), s.p_W.x() - (o.x() + (fc + 0.5) * res),
-            s.p_W.y() - (o.y() + (fr + 0.5) * res));
+      const int ic = static_cast<int>(u);
+      const int ir = static_cast<int>(v);
+      const auto fc = static_cast<double>(ic);
+      const auto fr = static_cast<double>(ir);
+      const std::size_t i = index(ic, ir);
+      ElevationCell& e = layers_[l][i];
+      derived_done_[l][i] = 0;
+      e.add(s.p_W.z(), w, s.p_W.x() - (o[l].x() + (fc + 0.5) * res[l]),
+            s.p_W.y() - (o[l].y() + (fr + 0.5) * res[l]));
       if (l == 0 && e.count == params_.min_cell_points) {
         fine_mask_[i] = 1;
         ++fine_count_;

@@ -220,4 +220,41 @@ TEST(ElevationMap, CachedFuseEqualsAFreshFuseThroughInsertsAndShifts) {
   EXPECT_GT(observed, 10000);
 }
 
+// insert() bins by truncation inside [0, cells) (what floor gives there): points exactly on a
+// layer's lower edge are in, the next float below is out, the upper edge is out, NaN is nowhere.
+TEST(ElevationMap, InsertBinsTheLayerEdgesExactly) {
+  LsdParams p;
+  p.map_resolution = 0.25;  // origins -16, -32, -64 m: exact floats
+  ElevationMap map(p);
+  map.follow(Eigen::Vector2d::Zero());
+  ASSERT_EQ(map.origin(0), Eigen::Vector2d(-16.0, -16.0));
+  const float below = std::nextafter(-16.0F, -20.0F);
+  const float top = std::nextafter(16.0F, 0.0F);
+  const std::vector<HeightSample> s = {
+      {Eigen::Vector3f(-16.0F, 0.1F, 1.0F), 0.01F},  // fine cell 0
+      {Eigen::Vector3f(below, 0.1F, 1.0F), 0.01F},   // outside the fine layer, in layer 1
+      {Eigen::Vector3f(16.0F, 0.1F, 1.0F), 0.01F},   // outside the fine layer, in layer 1
+      {Eigen::Vector3f(top, 0.1F, 1.0F), 0.01F},     // fine cell 127
+      {Eigen::Vector3f(std::nanf(""), 0.1F, 1.0F), 0.01F},
+      {Eigen::Vector3f(0.1F, -0.0F, 1.0F), 0.01F},  // -0: row 64 like +0
+  };
+  map.insert(s);
+  EXPECT_EQ(map.cell(0, 0, 64).count, 1);
+  EXPECT_EQ(map.cell(0, 127, 64).count, 1);
+  EXPECT_EQ(map.cell(0, 64, 64).count, 1);
+  EXPECT_EQ(map.cell(0, 0, 64).dx, -0.125F);  // -16 from the centre of [-16, -15.75)
+  int fine = 0;
+  for (int r = 0; r < map.cells(); ++r)
+    for (int c = 0; c < map.cells(); ++c)
+      fine += map.cell(0, c, r).count;
+  EXPECT_EQ(fine, 3);
+  EXPECT_EQ(map.cell(1, 31, 64).count, 1);  // below -16: cell 31 of [-32, 32)
+  EXPECT_EQ(map.cell(1, 96, 64).count, 1);  // 16: cell 96
+  int coarse = 0;
+  for (int r = 0; r < map.cells(); ++r)
+    for (int c = 0; c < map.cells(); ++c)
+      coarse += map.cell(1, c, r).count;
+  EXPECT_EQ(coarse, 5);  // all but the NaN
+}
+
 }  // namespace msh::autonomy::lsd
