@@ -77,15 +77,16 @@ bool CloudProcessor::Impl::downsample_unique(const Cloud& in, Cloud* out) {
     div[a] = static_cast<int>(std::floor(max_p[a] * inv)) - min_b[a] + 1;
   }
   const int mul[3] = {1, div[0], div[0] * div[1]};
-  keys.clear();
-  keys.reserve(in.size());
+  keys.resize(in.size());
+  const auto min_x = static_cast<float>(min_b[0]);
+  const auto min_y = static_cast<float>(min_b[1]);
+  const auto min_z = static_cast<float>(min_b[2]);
   for (std::size_t i = 0; i < in.size(); ++i) {
     const pcl::PointXYZ& p = in.points[i];
-    const float v[3] = {p.x, p.y, p.z};
-    int idx = 0;
-    for (int a = 0; a < 3; ++a)
-      idx += static_cast<int>(std::floor(v[a] * inv) - static_cast<float>(min_b[a])) * mul[a];
-    keys.emplace_back(static_cast<unsigned>(idx), static_cast<unsigned>(i));
+    const int idx = static_cast<int>(std::floor(p.x * inv) - min_x) * mul[0] +
+                    static_cast<int>(std::floor(p.y * inv) - min_y) * mul[1] +
+                    static_cast<int>(std::floor(p.z * inv) - min_z) * mul[2];
+    keys[i] = {static_cast<unsigned>(idx), static_cast<unsigned>(i)};
   }
   // Least-significant-digit radix sort by voxel index, with as few digits of at most 12 bits as
   // the largest index needs (all histograms from one pass): with distinct indices any sort gives
