@@ -365,8 +365,10 @@ void HazardSegmenter::window_counts(const unsigned char* grid, std::size_t strid
                                     const Window& src, const Window& dst, int rad,
                                     std::vector<int>* col, int* out) {
   // Running sums: per column over the window's rows, then along the row over its columns. The
-  // grid is zero outside src, so only src's columns and rows are summed.
-  const int ca = std::max(src.c0, dst.c0 - rad);
+  // grid is zero outside src, so only src's columns and rows are summed; the column sums span
+  // dst grown by rad on both sides, zero beyond src, so the row pass needs no bounds tests.
+  const int base = dst.c0 - rad;
+  const int ca = std::max(src.c0, base);
   const int cb = std::min(src.c1, dst.c1 + rad);
   const auto width = static_cast<std::size_t>(dst.width());
   if (ca >= cb) {
@@ -374,8 +376,9 @@ void HazardSegmenter::window_counts(const unsigned char* grid, std::size_t strid
     return;
   }
   const auto span = static_cast<std::size_t>(cb - ca);
-  col->assign(span, 0);
-  int* sum = col->data();
+  col->assign(width + 2 * static_cast<std::size_t>(rad), 0);
+  int* padded = col->data();
+  int* sum = padded + (ca - base);
   auto add_row = [&](int r, int sign) {
     if (r < src.r0 || r >= src.r1) return;
     const unsigned char* g = grid + static_cast<std::size_t>(r - src.r0) * stride +
@@ -383,18 +386,20 @@ void HazardSegmenter::window_counts(const unsigned char* grid, std::size_t strid
     for (std::size_t i = 0; i < span; ++i)
       sum[i] += sign * g[i];
   };
+  const auto w = static_cast<std::size_t>(2 * rad);
   for (int r = dst.r0 - rad; r < dst.r0 + rad; ++r)
     add_row(r, 1);
   for (int r = dst.r0; r < dst.r1; ++r) {
-    add_row(r + rad, 1);  // sum now covers rows [r - rad, r + rad]
+    add_row(r + rad, 1);  // the sums now cover rows [r - rad, r + rad]
     int* o = out + static_cast<std::size_t>(r - dst.r0) * width;
+    // Column c of dst is padded[c - base]; its window padded[c - base - rad .. c - base + rad].
     int run = 0;
-    for (int c = std::max(ca, dst.c0 - rad); c < std::min(cb, dst.c0 + rad); ++c)
-      run += sum[c - ca];
-    for (int c = dst.c0; c < dst.c1; ++c) {
-      if (c + rad >= ca && c + rad < cb) run += sum[c + rad - ca];
-      o[c - dst.c0] = run;  // columns [c - rad, c + rad]
-      if (c - rad >= ca && c - rad < cb) run -= sum[c - rad - ca];
+    for (std::size_t i = 0; i < w; ++i)
+      run += padded[i];
+    for (std::size_t i = 0; i < width; ++i) {
+      run += padded[i + w];
+      o[i] = run;
+      run -= padded[i];
     }
     add_row(r - rad, -1);
   }
