@@ -453,12 +453,16 @@ bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double wi
                 box, s, rad, &col_sums_, fine_cov_.data());
   cov_box_ = s;
   obs_.resize(cells);
-  bool any = false;
+  // Locals: the byte stores below could alias the members for the compiler.
+  const int* cov = fine_cov_.data();
+  const int cov_min = everywhere_ ? std::numeric_limits<int>::min() : cov_min_;
+  unsigned char* obs = obs_.data();
+  int observable = 0;
   for (std::size_t i = 0; i < cells; ++i) {
-    const bool obs = everywhere_ || fine_cov_[i] >= cov_min_;
-    obs_[i] = obs ? 1 : 0;
-    any = any || obs;
+    obs[i] = cov[i] >= cov_min ? 1 : 0;
+    observable += obs[i];
   }
+  const bool any = observable > 0;
   if (!any) {
     return false;
   }
