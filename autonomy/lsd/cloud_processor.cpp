@@ -78,15 +78,36 @@ bool CloudProcessor::Impl::downsample_unique(const Cloud& in, Cloud* out) {
   }
   const int mul[3] = {1, div[0], div[0] * div[1]};
   keys.resize(in.size());
-  const auto min_x = static_cast<float>(min_b[0]);
-  const auto min_y = static_cast<float>(min_b[1]);
-  const auto min_z = static_cast<float>(min_b[2]);
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    const pcl::PointXYZ& p = in.points[i];
-    const int idx = static_cast<int>(std::floor(p.x * inv) - min_x) * mul[0] +
-                    static_cast<int>(std::floor(p.y * inv) - min_y) * mul[1] +
-                    static_cast<int>(std::floor(p.z * inv) - min_z) * mul[2];
-    keys[i] = {static_cast<unsigned>(idx), static_cast<unsigned>(i)};
+  // Within +-2^22 (every point is when the bounds are: rounding is monotonic) floor(f) is the
+  // truncation less one for a negative fraction, and floor(f) - min_b is that exact integer in
+  // float too: the same index as the float expression below, without its floorf sequences.
+  constexpr float kExact = 4194304.0F;  // 2^22
+  bool exact = true;
+  for (int a = 0; a < 3; ++a)
+    exact = exact && std::abs(min_p[a] * inv) < kExact && std::abs(max_p[a] * inv) < kExact;
+  if (exact) {
+    auto ifloor = [](float f) {
+      const int t = static_cast<int>(f);
+      return f < static_cast<float>(t) ? t - 1 : t;
+    };
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const pcl::PointXYZ& p = in.points[i];
+      const int idx = (ifloor(p.x * inv) - min_b[0]) * mul[0] +
+                      (ifloor(p.y * inv) - min_b[1]) * mul[1] +
+                      (ifloor(p.z * inv) - min_b[2]) * mul[2];
+      keys[i] = {static_cast<unsigned>(idx), static_cast<unsigned>(i)};
+    }
+  } else {
+    const auto min_x = static_cast<float>(min_b[0]);
+    const auto min_y = static_cast<float>(min_b[1]);
+    const auto min_z = static_cast<float>(min_b[2]);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const pcl::PointXYZ& p = in.points[i];
+      const int idx = static_cast<int>(std::floor(p.x * inv) - min_x) * mul[0] +
+                      static_cast<int>(std::floor(p.y * inv) - min_y) * mul[1] +
+                      static_cast<int>(std::floor(p.z * inv) - min_z) * mul[2];
+      keys[i] = {static_cast<unsigned>(idx), static_cast<unsigned>(i)};
+    }
   }
   // Least-significant-digit radix sort by voxel index, with as few digits of at most 12 bits as
   // the largest index needs (all histograms from one pass): with distinct indices any sort gives

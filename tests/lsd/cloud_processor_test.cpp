@@ -93,6 +93,44 @@ TEST(CloudProcessor, SamplesEqualPclVoxelGridBitForBit) {
   }
 }
 
+// Voxel indices of points beyond +-2^22 leaves take the float floor expression, not the exact
+// integer one: still bit for bit what VoxelGrid + transformPointCloud give.
+TEST(CloudProcessor, FarCloudEqualsPclVoxelGridBitForBit) {
+  LsdParams p;
+  p.max_range = 1e7;
+  CloudProcessor cp(p);
+  DepthFrame f;
+  f.range_sigma_per_m = 0.0F;
+  f.p_WC = Eigen::Vector3d(1.0, 2.0, 3.0);
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i)
+      f.points_C.emplace_back(-5.3F + 0.9F * static_cast<float>(i),
+                              4.1F - 0.8F * static_cast<float>(j),
+                              5.0e5F + 0.7F * static_cast<float>((i * 5 + j * 3) % 11));
+  std::vector<HeightSample> out;
+  cp.process(f, &out);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cam(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const Eigen::Vector3f& q : f.points_C)
+    cam->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  const auto leaf = static_cast<float>(p.voxel_leaf);
+  grid.setLeafSize(leaf, leaf, leaf);
+  grid.setInputCloud(cam);
+  pcl::PointCloud<pcl::PointXYZ> ds;
+  pcl::PointCloud<pcl::PointXYZ> world;
+  grid.filter(ds);
+  ASSERT_EQ(ds.size(), cam->size());  // one point per voxel
+  Eigen::Affine3f t = Eigen::Affine3f::Identity();
+  t.translation() = f.p_WC.cast<float>();
+  pcl::transformPointCloud(ds, world, t);
+  ASSERT_EQ(out.size(), world.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    ASSERT_EQ(out[i].p_W.x(), world.points[i].x) << i;
+    ASSERT_EQ(out[i].p_W.y(), world.points[i].y) << i;
+    ASSERT_EQ(out[i].p_W.z(), world.points[i].z) << i;
+  }
+}
+
 TEST(CloudProcessor, DropsFarNoisyAndInvalidPoints) {
   LsdParams p;
   p.max_range = 20.0;
