@@ -1,6 +1,7 @@
 #include "autonomy/lsd/elevation_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace msh::autonomy::lsd {
@@ -51,6 +52,20 @@ ElevationMap::ElevationMap(const LsdParams& params)
                  std::vector<ElevationCell>(static_cast<std::size_t>(cells_) *
                                             static_cast<std::size_t>(cells_)));
   fine_mask_.assign(static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_), 0);
+  // Cell centres per layer, from the shared map centre [m].
+  const int half = cells_ / 2;
+  for (int l = 0; l < levels_; ++l) {
+    const double res = resolution(0) * static_cast<double>(1 << l);
+    for (int k = 0; k < cells_; ++k) {
+      centres_.push_back((k + 0.5 - half) * res);
+    }
+  }
+  derived_.assign(
+      static_cast<std::size_t>(levels_),
+      std::vector<FusedCell>(static_cast<std::size_t>(cells_) * static_cast<std::size_t>(cells_)));
+  derived_done_.assign(static_cast<std::size_t>(levels_),
+                       std::vector<unsigned char>(static_cast<std::size_t>(cells_) *
+                                                  static_cast<std::size_t>(cells_)));
 }
 
 double ElevationMap::resolution(int level) const {
@@ -85,6 +100,13 @@ void ElevationMap::clear() {
   }
   std::fill(fine_mask_.begin(), fine_mask_.end(), 0);
   fine_count_ = 0;
+  forget_derived();
+}
+
+void ElevationMap::forget_derived() {
+  for (auto& done : derived_done_) {
+    std::fill(done.begin(), done.end(), 0);
+  }
 }
 
 bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
@@ -117,6 +139,8 @@ bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
       shift(l, static_cast<int>(dc), static_cast<int>(dr));
     }
   }
+  // The derived cache is by cell index: rarer than a frame, so simply recomputed.
+  forget_derived();
   centre_ +=
       Eigen::Vector2d(static_cast<double>(steps_x) * snap, static_cast<double>(steps_y) * snap);
   return true;
@@ -154,28 +178,45 @@ void ElevationMap::shift_grid(std::vector<T>* grid, std::vector<T>* scratch, int
 }
 
 void ElevationMap::insert(std::span<const HeightSample> samples) {
-  for (int l = 0; l < levels_; ++l) {
-    const Eigen::Vector2d o = origin(l);
-    const double res = resolution(l);
-    const double inv_res = 1.0 / res;
+  const auto levels = static_cast<std::size_t>(levels_);
+  std::array<Eigen::Vector2d, kMaxLevels> o;
+  std::array<double, kMaxLevels> res{};
+  std::array<double, kMaxLevels> inv_res{};
+  std::array<double, kMaxLevels> max_sigma{};
+  for (std::size_t l = 0; l < levels; ++l) {
+    o[l] = origin(static_cast<int>(l));
+    res[l] = resolution(static_cast<int>(l));
+    inv_res[l] = 1.0 / res[l];
     // Schoppmann 2021: a measurement updates the layers whose cells are coarse enough for its
     // uncertainty.
-    const double max_sigma = params_.level_sigma_ratio * res;
-    auto& layer = layers_[static_cast<std::size_t>(l)];
-    for (const HeightSample& s : samples) {
-      const double sigma = std::max(static_cast<double>(s.sigma), params_.min_point_sigma);
-      if (sigma > max_sigma) {
+    max_sigma[l] = params_.level_sigma_ratio * res[l];
+  }
+  const auto cells = static_cast<double>(cells_);
+  // Sample by sample, each layer in turn: every cell still sees its points in sample order, and
+  // a sample's sigma and weight are computed once.
+  for (const HeightSample& s : samples) {
+    const double sigma = std::max(static_cast<double>(s.sigma), params_.min_point_sigma);
+    const double w = 1.0 / (sigma * sigma);
+    for (std::size_t l = 0; l < levels; ++l) {
+      if (sigma > max_sigma[l]) {
         continue;
       }
-      const double fc = std::floor((s.p_W.x() - o.x()) * inv_res);
-      const double fr = std::floor((s.p_W.y() - o.y()) * inv_res);
-      if (!(fc >= 0.0 && fr >= 0.0 && fc < cells_ && fr < cells_)) {
+      // floor(u) lies in [0, cells) exactly when u does (NaN: neither), and there floor is the
+      // truncation.
+      const double u = (s.p_W.x() - o[l].x()) * inv_res[l];
+      const double v = (s.p_W.y() - o[l].y()) * inv_res[l];
+      if (!(u >= 0.0 && v >= 0.0 && u < cells && v < cells)) {
         continue;
       }
-      const std::size_t i = index(static_cast<int>(fc), static_cast<int>(fr));
-      ElevationCell& e = layer[i];
-      e.add(s.p_W.z(), 1.0 / (sigma * sigma), s.p_W.x() - (o.x() + (fc + 0.5) * res),
-            s.p_W.y() - (o.y() + (fr + 0.5) * res));
+      const int ic = static_cast<int>(u);
+      const int ir = static_cast<int>(v);
+      const auto fc = static_cast<double>(ic);
+      const auto fr = static_cast<double>(ir);
+      const std::size_t i = index(ic, ir);
+      ElevationCell& e = layers_[l][i];
+      derived_done_[l][i] = 0;
+      e.add(s.p_W.z(), w, s.p_W.x() - (o[l].x() + (fc + 0.5) * res[l]),
+            s.p_W.y() - (o[l].y() + (fr + 0.5) * res[l]));
       if (l == 0 && e.count == params_.min_cell_points) {
         fine_mask_[i] = 1;
         ++fine_count_;
@@ -209,48 +250,52 @@ void ElevationMap::fuse(std::vector<FusedCell>* out, int c_lo, int r_lo, int c_h
   r_lo = std::max(0, r_lo);
   c_hi = std::min(cells_, c_hi);
   r_hi = std::min(cells_, r_hi);
-  const int half = cells_ / 2;
-  const double r0 = resolution(0);
-  // Each layer cell's derived values are computed once, when the first fine cell needs them (a
-  // coarse cell of layer l fills up to 4^l fine cells).
-  derived_.resize(static_cast<std::size_t>(levels_));
-  derived_done_.resize(static_cast<std::size_t>(levels_));
-  for (int l = 1; l < levels_; ++l) {
-    derived_[static_cast<std::size_t>(l)].resize(total);
-    derived_done_[static_cast<std::size_t>(l)].assign(total, 0);
+  const auto n = static_cast<std::size_t>(cells_);
+  const auto levels = static_cast<std::size_t>(levels_);
+  const int min_points = params_.min_cell_points;
+  // Fine cell (c, r) lies in cell ((c + half (2^l - 1)) >> l, ...) of layer l: the layers share
+  // their centre.
+  std::array<int, kMaxLevels> off{};
+  for (std::size_t l = 0; l < levels; ++l) {
+    off[l] = (cells_ / 2) * ((1 << l) - 1);
   }
+  // Each layer cell's derived values are computed when the first fine cell needs them and kept
+  // until the cell changes (insert, follow, clear): most cells of a frame's window got no new
+  // point, and a coarse cell of layer l fills up to 4^l fine cells.
   for (int r = r_lo; r < r_hi; ++r) {
+    std::array<int, kMaxLevels> lr{};                    // row r in layer l
+    std::array<const ElevationCell*, kMaxLevels> row{};  // its cells
+    for (std::size_t l = 0; l < levels; ++l) {
+      lr[l] = (r + off[l]) >> l;
+      row[l] = &layers_[l][index(0, lr[l])];
+    }
+    FusedCell* dst = &(*out)[index(0, r)];
     for (int c = c_lo; c < c_hi; ++c) {
-      FusedCell& f = (*out)[index(c, r)];
-      f = FusedCell{};
-      for (int l = 0; l < levels_; ++l) {
-        // Fine cell (c, r) lies in cell ((c + half (2^l - 1)) >> l, ...) of layer l: the layers
-        // share their centre.
-        const int off = half * ((1 << l) - 1);
-        const int lc = (c + off) >> l;
-        const int lr = (r + off) >> l;
-        const std::size_t li = index(lc, lr);
-        const auto lu = static_cast<std::size_t>(l);
-        const ElevationCell& e = layers_[lu][li];
-        if (e.count < params_.min_cell_points) {
-          continue;
-        }
-        if (l == 0) {
-          f = derive(e, 0);
-        } else {
-          if (derived_done_[lu][li] == 0) {
-            derived_[lu][li] = derive(e, l);
-            derived_done_[lu][li] = 1;
-          }
-          f = derived_[lu][li];
-        }
-        // The mean was measured at the source cell's centroid. Centres from the shared map
-        // centre: fine (c + 0.5 - half) r0, coarse (lc + 0.5 - half) res.
-        const double res = r0 * static_cast<double>(1 << l);
-        f.dx = (lc + 0.5 - half) * res + e.dx - (c + 0.5 - half) * r0;
-        f.dy = (lr + 0.5 - half) * res + e.dy - (r + 0.5 - half) * r0;
-        break;
+      // The finest layer that observed the cell.
+      std::size_t l = 0;
+      int lc = c;
+      while (row[l][lc].count < min_points) {
+        if (++l == levels) break;
+        lc = (c + off[l]) >> l;
       }
+      if (l == levels) {
+        dst[c] = FusedCell{};
+        continue;
+      }
+      const ElevationCell& e = row[l][lc];
+      const std::size_t li = index(lc, lr[l]);
+      if (derived_done_[l][li] == 0) {
+        derived_[l][li] = derive(e, static_cast<int>(l));
+        derived_done_[l][li] = 1;
+      }
+      FusedCell& f = dst[c];
+      f = derived_[l][li];
+      // The mean was measured at the source cell's centroid. Centres from the shared map
+      // centre: fine (c + 0.5 - half) r0, coarse (lc + 0.5 - half) res.
+      f.dx = centres_[l * n + static_cast<std::size_t>(lc)] + e.dx -
+             centres_[static_cast<std::size_t>(c)];
+      f.dy = centres_[l * n + static_cast<std::size_t>(lr[l])] + e.dy -
+             centres_[static_cast<std::size_t>(r)];
     }
   }
 }

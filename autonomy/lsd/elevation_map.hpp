@@ -122,7 +122,15 @@ class ElevationMap {
   std::vector<unsigned char> fine_mask_;  // see fine_mask()
   std::vector<unsigned char> fine_scratch_;
   int fine_count_ = 0;
-  // fuse()'s per-layer cache of derived cell values (scratch, not state).
+  static constexpr int kMaxLevels = 6;  // LsdParams::validate
+  // (k + 0.5 - cells / 2) * resolution(l) at [l * cells + k]: layer l's cell centres along
+  // either axis, from the map centre [m].
+  std::vector<double> centres_;
+  /// Drops the whole derived cache.
+  void forget_derived();
+  // fuse()'s per-layer cache of derived cell values: derive(cell) while derived_done_ is 1;
+  // insert / follow / clear reset the flags of the cells they change. A memo of the layers, not
+  // state of its own.
   mutable std::vector<std::vector<FusedCell>> derived_;
   mutable std::vector<std::vector<unsigned char>> derived_done_;
 };

@@ -12,22 +12,8 @@ namespace msh::autonomy::lsd {
 namespace {
 
 // Summed-area-table channels.
-enum Channel : int {
-  kN,
-  kX,
-  kY,
-  kZ,
-  kXX,
-  kXY,
-  kYY,
-  kXZ,
-  kYZ,
-  kZZ,
-  kVar,
-  kSpread,
-  kFine,
-  kChannels
-};
+enum Channel : int { kN, kX, kY, kZ, kXX, kXY, kYY, kXZ, kYZ, kZZ, kVar, kSpread, kChannels };
+using Moments = Eigen::Array<double, kChannels, 1>;
 
 double clamp01(double v) {
   return std::min(1.0, std::max(0.0, v));
@@ -71,7 +57,7 @@ double HazardGrid::hazard_distance(const Eigen::Vector2d& xy, double max_radius)
 }
 
 HazardSegmenter::HazardSegmenter(const LsdParams& params, bool everywhere)
-    : params_(params), everywhere_(everywhere) {
+    : params_(params), rock_limit_(params.rock_test_limit()), everywhere_(everywhere) {
   // DESIGN.md: OpenCV inside a trial runs single-threaded.
   cv::setNumThreads(1);
 }
@@ -82,7 +68,7 @@ float HazardSegmenter::confidence(const HazardCell& h) const {
   const double c_slope = clamp01(1.0 - static_cast<double>(h.slope) / params_.max_slope);
   const double c_rough =
       clamp01(1.0 - std::max((static_cast<double>(h.roughness) + k) / params_.max_roughness,
-                             (static_cast<double>(h.rock) + k) / params_.rock_test_limit()));
+                             (static_cast<double>(h.rock) + k) / rock_limit_));
   const double c_unc =
       std::min(clamp01(1.0 - static_cast<double>(h.sigma) / params_.max_height_sigma),
                clamp01(static_cast<double>(h.coverage)));
@@ -121,7 +107,16 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   cells_ = n;
   resolution_ = res;
   origin_ = out->origin;
-  has_plane_.assign(un * un, 0);
+  // Planes of the last call lie in its fit box: only that is cleared.
+  if (has_plane_.size() != un * un) {
+    has_plane_.assign(un * un, 0);
+  } else {
+    for (int r = plane_box_.r0; r < plane_box_.r1; ++r) {
+      const auto row = has_plane_.begin() + static_cast<std::ptrdiff_t>(r) * n;
+      std::fill(row + plane_box_.c0, row + plane_box_.c1, 0);
+    }
+  }
+  plane_box_ = Window{};
 
   // 0. Where can a cell be observed at all (its window's finest-layer coverage reaching
   // min_coverage, exactly as h.observed below)? Planes and steps are needed only there and
@@ -138,6 +133,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   const Window w{std::max(0, fit_box_.c0 - rad - 1), std::max(0, fit_box_.r0 - rad - 1),
                  std::min(n, fit_box_.c1 + rad + 1), std::min(n, fit_box_.r1 + rad + 1)};
   written_ = w;
+  plane_box_ = fit_box_;
   const int ww = w.width();
   const int wh = w.height();
   const auto uww = static_cast<std::size_t>(ww);
@@ -177,34 +173,34 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
                 0.0);
   }
   auto sat = [&](std::size_t c, std::size_t r) { return &integral_[(r * stride + c) * kChannels]; };
+  // Whole-channel vector operations (Eigen packets): the same per-channel additions, fewer
+  // instructions.
   for (std::size_t r = 0; r < uwh; ++r) {
-    double row[kChannels] = {};
+    Moments row = Moments::Zero();
+    const FusedCell* src = &fused_[at(w.c0, w.r0 + static_cast<int>(r))];
     for (std::size_t c = 0; c < uww; ++c) {
-      const FusedCell& f = fused_[at(w.c0 + static_cast<int>(c), w.r0 + static_cast<int>(r))];
+      const FusedCell& f = src[c];
       if (f.level >= 0) {
         // Cell units, at the centroid of the points behind the mean.
         const double x = static_cast<double>(c) + f.dx / res;
         const double y = static_cast<double>(r) + f.dy / res;
         const double z = f.mean - z_ref;
-        row[kN] += 1.0;
-        row[kX] += x;
-        row[kY] += y;
-        row[kZ] += z;
-        row[kXX] += x * x;
-        row[kXY] += x * y;
-        row[kYY] += y * y;
-        row[kXZ] += x * z;
-        row[kYZ] += y * z;
-        row[kZZ] += z * z;
-        row[kVar] += f.variance;
-        row[kSpread] += f.intrinsic_std * f.intrinsic_std;
-        row[kFine] += f.level == 0 ? 1.0 : 0.0;
+        Moments m;
+        m[kN] = 1.0;
+        m[kX] = x;
+        m[kY] = y;
+        m[kZ] = z;
+        m[kXX] = x * x;
+        m[kXY] = x * y;
+        m[kYY] = y * y;
+        m[kXZ] = x * z;
+        m[kYZ] = y * z;
+        m[kZZ] = z * z;
+        m[kVar] = f.variance;
+        m[kSpread] = f.intrinsic_std * f.intrinsic_std;
+        row += m;
       }
-      const double* up = sat(c + 1, r);
-      double* dst = sat(c + 1, r + 1);
-      for (int k = 0; k < kChannels; ++k) {
-        dst[k] = up[k] + row[k];
-      }
+      Eigen::Map<Moments>(sat(c + 1, r + 1)) = Eigen::Map<const Moments>(sat(c + 1, r)) + row;
     }
   }
 
@@ -214,7 +210,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   grad_.resize(2 * un * un);
   plane_.resize(un * un);
   const double tan_unit = 1.0 / res;
+  const auto cov_stride = static_cast<std::size_t>(cov_box_.width());
   for (int r = fit_box_.r0; r < fit_box_.r1; ++r) {
+    const int* cov_row = &fine_cov_[static_cast<std::size_t>(r - cov_box_.r0) * cov_stride];
     const auto r0 = static_cast<std::size_t>(std::max(0, r - rad) - w.r0);
     const auto r1 = static_cast<std::size_t>(std::min(n - 1, r + rad) + 1 - w.r0);
     for (int c = fit_box_.c0; c < fit_box_.c1; ++c) {
@@ -223,14 +221,9 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       }
       const auto c0 = static_cast<std::size_t>(std::max(0, c - rad) - w.c0);
       const auto c1 = static_cast<std::size_t>(std::min(n - 1, c + rad) + 1 - w.c0);
-      double s[kChannels];
-      const double* a = sat(c1, r1);
-      const double* b = sat(c0, r1);
-      const double* d = sat(c1, r0);
-      const double* e = sat(c0, r0);
-      for (int k = 0; k < kChannels; ++k) {
-        s[k] = a[k] - b[k] - d[k] + e[k];
-      }
+      const Moments s =
+          Eigen::Map<const Moments>(sat(c1, r1)) - Eigen::Map<const Moments>(sat(c0, r1)) -
+          Eigen::Map<const Moments>(sat(c1, r0)) + Eigen::Map<const Moments>(sat(c0, r0));
       const double cnt = s[kN];
       if (cnt < 6.0) {
         continue;
@@ -259,24 +252,29 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       const double ga = (m00 * suz + m01 * svz + m02 * sz) / det;
       const double gb = (m01 * suz + m11 * svz + m12 * sz) / det;
       const double z0 = (m02 * suz + m12 * svz + m22 * sz) / det;
-      const double rss = s[kZZ] - (ga * suz + gb * svz + z0 * sz);
       const std::size_t i = at(c, r);
-      HazardCell& h = out->data[i];
       grad_[2 * i] = static_cast<float>(ga);
       grad_[2 * i + 1] = static_cast<float>(gb);
       plane_[i] = static_cast<float>(z0);
       has_plane_[i] = 1;
       // Coverage counts the cells the finest layer observed: coarse fills give a plane, not the
-      // sampling density that small rocks need.
-      h.coverage = static_cast<float>(s[kFine] / window_cells);
-      h.slope = static_cast<float>(std::atan(std::sqrt(ga * ga + gb * gb) * tan_unit));
-      // Roughness of the terrain: the residual less what the cell-mean noise explains, plus the
-      // spread inside the cells.
-      h.roughness = static_cast<float>(
-          std::sqrt(std::max(0.0, (rss - s[kVar]) / cnt) + std::max(0.0, s[kSpread]) / cnt));
-      h.sigma = static_cast<float>(std::sqrt(std::max(0.0, s[kVar]) / cnt));
-      h.plane_z = static_cast<float>(z0 + z_ref);
-      h.observed = h.coverage >= static_cast<float>(params_.min_coverage);
+      // sampling density that small rocks need. An unobserved cell's plane serves only its
+      // neighbours' rock test (the steps below) and its hazard values are never read (only
+      // observed cells are tested, offered or re-assessed): they stay HazardCell{}.
+      const int fine_cells = cov_row[c - cov_box_.c0];
+      if (fine_cells >= cov_min_) {
+        HazardCell& h = out->data[i];
+        const double rss = s[kZZ] - (ga * suz + gb * svz + z0 * sz);
+        h.coverage = static_cast<float>(static_cast<double>(fine_cells) / window_cells);
+        h.slope = static_cast<float>(std::atan(std::sqrt(ga * ga + gb * gb) * tan_unit));
+        // Roughness of the terrain: the residual less what the cell-mean noise explains, plus
+        // the spread inside the cells.
+        h.roughness = static_cast<float>(
+            std::sqrt(std::max(0.0, (rss - s[kVar]) / cnt) + std::max(0.0, s[kSpread]) / cnt));
+        h.sigma = static_cast<float>(std::sqrt(std::max(0.0, s[kVar]) / cnt));
+        h.plane_z = static_cast<float>(z0 + z_ref);
+        h.observed = h.coverage >= static_cast<float>(params_.min_coverage);  // true
+      }
       const FusedCell& f = fused_[i];
       if (f.level >= 0) {
         const double z = f.mean - z_ref;
@@ -296,7 +294,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
 
   // 3. Rocks and holes: the largest step of any cell in the footprint (max filter). Steps are
   // zero outside the fit cells, so W's edge (a zero border) changes nothing.
-  sub_rock_.assign(uww * uwh, 0.0F);
+  sub_rock_.resize(uww * uwh);  // cv::max writes every entry
   {
     cv::Mat top(wh, ww, CV_32F, top_.data());
     cv::Mat bottom(wh, ww, CV_32F, bottom_.data());
@@ -312,16 +310,17 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
 
   // 4. Safe mask: every test at value + margin * sigma; the border ring (truncated windows) is
   // never safe.
-  sub_mask_.assign(uww * uwh, 0);
+  sub_mask_.resize(uww * uwh);  // every entry is written below
   const double k = params_.hazard_sigma_margin;
   // Rocks are tested against the limit less the resolution margin (LsdParams::rock_test_limit).
-  const double rock_limit = params_.rock_test_limit();
+  const double rock_limit = rock_limit_;
   for (int r = w.r0; r < w.r1; ++r) {
     for (int c = w.c0; c < w.c1; ++c) {
       const std::size_t wi =
           static_cast<std::size_t>(r - w.r0) * uww + static_cast<std::size_t>(c - w.c0);
       HazardCell& h = out->data[at(c, r)];
       h.rock = sub_rock_[wi];
+      sub_mask_[wi] = 0;
       if (!h.observed) {
         continue;
       }
@@ -342,7 +341,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   // 5. Clearance: OpenCV distance transform of the safe mask (distance to the nearest zero).
   // W has a ring of unsafe cells inside it (or is the map's edge, whose ring is never safe), so
   // the nearest zero of any cell of W is in W.
-  sub_dist_.assign(uww * uwh, 0.0F);
+  sub_dist_.resize(uww * uwh);  // the distance transform writes every entry
   const float max_dist = static_cast<float>(n) * static_cast<float>(res);
   {
     cv::Mat mask(wh, ww, CV_8U, sub_mask_.data());
@@ -362,11 +361,56 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   }
 }
 
+void HazardSegmenter::window_counts(const unsigned char* grid, std::size_t stride,
+                                    const Window& src, const Window& dst, int rad,
+                                    std::vector<int>* col, int* out) {
+  // Running sums: per column over the window's rows, then along the row over its columns. The
+  // grid is zero outside src, so only src's columns and rows are summed; the column sums span
+  // dst grown by rad on both sides, zero beyond src, so the row pass needs no bounds tests.
+  const int base = dst.c0 - rad;
+  const int ca = std::max(src.c0, base);
+  const int cb = std::min(src.c1, dst.c1 + rad);
+  const auto width = static_cast<std::size_t>(dst.width());
+  if (ca >= cb) {
+    std::fill_n(out, width * static_cast<std::size_t>(dst.height()), 0);
+    return;
+  }
+  const auto span = static_cast<std::size_t>(cb - ca);
+  col->assign(width + 2 * static_cast<std::size_t>(rad), 0);
+  int* padded = col->data();
+  int* sum = padded + (ca - base);
+  auto add_row = [&](int r, int sign) {
+    if (r < src.r0 || r >= src.r1) return;
+    const unsigned char* g = grid + static_cast<std::size_t>(r - src.r0) * stride +
+                             static_cast<std::size_t>(ca - src.c0);
+    for (std::size_t i = 0; i < span; ++i)
+      sum[i] += sign * g[i];
+  };
+  const auto w = static_cast<std::size_t>(2 * rad);
+  for (int r = dst.r0 - rad; r < dst.r0 + rad; ++r)
+    add_row(r, 1);
+  for (int r = dst.r0; r < dst.r1; ++r) {
+    add_row(r + rad, 1);  // the sums now cover rows [r - rad, r + rad]
+    int* o = out + static_cast<std::size_t>(r - dst.r0) * width;
+    // Column c of dst is padded[c - base]; its window padded[c - base - rad .. c - base + rad].
+    int run = 0;
+    for (std::size_t i = 0; i < w; ++i)
+      run += padded[i];
+    for (std::size_t i = 0; i < width; ++i) {
+      run += padded[i + w];
+      o[i] = run;
+      run -= padded[i];
+    }
+    add_row(r - rad, -1);
+  }
+}
+
 bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double window_cells) {
   const int n = map.cells();
   const auto un = static_cast<std::size_t>(n);
   const auto min_cov = static_cast<float>(params_.min_coverage);
   fit_box_ = Window{};
+  cov_box_ = Window{};
   // Fewer finest-layer cells in the whole map than one window needs: no cell can qualify.
   if (!everywhere_ &&
       static_cast<float>(static_cast<double>(map.fine_count()) / window_cells) < min_cov) {
@@ -391,81 +435,61 @@ bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double wi
   if (box.empty()) return false;
   const Window s{std::max(0, box.c0 - 2 * rad), std::max(0, box.r0 - 2 * rad),
                  std::min(n, box.c1 + 2 * rad), std::min(n, box.r1 + 2 * rad)};
-  // Summed-area tables over s padded by one window of zeros on every side (beyond the map and
-  // beyond s there is no finest data), so that every window of a cell of s lies inside the
-  // table: integer sums, exact, without clamping.
-  const int pw = s.width() + 2 * rad;
-  const int ph = s.height() + 2 * rad;
-  const auto stride = static_cast<std::size_t>(pw) + 1;
-  const auto sat_size = stride * (static_cast<std::size_t>(ph) + 1);
-  fine_sat_.assign(sat_size, 0);
-  for (int r = s.r0; r < s.r1; ++r) {
-    const unsigned char* src = &fine[static_cast<std::size_t>(r) * un];
-    const std::size_t at0 = static_cast<std::size_t>(r - s.r0 + rad + 1) * stride;
-    int* dst = &fine_sat_[at0];
-    const int* up = dst - stride;
-    int row = 0;
-    // Padding columns: zero cells, the running row sum stays 0, the table copies the row above.
-    for (int pc = 1; pc <= pw; ++pc) {
-      const int c = s.c0 + pc - 1 - rad;
-      if (c >= s.c0 && c < s.c1) row += src[c];
-      dst[pc] = up[pc] + row;
+  const auto sw = static_cast<std::size_t>(s.width());
+  const auto cells = sw * static_cast<std::size_t>(s.height());
+  // A cell is observable when its coverage (fine / window cells, the float comparison of
+  // h.observed) reaches min_coverage; that grows with the count, so it is a count threshold.
+  const int window_n = (2 * rad + 1) * (2 * rad + 1);
+  cov_min_ = window_n + 1;
+  for (int k = 0; k <= window_n; ++k) {
+    if (static_cast<float>(static_cast<double>(k) / window_cells) >= min_cov) {
+      cov_min_ = k;
+      break;
     }
   }
-  // Rows below s (padding): copy the last row so the sums stay the prefix sums.
-  for (int pr = s.height() + rad + 1; pr <= ph; ++pr) {
-    std::copy_n(&fine_sat_[static_cast<std::size_t>(pr - 1) * stride], stride,
-                &fine_sat_[static_cast<std::size_t>(pr) * stride]);
+  // Finest-layer cells in every window of s (the coverage segment() reports), exact integers.
+  fine_cov_.resize(cells);
+  window_counts(&fine[static_cast<std::size_t>(box.r0) * un + static_cast<std::size_t>(box.c0)], un,
+                box, s, rad, &col_sums_, fine_cov_.data());
+  cov_box_ = s;
+  obs_.resize(cells);
+  // Locals: the byte stores below could alias the members for the compiler.
+  const int* cov = fine_cov_.data();
+  const int cov_min = everywhere_ ? std::numeric_limits<int>::min() : cov_min_;
+  unsigned char* obs = obs_.data();
+  int observable = 0;
+  for (std::size_t i = 0; i < cells; ++i) {
+    obs[i] = cov[i] >= cov_min ? 1 : 0;
+    observable += obs[i];
   }
-  const auto w = static_cast<std::size_t>(2 * rad + 1);
-  // Window sum of the cell at padded position (pc, pr) (1-based table corner at pc + rad + 1).
-  auto window_sum = [&](const std::vector<int>& sat, std::size_t pc, std::size_t pr) {
-    const std::size_t hi = (pr + w) * stride;
-    const std::size_t lo = pr * stride;
-    return sat[hi + pc + w] - sat[hi + pc] - sat[lo + pc + w] + sat[lo + pc];
-  };
-  // Observable cells (the same float comparison as h.observed: coverage = fine / window
-  // cells), then the fit cells: every cell with an observable one in its window (the max filter
-  // of the rock test), from a second table laid out the same way.
-  obs_sat_.assign(sat_size, 0);
-  bool any = false;
-  for (int r = s.r0; r < s.r1; ++r) {
-    const auto pr = static_cast<std::size_t>(r - s.r0);
-    int* dst = &obs_sat_[(pr + static_cast<std::size_t>(rad) + 1) * stride];
-    const int* up = dst - stride;
-    int row = 0;
-    for (int pc = 1; pc <= pw; ++pc) {
-      const int c = s.c0 + pc - 1 - rad;
-      if (c >= s.c0 && c < s.c1) {
-        const int cov = window_sum(fine_sat_, static_cast<std::size_t>(c - s.c0), pr);
-        const bool obs =
-            everywhere_ || static_cast<float>(static_cast<double>(cov) / window_cells) >= min_cov;
-        row += obs ? 1 : 0;
-        any = any || obs;
-      }
-      dst[pc] = up[pc] + row;
-    }
-  }
+  const bool any = observable > 0;
   if (!any) {
     return false;
   }
-  for (int pr = s.height() + rad + 1; pr <= ph; ++pr) {
-    std::copy_n(&obs_sat_[static_cast<std::size_t>(pr - 1) * stride], stride,
-                &obs_sat_[static_cast<std::size_t>(pr) * stride]);
-  }
-  fit_.assign(un * un, 0);
+  // Fit cells: every cell of s with an observable one in its window (the max filter of the rock
+  // test). fit_ is read inside fit_box_ only, which lies in s: only s is written.
+  fit_count_.resize(cells);
+  window_counts(obs_.data(), sw, s, s, rad, &col_sums_, fit_count_.data());
+  fit_.resize(un * un);
   Window fit{n, n, 0, 0};
   for (int r = s.r0; r < s.r1; ++r) {
-    const auto pr = static_cast<std::size_t>(r - s.r0);
-    unsigned char* out = &fit_[static_cast<std::size_t>(r) * un];
-    for (int c = s.c0; c < s.c1; ++c) {
-      if (window_sum(obs_sat_, static_cast<std::size_t>(c - s.c0), pr) > 0) {
-        out[c] = 1;
-        fit.c0 = std::min(fit.c0, c);
-        fit.r0 = std::min(fit.r0, r);
-        fit.c1 = std::max(fit.c1, c + 1);
-        fit.r1 = std::max(fit.r1, r + 1);
+    const int* cnt = &fit_count_[static_cast<std::size_t>(r - s.r0) * sw];
+    unsigned char* out = &fit_[static_cast<std::size_t>(r) * un + static_cast<std::size_t>(s.c0)];
+    int first = -1;
+    int last = -1;
+    for (std::size_t i = 0; i < sw; ++i) {
+      const bool f = cnt[i] > 0;
+      out[i] = f ? 1 : 0;
+      if (f) {
+        if (first < 0) first = static_cast<int>(i);
+        last = static_cast<int>(i);
       }
+    }
+    if (first >= 0) {
+      fit.c0 = std::min(fit.c0, s.c0 + first);
+      fit.c1 = std::max(fit.c1, s.c0 + last + 1);
+      fit.r0 = std::min(fit.r0, r);
+      fit.r1 = r + 1;
     }
   }
   fit_box_ = fit;
@@ -530,12 +554,22 @@ std::vector<SiteCandidate> HazardSegmenter::candidates(const HazardGrid& grid) c
     float conf;
     std::size_t index;
   };
+  // On this segmenter's own output grid only the window of the last segment() can hold a safe
+  // cell (every other cell is HazardCell{}): the blocks are scanned over it alone, in the same
+  // order, which gives the same bests.
+  Window scan{0, 0, n, n};
+  if (&grid == written_to_ && n == cells_) {
+    scan = written_;
+    if (scan.empty()) {
+      return out;
+    }
+  }
   std::vector<Best> bests;
-  for (int br = 0; br < n; br += block) {
-    for (int bc = 0; bc < n; bc += block) {
+  for (int br = scan.r0 / block * block; br < scan.r1; br += block) {
+    for (int bc = scan.c0 / block * block; bc < scan.c1; bc += block) {
       Best best{-1.0F, 0};
-      for (int r = br; r < std::min(n, br + block); ++r) {
-        for (int c = bc; c < std::min(n, bc + block); ++c) {
+      for (int r = std::max(br, scan.r0); r < std::min(scan.r1, br + block); ++r) {
+        for (int c = std::max(bc, scan.c0); c < std::min(scan.c1, bc + block); ++c) {
           const std::size_t i = static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
           const HazardCell& h = grid.data[i];
           if (!h.safe || static_cast<double>(h.clearance) < params_.min_clearance ||

@@ -40,17 +40,25 @@ TEST(CloudProcessor, DownsamplesTransformsAndAssignsRangeSigma) {
 }
 
 // Sparse frames (pixels farther apart than the leaf) skip pcl::VoxelGrid; dense ones do not.
-// Either way the samples are bit for bit what VoxelGrid + transformPointCloud give.
+// Either way the samples are bit for bit what VoxelGrid + transformPointCloud give. The patch
+// sizes give voxel indices of one, two and three radix digits.
 TEST(CloudProcessor, SamplesEqualPclVoxelGridBitForBit) {
   LsdParams p;
-  for (const double spacing : {0.23, 0.031}) {
+  struct Case {
+    double spacing;
+    double half;   // half side of the patch [m]
+    bool oblique;  // camera 30 deg down (depths to max_range), else nadir
+  };
+  for (const auto [spacing, half, oblique] : {Case{0.23, 10.0, false}, Case{0.031, 10.0, false},
+                                              Case{0.23, 1.2, false}, Case{0.6, 40.0, true}}) {
     CloudProcessor cp(p);
     test::FrameSpec spec;
     spec.p_WC = Eigen::Vector3d(40.0, 7.0, 9.0);
-    spec.min_xy = Eigen::Vector2d(30.0, -3.0);
-    spec.max_xy = Eigen::Vector2d(50.0, 17.0);
+    if (oblique) spec.q_WC = test::tilted(M_PI / 6.0, 0.0);
+    spec.min_xy = Eigen::Vector2d(40.0 - half, 7.0 - half);
+    spec.max_xy = Eigen::Vector2d(40.0 + half, 7.0 + half);
     spec.spacing = spacing;
-    spec.k = 0.0002F;
+    spec.k = oblique ? 0.0001F : 0.0002F;  // no point beyond max_point_sigma
     const DepthFrame f = test::make_frame(
         [](double x, double y) { return 0.3 * std::sin(0.7 * x) + 0.02 * y; }, spec);
     std::vector<HeightSample> out;
@@ -82,6 +90,44 @@ TEST(CloudProcessor, SamplesEqualPclVoxelGridBitForBit) {
       ASSERT_EQ(out[i].p_W.y(), world.points[i].y) << spacing << " " << i;
       ASSERT_EQ(out[i].p_W.z(), world.points[i].z) << spacing << " " << i;
     }
+  }
+}
+
+// Voxel indices of points beyond +-2^22 leaves take the float floor expression, not the exact
+// integer one: still bit for bit what VoxelGrid + transformPointCloud give.
+TEST(CloudProcessor, FarCloudEqualsPclVoxelGridBitForBit) {
+  LsdParams p;
+  p.max_range = 1e7;
+  CloudProcessor cp(p);
+  DepthFrame f;
+  f.range_sigma_per_m = 0.0F;
+  f.p_WC = Eigen::Vector3d(1.0, 2.0, 3.0);
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i)
+      f.points_C.emplace_back(-5.3F + 0.9F * static_cast<float>(i),
+                              4.1F - 0.8F * static_cast<float>(j),
+                              5.0e5F + 0.7F * static_cast<float>((i * 5 + j * 3) % 11));
+  std::vector<HeightSample> out;
+  cp.process(f, &out);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cam(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const Eigen::Vector3f& q : f.points_C)
+    cam->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  const auto leaf = static_cast<float>(p.voxel_leaf);
+  grid.setLeafSize(leaf, leaf, leaf);
+  grid.setInputCloud(cam);
+  pcl::PointCloud<pcl::PointXYZ> ds;
+  pcl::PointCloud<pcl::PointXYZ> world;
+  grid.filter(ds);
+  ASSERT_EQ(ds.size(), cam->size());  // one point per voxel
+  Eigen::Affine3f t = Eigen::Affine3f::Identity();
+  t.translation() = f.p_WC.cast<float>();
+  pcl::transformPointCloud(ds, world, t);
+  ASSERT_EQ(out.size(), world.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    ASSERT_EQ(out[i].p_W.x(), world.points[i].x) << i;
+    ASSERT_EQ(out[i].p_W.y(), world.points[i].y) << i;
+    ASSERT_EQ(out[i].p_W.z(), world.points[i].z) << i;
   }
 }
 
