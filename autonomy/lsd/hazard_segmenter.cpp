@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iterator>
 #include <limits>
 
@@ -14,6 +15,7 @@ namespace {
 // Summed-area-table channels.
 enum Channel : int { kN, kX, kY, kZ, kXX, kXY, kYY, kXZ, kYZ, kZZ, kVar, kSpread, kChannels };
 using Moments = Eigen::Array<double, kChannels, 1>;
+using V2 = double __attribute__((vector_size(16)));
 
 double clamp01(double v) {
   return std::min(1.0, std::max(0.0, v));
@@ -173,10 +175,12 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
                 0.0);
   }
   auto sat = [&](std::size_t c, std::size_t r) { return &integral_[(r * stride + c) * kChannels]; };
-  // Whole-channel vector operations (Eigen packets): the same per-channel additions, fewer
-  // instructions.
+  // Two channels per register (GCC vector types: SSE2 / NEON lanes, the scalar IEEE
+  // additions): the same per-channel sums. The pairs are built in registers: the moments written
+  // to memory one by one and read back two at a time stalled on store forwarding.
+  static_assert(kChannels == 12, "six channel pairs");
   for (std::size_t r = 0; r < uwh; ++r) {
-    Moments row = Moments::Zero();
+    V2 acc[6] = {};
     const FusedCell* src = &fused_[at(w.c0, w.r0 + static_cast<int>(r))];
     for (std::size_t c = 0; c < uww; ++c) {
       const FusedCell& f = src[c];
@@ -185,22 +189,23 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
         const double x = static_cast<double>(c) + f.dx / res;
         const double y = static_cast<double>(r) + f.dy / res;
         const double z = f.mean - z_ref;
-        Moments m;
-        m[kN] = 1.0;
-        m[kX] = x;
-        m[kY] = y;
-        m[kZ] = z;
-        m[kXX] = x * x;
-        m[kXY] = x * y;
-        m[kYY] = y * y;
-        m[kXZ] = x * z;
-        m[kYZ] = y * z;
-        m[kZZ] = z * z;
-        m[kVar] = f.variance;
-        m[kSpread] = f.intrinsic_std * f.intrinsic_std;
-        row += m;
+        const double var = f.variance;
+        const double spread = f.intrinsic_std * f.intrinsic_std;
+        acc[0] += V2{1.0, x};        // kN, kX
+        acc[1] += V2{y, z};          // kY, kZ
+        acc[2] += V2{x * x, x * y};  // kXX, kXY
+        acc[3] += V2{y * y, x * z};  // kYY, kXZ
+        acc[4] += V2{y * z, z * z};  // kYZ, kZZ
+        acc[5] += V2{var, spread};   // kVar, kSpread
       }
-      Eigen::Map<Moments>(sat(c + 1, r + 1)) = Eigen::Map<const Moments>(sat(c + 1, r)) + row;
+      const double* up = sat(c + 1, r);
+      double* dst = sat(c + 1, r + 1);
+      for (int k = 0; k < 6; ++k) {
+        V2 u;
+        std::memcpy(&u, up + 2 * k, sizeof u);
+        u += acc[k];
+        std::memcpy(dst + 2 * k, &u, sizeof u);
+      }
     }
   }
 
