@@ -367,7 +367,13 @@ void FlightController::control(double dt) {
   // Braking-distance limit: never ask for more speed than the tilt-limited deceleration can
   // stop within the remaining distance (half the available acceleration, for margin). PX4
   // gets the same effect from its jerk-limited trajectory generator.
-  const double a_xy_max = kMarsGravity * std::tan(c_.max_tilt);
+  // The same values every call (tan of a constant, exp of the loop period, the yaw setpoint's
+  // direction while it holds): computed when their argument changes.
+  if (c_.max_tilt != cached_tilt_) {
+    cached_tilt_ = c_.max_tilt;
+    tan_max_tilt_ = std::tan(c_.max_tilt);
+  }
+  const double a_xy_max = kMarsGravity * tan_max_tilt_;
   double vxy_max = c_.max_vel_xy;
   if (pos_xy) {
     const double dist = (p_sp.head<2>() - p.head<2>()).norm();
@@ -386,8 +392,12 @@ void FlightController::control(double dt) {
       dt > 0.0 ? Eigen::Vector3d((v - prev_v_) / dt) : Eigen::Vector3d::Zero();
   prev_v_ = v;
   constexpr double kVelDerivativeCutoffHz = 5.0;
-  const double a_d =
-      dt > 0.0 ? 1.0 - std::exp(-2.0 * 3.141592653589793 * kVelDerivativeCutoffHz * dt) : 0.0;
+  if (dt != cached_dt_) {
+    cached_dt_ = dt;
+    vel_lp_alpha_ =
+        dt > 0.0 ? 1.0 - std::exp(-2.0 * 3.141592653589793 * kVelDerivativeCutoffHz * dt) : 0.0;
+  }
+  const double a_d = vel_lp_alpha_;
   dv_filt_ += a_d * (dv_raw - dv_filt_);
   const Eigen::Vector3d& dv = dv_filt_;
   Eigen::Vector3d a_sp;
@@ -398,7 +408,7 @@ void FlightController::control(double dt) {
   Eigen::Vector3d f_W = params_.mass * (a_sp + Eigen::Vector3d(0.0, 0.0, kMarsGravity));
   f_W.z() = std::max(f_W.z(), 0.1 * hover_thrust_);
   const double fxy = f_W.head<2>().norm();
-  const double fxy_max = f_W.z() * std::tan(c_.max_tilt);
+  const double fxy_max = f_W.z() * tan_max_tilt_;
   const bool tilt_saturated = fxy > fxy_max;
   if (tilt_saturated) f_W.head<2>() *= fxy_max / fxy;
 
@@ -411,7 +421,11 @@ void FlightController::control(double dt) {
 
   // 6. Attitude setpoint from the thrust direction and the yaw setpoint.
   const Eigen::Vector3d b3 = f_W.normalized();
-  const Eigen::Vector3d heading(std::cos(yaw_sp), std::sin(yaw_sp), 0.0);
+  if (yaw_sp != cached_yaw_) {
+    cached_yaw_ = yaw_sp;
+    heading_ = Eigen::Vector3d(std::cos(yaw_sp), std::sin(yaw_sp), 0.0);
+  }
+  const Eigen::Vector3d& heading = heading_;
   Eigen::Vector3d b2 = b3.cross(heading);
   if (b2.norm() < 1e-6) b2 = Eigen::Vector3d::UnitY();
   b2.normalize();

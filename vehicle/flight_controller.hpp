@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -136,6 +137,13 @@ class FlightController {
 
   Eigen::Vector3d hold_p_W_ = Eigen::Vector3d::Zero();  // hold / land / takeoff target [m]
   double hold_yaw_ = 0.0;
+  // control()'s values of its constant or slowly changing arguments (NaN: not computed yet).
+  double cached_tilt_ = std::numeric_limits<double>::quiet_NaN();
+  double tan_max_tilt_ = 0.0;
+  double cached_dt_ = std::numeric_limits<double>::quiet_NaN();
+  double vel_lp_alpha_ = 0.0;
+  double cached_yaw_ = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Vector3d heading_ = Eigen::Vector3d::Zero();
 
   Eigen::Vector3d vel_int_ = Eigen::Vector3d::Zero();   // [m/s^2]
   Eigen::Vector3d rate_int_ = Eigen::Vector3d::Zero();  // [rad/s^2]

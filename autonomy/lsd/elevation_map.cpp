@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 
 namespace msh::autonomy::lsd {
 
@@ -147,34 +149,43 @@ bool ElevationMap::follow(const Eigen::Vector2d& p_W) {
 }
 
 void ElevationMap::shift(int level, int dc, int dr) {
-  shift_grid(&layers_[static_cast<std::size_t>(level)], &scratch_, dc, dr);
+  shift_grid(&layers_[static_cast<std::size_t>(level)], dc, dr);
   if (level == 0) {
-    shift_grid(&fine_mask_, &fine_scratch_, dc, dr);
+    shift_grid(&fine_mask_, dc, dr);
     fine_count_ = static_cast<int>(std::count(fine_mask_.begin(), fine_mask_.end(), 1));
   }
 }
 
 template <typename T>
-void ElevationMap::shift_grid(std::vector<T>* grid, std::vector<T>* scratch, int dc, int dr) const {
-  // New cell (c, r) is old cell (c + dc, r + dr).
+void ElevationMap::shift_grid(std::vector<T>* grid, int dc, int dr) const {
+  static_assert(std::is_trivially_copyable_v<T>, "moved with memmove");
+  // New cell (c, r) is old cell (c + dc, r + dr), moved in place: rows in the order that reads
+  // every source row before it is overwritten (ascending when rows come from below, descending
+  // otherwise), and within a row (dr == 0) an overlapping move. A copy into a scratch grid
+  // moved the same bytes plus the scratch's first touch.
   auto& layer = *grid;
-  scratch->resize(layer.size());
-  // Columns [c_lo, c_hi) of each new row come from old columns [c_lo + dc, c_hi + dc).
   const int c_lo = std::max(0, -dc);
   const int c_hi = std::min(cells_, cells_ - dc);
-  for (int r = 0; r < cells_; ++r) {
+  auto move_row = [&](int r) {
     const int sr = r + dr;
-    auto row = scratch->begin() + static_cast<std::ptrdiff_t>(index(0, r));
+    T* row = layer.data() + index(0, r);
     if (sr < 0 || sr >= cells_ || c_lo >= c_hi) {
       std::fill(row, row + cells_, T{});
-      continue;
+      return;
     }
+    const T* src = layer.data() + index(c_lo + dc, sr);
+    std::memmove(static_cast<void*>(row + c_lo), static_cast<const void*>(src),
+                 static_cast<std::size_t>(c_hi - c_lo) * sizeof(T));
     std::fill(row, row + c_lo, T{});
-    const auto src = layer.begin() + static_cast<std::ptrdiff_t>(index(c_lo + dc, sr));
-    std::copy(src, src + (c_hi - c_lo), row + c_lo);
     std::fill(row + c_hi, row + cells_, T{});
+  };
+  if (dr >= 0) {
+    for (int r = 0; r < cells_; ++r)
+      move_row(r);
+  } else {
+    for (int r = cells_ - 1; r >= 0; --r)
+      move_row(r);
   }
-  layer.swap(*scratch);
 }
 
 void ElevationMap::insert(std::span<const HeightSample> samples) {

@@ -108,7 +108,7 @@ class ElevationMap {
   }
   void shift(int level, int dc, int dr);
   template <typename T>
-  void shift_grid(std::vector<T>* grid, std::vector<T>* scratch, int dc, int dr) const;
+  void shift_grid(std::vector<T>* grid, int dc, int dr) const;
   /// A layer cell's fused values (without dx, dy); level -1 when it has too few points.
   [[nodiscard]] FusedCell derive(const ElevationCell& e, int level) const;
 
@@ -118,9 +118,7 @@ class ElevationMap {
   bool placed_ = false;
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
   std::vector<std::vector<ElevationCell>> layers_;
-  std::vector<ElevationCell> scratch_;
   std::vector<unsigned char> fine_mask_;  // see fine_mask()
-  std::vector<unsigned char> fine_scratch_;
   int fine_count_ = 0;
   static constexpr int kMaxLevels = 6;  // LsdParams::validate
   // (k + 0.5 - cells / 2) * resolution(l) at [l * cells + k]: layer l's cell centres along

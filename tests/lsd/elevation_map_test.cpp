@@ -105,6 +105,56 @@ TEST(ElevationMap, RecentringKeepsCellsAtTheirWorldPosition) {
   EXPECT_FALSE(map.locate(0, 5.1, -3.1, &c, &r));
 }
 
+// Recentring moves every layer in place, in any direction: each cell that stays in the map
+// keeps its data at its world position, and the cells that come in are empty.
+TEST(ElevationMap, RecentringInEveryDirectionMovesEveryCell) {
+  LsdParams p;
+  const double res = p.map_resolution;
+  auto height = [](double x, double y) { return 0.01 * x + 0.001 * y + 3.0; };
+  for (const Eigen::Vector2d& move :
+       {Eigen::Vector2d(6.4, 0.0), Eigen::Vector2d(-6.4, 0.0), Eigen::Vector2d(0.0, 6.4),
+        Eigen::Vector2d(0.0, -6.4), Eigen::Vector2d(6.4, -4.8), Eigen::Vector2d(-4.8, 6.4)}) {
+    ElevationMap map(p);
+    map.follow(Eigen::Vector2d(0.0, 0.0));
+    const Eigen::Vector2d o0 = map.origin(0);
+    std::vector<HeightSample> s;
+    for (int r = 0; r < map.cells(); ++r) {
+      for (int c = 0; c < map.cells(); ++c) {
+        const double x = o0.x() + (c + 0.5) * res;
+        const double y = o0.y() + (r + 0.5) * res;
+        s.push_back({Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y),
+                                     static_cast<float>(height(x, y))),
+                     0.02F});
+      }
+    }
+    map.insert(s);
+    ASSERT_TRUE(map.follow(move));
+    ASSERT_NEAR((map.centre() - move).norm(), 0.0, 1e-9) << move.transpose();
+    const Eigen::Vector2d o1 = map.origin(0);
+    int kept = 0;
+    int fresh = 0;
+    for (int r = 0; r < map.cells(); ++r) {
+      for (int c = 0; c < map.cells(); ++c) {
+        const double x = o1.x() + (c + 0.5) * res;
+        const double y = o1.y() + (r + 0.5) * res;
+        const bool was_in = x > o0.x() && y > o0.y() && x < o0.x() + map.cells() * res &&
+                            y < o0.y() + map.cells() * res;
+        const ElevationCell& e = map.cell(0, c, r);
+        if (was_in) {
+          ASSERT_EQ(e.count, 1) << move.transpose() << " cell " << c << "," << r;
+          ASSERT_NEAR(e.mean, static_cast<float>(height(x, y)), 1e-5);
+          ++kept;
+        } else {
+          ASSERT_EQ(e.count, 0) << move.transpose() << " cell " << c << "," << r;
+          ++fresh;
+        }
+      }
+    }
+    EXPECT_GT(kept, 0);
+    EXPECT_GT(fresh, 0);
+  }
+}
+
 // fine_mask() / fine_count() are kept by insert, follow and clear; they must always equal a
 // recount of the finest layer.
 TEST(ElevationMap, FineMaskMatchesARecountThroughInsertsAndShifts) {
