@@ -25,6 +25,20 @@ include(MshModule)
 # Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md).
 add_compile_options(-ffp-contract=off)
 
+# Link-time optimisation of native Release builds (docs/decisions.md, session 4): inlining
+# across translation units makes a whole trial ~10 % faster with bit-identical results (the
+# floating-point options travel with the code). Sanitizer, debug and cross builds go without.
+option(MSH_LTO "Link-time optimisation for native Release builds" ON)
+if(MSH_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT CMAKE_CROSSCOMPILING)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT msh_ipo_ok OUTPUT msh_ipo_why LANGUAGES C CXX)
+  if(msh_ipo_ok)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "msh: no link-time optimisation (${msh_ipo_why})")
+  endif()
+endif()
+
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/msh/version.hpp @ONLY)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

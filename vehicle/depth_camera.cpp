@@ -58,8 +58,11 @@ bool DepthCamera::capture(const TruthState& truth, const StateEstimate& estimate
   out->q_WC = Eigen::Quaterniond(estimate.q_WB.toRotationMatrix() * r_BC_);
   out->range_sigma_per_m =
       static_cast<float>(params_.range_sigma_per_m);  // nominal: SfM does not know
-  out->points_C.clear();
   const double k = params_.range_sigma_per_m * noise_scale;
+  // At most one point per pixel: written in place, then cut to the count.
+  auto& pts = out->points_C;
+  pts.resize(rays_C_.size());
+  std::size_t m = 0;
   for (std::size_t i = 0; i < rays_C_.size(); ++i) {
     // Two draws per pixel whatever happens, so the stream does not depend on the terrain.
     const bool hole = rng_.bernoulli(holes);
@@ -68,8 +71,9 @@ bool DepthCamera::capture(const TruthState& truth, const StateEstimate& estimate
     const double range = hits_[i].distance;
     const double noisy = range + k * range * range * n;
     if (noisy <= 0.0) continue;
-    out->points_C.push_back((rays_C_[i] * noisy).cast<float>());
+    pts[m++] = (rays_C_[i] * noisy).cast<float>();
   }
+  pts.resize(m);
   last_ = *out;
   has_last_ = true;
   return true;
