@@ -34,6 +34,10 @@ if(MSH_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT CMAKE_CROSSCOMPILING)
   check_ipo_supported(RESULT msh_ipo_ok OUTPUT msh_ipo_why LANGUAGES C CXX)
   if(msh_ipo_ok)
     set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+    # GCC re-runs its middle end at the LTO link and there reports std::string concatenations
+    # inlined from yaml-cpp call sites as memcpy bounds beyond PTRDIFF_MAX (a known false
+    # positive of -Wstringop-overflow); the compile steps keep the warning, with -Werror.
+    add_link_options(-Wno-stringop-overflow)
   else()
     message(STATUS "msh: no link-time optimisation (${msh_ipo_why})")
   endif()

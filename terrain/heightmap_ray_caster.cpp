@@ -201,9 +201,9 @@ void HeightmapRayCaster::cast_batch(const Eigen::Vector3d& origin,
     return;
   }
   // The common case (a camera frame over the grid, above the surface): every ray's set-up of
-  // cast_from — length, unit direction, reciprocals, the slab clip — in one branch-free pass over
-  // a chunk of rays, which the compiler vectorises and whose divisions overlap; then the
-  // traversals. The same operations as cast_from, so the same hits (tested).
+  // cast_from — length, unit direction, reciprocals, the slab clip, the first block — in one
+  // branch-free pass over a chunk of rays, two rays at a time, whose divisions overlap; then
+  // the traversals. The same operations as cast_from, so the same hits (tested).
   constexpr std::size_t kChunk = 64;  // even
   alignas(16) double len[kChunk];
   alignas(16) double ux[kChunk];
@@ -285,8 +285,10 @@ void HeightmapRayCaster::cast_batch(const Eigen::Vector3d& origin,
       const V2 fy = (V2{oy0, oy0} + tm * dy) * V2{inv_block_, inv_block_};
       const V2 hx = {max_bi, max_bi};
       const V2 hy = {max_bj, max_bj};
-      const V2 cx = fx < zero ? zero : (hx < fx ? hx : fx);  // std::clamp
-      const V2 cy = fy < zero ? zero : (hy < fy ? hy : fy);
+      // std::clamp(f, 0, h) for every number; the NaN lane of a zero-length or non-finite
+      // direction (dropped below) becomes 0 too, so that the conversion is defined.
+      const V2 cx = fx >= zero ? (hx < fx ? hx : fx) : zero;
+      const V2 cy = fy >= zero ? (hy < fy ? hy : fy) : zero;
       const V2L vbi = __builtin_convertvector(cx, V2L);  // truncation, as static_cast<int>
       const V2L vbj = __builtin_convertvector(cy, V2L);
       const V2L one = {1, 1};

@@ -118,22 +118,22 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
 
   // Collision shapes: feet (spheres), the body box, and a thin disc per rotor.
   const auto& g = params_.gear;
-  auto attach = [&](dGeomID geom, const Eigen::Vector3d& offset, GeomKind kind) {
+  auto add_shape = [&](dGeomID geom, const Eigen::Vector3d& offset, GeomKind kind) {
     dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::intptr_t>(kind)));
     o.vehicle_geoms.push_back(geom);
     o.geom_offsets_B.push_back(offset);
   };
   double lowest_foot = 0.0;
   for (const auto& f : g.feet_B) {
-    attach(dCreateSphere(o.space, g.foot_radius), f, kFoot);
+    add_shape(dCreateSphere(o.space, g.foot_radius), f, kFoot);
     lowest_foot = std::min(lowest_foot, f.z() - g.foot_radius);
     bounding_radius_ = std::max(bounding_radius_, f.norm() + g.foot_radius);
   }
-  attach(dCreateBox(o.space, g.body_size.x(), g.body_size.y(), g.body_size.z()),
-         Eigen::Vector3d::Zero(), kBody);
+  add_shape(dCreateBox(o.space, g.body_size.x(), g.body_size.y(), g.body_size.z()),
+            Eigen::Vector3d::Zero(), kBody);
   bounding_radius_ = std::max(bounding_radius_, 0.5 * g.body_size.norm());
   for (const auto& r : params_.rotors) {
-    attach(dCreateCylinder(o.space, params_.rotor.radius, 0.02), r.position_B, kRotor);
+    add_shape(dCreateCylinder(o.space, params_.rotor.radius, 0.02), r.position_B, kRotor);
     bounding_radius_ = std::max(bounding_radius_, r.position_B.norm() + params_.rotor.radius);
   }
   if (terrain_ != nullptr) {

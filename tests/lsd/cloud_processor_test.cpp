@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -14,6 +15,47 @@
 
 namespace msh::autonomy::lsd {
 namespace {
+
+// What PCL itself makes of a frame: its valid points through pcl::VoxelGrid, then
+// pcl::transformPointCloud by the frame's pose — the reference CloudProcessor must equal.
+struct PclReference {
+  std::size_t camera_points = 0;
+  std::size_t voxels = 0;
+  pcl::PointCloud<pcl::PointXYZ> world;
+};
+
+PclReference pcl_reference(const DepthFrame& f, const LsdParams& p) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cam(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const Eigen::Vector3f& q : f.points_C)
+    if (q.allFinite() && q.z() > 0.0F && q.squaredNorm() <= p.max_range * p.max_range)
+      cam->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  const auto leaf = static_cast<float>(p.voxel_leaf);
+  grid.setLeafSize(leaf, leaf, leaf);
+  grid.setInputCloud(cam);
+  pcl::PointCloud<pcl::PointXYZ> ds;
+  grid.filter(ds);
+  Eigen::Affine3f t = Eigen::Affine3f::Identity();
+  t.linear() = f.q_WC.normalized().toRotationMatrix().cast<float>();
+  t.translation() = f.p_WC.cast<float>();
+  PclReference r;
+  r.camera_points = cam->size();
+  r.voxels = ds.size();
+  pcl::transformPointCloud(ds, r.world, t);
+  return r;
+}
+
+// Bit for bit: the samples are the reference's points, in its order.
+void expect_equal_to_reference(const std::vector<HeightSample>& out,
+                               const pcl::PointCloud<pcl::PointXYZ>& world,
+                               const std::string& what) {
+  ASSERT_EQ(out.size(), world.size()) << what;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    ASSERT_EQ(out[i].p_W.x(), world.points[i].x) << what << " " << i;
+    ASSERT_EQ(out[i].p_W.y(), world.points[i].y) << what << " " << i;
+    ASSERT_EQ(out[i].p_W.z(), world.points[i].z) << what << " " << i;
+  }
+}
 
 TEST(CloudProcessor, DownsamplesTransformsAndAssignsRangeSigma) {
   LsdParams p;
@@ -64,32 +106,14 @@ TEST(CloudProcessor, SamplesEqualPclVoxelGridBitForBit) {
     std::vector<HeightSample> out;
     cp.process(f, &out);
 
-    pcl::PointCloud<pcl::PointXYZ>::Ptr cam(new pcl::PointCloud<pcl::PointXYZ>);
-    for (const Eigen::Vector3f& q : f.points_C)
-      if (q.allFinite() && q.z() > 0.0F && q.squaredNorm() <= p.max_range * p.max_range)
-        cam->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
-    pcl::VoxelGrid<pcl::PointXYZ> grid;
-    const auto leaf = static_cast<float>(p.voxel_leaf);
-    grid.setLeafSize(leaf, leaf, leaf);
-    grid.setInputCloud(cam);
-    pcl::PointCloud<pcl::PointXYZ> ds;
-    pcl::PointCloud<pcl::PointXYZ> world;
-    grid.filter(ds);
-    Eigen::Affine3f t = Eigen::Affine3f::Identity();
-    t.linear() = f.q_WC.normalized().toRotationMatrix().cast<float>();
-    t.translation() = f.p_WC.cast<float>();
-    pcl::transformPointCloud(ds, world, t);
+    const PclReference ref = pcl_reference(f, p);
     if (spacing > 0.2) {
-      EXPECT_EQ(ds.size(), cam->size()) << "sparse: every point its own voxel";
+      EXPECT_EQ(ref.voxels, ref.camera_points) << "sparse: every point its own voxel";
     } else {
-      EXPECT_LT(ds.size(), cam->size() / 2) << "dense: voxels merge points";
+      EXPECT_LT(ref.voxels, ref.camera_points / 2) << "dense: voxels merge points";
     }
-    ASSERT_EQ(out.size(), world.size()) << spacing;  // no point is too noisy here
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      ASSERT_EQ(out[i].p_W.x(), world.points[i].x) << spacing << " " << i;
-      ASSERT_EQ(out[i].p_W.y(), world.points[i].y) << spacing << " " << i;
-      ASSERT_EQ(out[i].p_W.z(), world.points[i].z) << spacing << " " << i;
-    }
+    // No point is too noisy here: every voxel gives a sample.
+    expect_equal_to_reference(out, ref.world, "spacing " + std::to_string(spacing));
   }
 }
 
@@ -109,26 +133,10 @@ TEST(CloudProcessor, FarCloudEqualsPclVoxelGridBitForBit) {
                               5.0e5F + 0.7F * static_cast<float>((i * 5 + j * 3) % 11));
   std::vector<HeightSample> out;
   cp.process(f, &out);
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cam(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const Eigen::Vector3f& q : f.points_C)
-    cam->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  const auto leaf = static_cast<float>(p.voxel_leaf);
-  grid.setLeafSize(leaf, leaf, leaf);
-  grid.setInputCloud(cam);
-  pcl::PointCloud<pcl::PointXYZ> ds;
-  pcl::PointCloud<pcl::PointXYZ> world;
-  grid.filter(ds);
-  ASSERT_EQ(ds.size(), cam->size());  // one point per voxel
-  Eigen::Affine3f t = Eigen::Affine3f::Identity();
-  t.translation() = f.p_WC.cast<float>();
-  pcl::transformPointCloud(ds, world, t);
-  ASSERT_EQ(out.size(), world.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    ASSERT_EQ(out[i].p_W.x(), world.points[i].x) << i;
-    ASSERT_EQ(out[i].p_W.y(), world.points[i].y) << i;
-    ASSERT_EQ(out[i].p_W.z(), world.points[i].z) << i;
-  }
+  const PclReference ref = pcl_reference(f, p);
+  ASSERT_EQ(ref.camera_points, f.points_C.size());  // every point valid
+  ASSERT_EQ(ref.voxels, ref.camera_points);         // one point per voxel
+  expect_equal_to_reference(out, ref.world, "far cloud");
 }
 
 TEST(CloudProcessor, DropsFarNoisyAndInvalidPoints) {

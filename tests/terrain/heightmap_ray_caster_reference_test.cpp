@@ -408,7 +408,10 @@ TEST(HeightmapRayCasterReference, ShortRangeFramesInsideTheGridAreIdentical) {
       }
       dirs.emplace_back(0.0, 0.0, -1.0);  // zero x and y
       dirs.emplace_back(1.0, 0.0, -0.3);  // zero y
-      dirs.emplace_back(0.0, 1.0, 0.0);   // level: zero z (603 rays, an odd last chunk)
+      dirs.emplace_back(0.0, 1.0, 0.0);   // level: zero z
+      dirs.emplace_back(0.0, 0.0, 0.0);   // no direction: no hit
+      dirs.emplace_back(std::nan(""), 0.0,
+                        -1.0);  // not finite: no hit (605 rays, an odd last chunk)
       std::vector<RayHit> out(dirs.size());
       fast.cast_batch(o, dirs, range, out);
       for (std::size_t i = 0; i < dirs.size(); ++i) {
