@@ -9,6 +9,7 @@
 
 #include "autonomy/lsd/landing_site.hpp"
 #include "autonomy/testing/fake_connector.hpp"
+#include "autonomy/testing/plans.hpp"
 
 namespace msh::autonomy {
 namespace {
@@ -20,17 +21,8 @@ constexpr TimeNs kS = 1'000 * kMs;
 const std::string kConfig = std::string(MSH_SOURCE_DIR) + "/autonomy/data/autonomy.yaml";
 
 MissionPlan make_plan() {
-  MissionPlan plan;
-  plan.name = "test";
-  Waypoint takeoff;
-  takeoff.id = "takeoff";
-  takeoff.kind = WaypointKind::kTakeoff;
-  takeoff.p_W = {0.0, 0.0, 5.0};
-  Waypoint a;
-  a.id = "a";
-  a.p_W = {20.0, 0.0, 5.0};
-  a.speed_mps = 4.0;
-  a.acceptance_radius_m = 0.5;
+  MissionPlan plan = testing::line_plan("test", 5.0, {{20.0, 0.0}, {20.0, 20.0}});
+  Waypoint& a = plan.waypoints[1];
   Task science;
   science.id = "look";
   science.payload = ScienceTask{"outcrop", 2.0, std::nullopt};
@@ -40,12 +32,6 @@ MissionPlan make_plan() {
   gated.payload = ScienceTask{"extra", 100.0, std::nullopt};
   gated.condition = Condition{"operator.approved", Condition::Op::kEq, true};
   a.tasks.push_back(gated);
-  Waypoint b;
-  b.id = "b";
-  b.p_W = {20.0, 20.0, 5.0};
-  b.speed_mps = 4.0;
-  b.acceptance_radius_m = 0.5;
-  plan.waypoints = {takeoff, a, b};
   return plan;
 }
 

@@ -11,6 +11,7 @@
 #include "autonomy/coordinator.hpp"
 #include "autonomy/lsd/landing_site.hpp"
 #include "autonomy/testing/fake_connector.hpp"
+#include "autonomy/testing/plans.hpp"
 
 namespace msh::autonomy {
 namespace {
@@ -193,19 +194,7 @@ TEST(NavigationFrame, NeverSwitchesWhenDisabledOrDisarmed) {
 // ---- inside the Coordinator --------------------------------------------------------------
 
 MissionPlan make_plan() {
-  MissionPlan plan;
-  plan.name = "dr";
-  Waypoint takeoff;
-  takeoff.id = "takeoff";
-  takeoff.kind = WaypointKind::kTakeoff;
-  takeoff.p_W = {0.0, 0.0, 10.0};
-  Waypoint a;
-  a.id = "a";
-  a.p_W = {40.0, 0.0, 10.0};
-  a.speed_mps = 4.0;
-  a.acceptance_radius_m = 0.5;
-  plan.waypoints = {takeoff, a};
-  return plan;
+  return testing::line_plan("dr", 10.0, {{40.0, 0.0}});
 }
 
 struct Transitions : CoordinatorObserver {
