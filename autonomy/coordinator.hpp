@@ -161,7 +161,6 @@ class Coordinator {
   TimeNs bt_period_ = 50'000'000;
   TimeNs next_tick_ = 0;
   bool started_ = false;
-  bool in_tick_ = false;
 };
 
 }  // namespace msh::autonomy

@@ -58,7 +58,10 @@ std::vector<Ray> flight_rays() {
   std::vector<Ray> rays;
   for (int i = 0; i < 4096; ++i) {
     const double az = rng.uniform(0.0, 6.283185307179586);
-    const Eigen::Vector3d o(rng.uniform(-90, 90), rng.uniform(-90, 90), rng.uniform(10, 30));
+    const double ox = rng.uniform(-90, 90);  // one draw per statement (DESIGN.md)
+    const double oy = rng.uniform(-90, 90);
+    const double oz = rng.uniform(10, 30);
+    const Eigen::Vector3d o(ox, oy, oz);
     rays.push_back({o, Eigen::Vector3d(std::cos(az), std::sin(az), -1.0).normalized()});
   }
   return rays;

@@ -251,7 +251,10 @@ Terrain TerrainGenerator::generate(std::uint64_t seed) const {
   double wl = p.fbm_wavelength;
   for (int i = 0; i < p.fbm_octaves; ++i) {
     Octave o{noise_rng.next_u64(), 1.0 / wl, amp, Eigen::Vector2d::Zero()};
-    o.offset = Eigen::Vector2d(noise_rng.uniform(0.0, 1024.0), noise_rng.uniform(0.0, 1024.0));
+    // One draw per statement (DESIGN.md), y first: the order GCC used to pick for the arguments.
+    const double oy = noise_rng.uniform(0.0, 1024.0);
+    const double ox = noise_rng.uniform(0.0, 1024.0);
+    o.offset = Eigen::Vector2d(ox, oy);
     octaves.push_back(o);
     amp *= p.fbm_roughness;
     wl *= 0.5;
@@ -300,7 +303,9 @@ Terrain TerrainGenerator::generate(std::uint64_t seed) const {
   const double tmin = std::pow(p.crater_min_diameter / p.crater_max_diameter, p.crater_sfd_slope);
   for (std::int64_t i = 0; i < n_craters; ++i) {
     Crater cr;
-    cr.center = Eigen::Vector2d(crater_rng.uniform(lo, hi), crater_rng.uniform(lo_y, hi_y));
+    const double cy = crater_rng.uniform(lo_y, hi_y);  // y first, as the offsets above
+    const double cx = crater_rng.uniform(lo, hi);
+    cr.center = Eigen::Vector2d(cx, cy);
     const double u = crater_rng.uniform();
     // N(>=D)/N(>=Dmin) = (D/Dmin)^-b, truncated at Dmax: D = Dmin (1 - u (1 - tmin))^(-1/b).
     cr.diameter =
@@ -343,7 +348,9 @@ Terrain TerrainGenerator::generate(std::uint64_t seed) const {
     out.rocks.reserve(static_cast<std::size_t>(n_rocks));
     for (std::int64_t i = 0; i < n_rocks; ++i) {
       Rock rk;
-      rk.center = Eigen::Vector2d(rock_rng.uniform(lo, hi), rock_rng.uniform(lo_y, hi_y));
+      const double ky = rock_rng.uniform(lo_y, hi_y);  // y first, as the offsets above
+      const double kx = rock_rng.uniform(lo, hi);
+      rk.center = Eigen::Vector2d(kx, ky);
       rk.diameter = sample_rock_diameter(table, rock_rng.uniform());
       rk.height = p.rock_height_ratio * rk.diameter;
       rk.base_z = ground.height_at(rk.center.x(), rk.center.y());

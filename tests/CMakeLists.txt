@@ -40,3 +40,17 @@ if(TARGET msh_autonomy)
   set_tests_properties(build_rules.autonomy_cannot_include_engine PROPERTIES
     PASS_REGULAR_EXPRESSION "engine/sim_time.hpp: No such file or directory" LABELS unit)
 endif()
+
+# DESIGN.md's rule "every random draw is its own statement" (GCC and Clang evaluate arguments
+# and operands in different orders), checked on the whole source tree by a scan whose own
+# behaviour is unit-tested on known-bad snippets.
+add_library(msh_draw_scan STATIC build_rules/draw_scan.cpp)
+target_link_libraries(msh_draw_scan PRIVATE msh_warnings)
+add_executable(msh_draw_scan_main build_rules/draw_scan_main.cpp)
+target_link_libraries(msh_draw_scan_main PRIVATE msh_draw_scan msh_warnings)
+msh_test(draw_scan_test SOURCES build_rules/draw_scan_test.cpp LIBS msh_draw_scan)
+add_test(NAME build_rules.one_random_draw_per_statement
+         COMMAND msh_draw_scan_main engine autonomy terrain vehicle scenarios montecarlo reports
+                 hardware apps bench
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(build_rules.one_random_draw_per_statement PROPERTIES LABELS unit)

@@ -29,8 +29,10 @@ void EstimatorModel::update(const TruthState& truth, double dt_update, const Fau
     ++fix_count_;
     const Eigen::Vector3d before = error_;
     const double fs = params_.fix_sigma;
-    error_ = Eigen::Vector3d(fs * rng_.normal(), fs * rng_.normal(),
-                             fs * params_.vertical_drift_ratio * rng_.normal());
+    // One draw per statement (DESIGN.md): x, y, z in that order on every compiler.
+    error_.x() = fs * rng_.normal();
+    error_.y() = fs * rng_.normal();
+    error_.z() = fs * params_.vertical_drift_ratio * rng_.normal();
     innovation_ = (before - error_).head<2>().norm() / std::sqrt(var_axis_ + fs * fs);
     var_axis_ = fs * fs;
   }

@@ -457,9 +457,10 @@ MissionPlan parse_ours(Doc* doc) {
   if (const json* h = get_object(doc, r, "", "home", false)) {
     check_keys(doc, *h, "home", {"lat", "lon", "alt"});
     GeoHome home;
-    const bool ok = get_number(doc, *h, "home", "lat", true, kAny, &home.lat_deg) &
-                    get_number(doc, *h, "home", "lon", true, kAny, &home.lon_deg) &
-                    get_number(doc, *h, "home", "alt", true, kAny, &home.alt_m);
+    // Each field is read (and reported) even when an earlier one failed.
+    bool ok = get_number(doc, *h, "home", "lat", true, kAny, &home.lat_deg);
+    ok = get_number(doc, *h, "home", "lon", true, kAny, &home.lon_deg) && ok;
+    ok = get_number(doc, *h, "home", "alt", true, kAny, &home.alt_m) && ok;
     if (ok && check_latlon(doc, "home.lat", home.lat_deg, "home.lon", home.lon_deg)) {
       plan.home = home;
       ltp.emplace(home.lat_deg, home.lon_deg, 0.0, ellipsoid_for(plan.datum));
@@ -963,7 +964,7 @@ std::string quote(const std::string& s) {
 }  // namespace
 
 MissionError::MissionError(std::vector<std::string> errors)
-    : std::runtime_error(join_lines(errors)), errors_(std::move(errors)) {}
+    : msh::config::InputError(join_lines(errors)), errors_(std::move(errors)) {}
 
 MissionPlan MissionParser::parse_yaml(std::string_view text, std::string_view source) {
   Doc doc;

@@ -1,7 +1,9 @@
 // Mission nodes: load the plan, fly its waypoints, run their tasks, post internal events.
 // bt::detail::make_port<Eigen::Vector3d> value-initialises with T{} (Eigen leaves it
 // uninitialised): GCC 12 flags it at -O3. Reported to the BT engine's owner.
+#if defined(__GNUC__) && !defined(__clang__)  // a GCC warning; Clang has no such group
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <cmath>
 #include <vector>
 
