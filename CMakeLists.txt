@@ -48,6 +48,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/msh/version.hp
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+add_subdirectory(config)
 add_subdirectory(engine)
 msh_add_optional_subdirectory(autonomy)
 msh_add_optional_subdirectory(hardware)

@@ -10,6 +10,6 @@ foreach(sub bt fsm healthguard mission lsd nodes)
 endforeach()
 msh_library(msh_autonomy autonomy
   SOURCES ${MSH_AUTONOMY_SOURCES}
-  DEPS Eigen3::Eigen ${MSH_AUTONOMY_DEPS})
+  DEPS msh_config Eigen3::Eigen ${MSH_AUTONOMY_DEPS})
 # Test doubles (FakeConnector): msh_autonomy_testing, test-only.
 msh_add_optional_subdirectory(testing)

@@ -229,7 +229,7 @@ const char* param_type_name(ParamType type) {
 }
 
 ParamError::ParamError(std::vector<std::string> errors)
-    : std::runtime_error(join_lines(errors)), errors_(std::move(errors)) {}
+    : msh::config::InputError(join_lines(errors)), errors_(std::move(errors)) {}
 
 std::size_t ParameterServer::add(std::string_view name, ParamType type, ParamValue value,
                                  bool has_range, double min, double max, std::string_view doc) {

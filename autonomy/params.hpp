@@ -1,4 +1,5 @@
 #pragma once
+#include "config/input_error.hpp"
 // ParameterServer: the autonomy's typed configuration (the paper's "ParameterServer").
 //
 // Modules declare their parameters with a default, a range and a one-line description
@@ -41,7 +42,7 @@ using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::ve
 
 /// Bad parameter input (YAML syntax, unknown key, wrong type, out of range). what() holds all
 /// messages, one per line; errors() gives them one by one.
-class ParamError : public std::runtime_error {
+class ParamError : public msh::config::InputError {
  public:
   /// Builds the error from its messages (each `file:line:col: parameter 'x': ...`).
   explicit ParamError(std::vector<std::string> errors);

@@ -75,10 +75,8 @@ void write_summary(const fs::path& dir, const CampaignSpec& spec, int threads, d
   j["trials_planned"] = spec.trials;
   j["trials_finished"] = trials.rows();
   std::map<std::string, int> outcomes;
-  for (const char* o :
-       {"completed", "landed_early", "emergency_landed", "crash", "hung", "error"}) {
-    outcomes[o] = 0;
-  }
+  for (const scenarios::Outcome o : scenarios::kAllOutcomes)
+    outcomes[scenarios::outcome_name(o)] = 0;
   long transitions = 0;
   long incorrect = 0;
   int faults = 0;

@@ -1,5 +1,6 @@
 #include "montecarlo/campaign_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,7 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 using scenarios::YamlChecker;
 
-InjectionStates parse_states(const YamlChecker& yc, const YAML::Node& n, const std::string& what) {
+InjectionStates parse_states(const YamlChecker& yc, const YAML::Node& n, const std::string& what,
+                             bool zero_ok = false) {
   if (!n || !n.IsMap() || n.size() == 0) {
     yc.fail(n, what + ": expected a map of state name -> max delay after entry [s]");
   }
@@ -21,10 +23,42 @@ InjectionStates parse_states(const YamlChecker& yc, const YAML::Node& n, const s
   for (const auto& kv : n) {
     s.names.push_back(kv.first.Scalar());
     const double d = yc.as<double>(kv.second, what + "." + kv.first.Scalar());
-    if (!(d > 0.0) || d > 1e5) yc.fail(kv.second, what + ": max delay must be in (0, 1e5] s");
+    const bool ok = (zero_ok ? d >= 0.0 : d > 0.0) && d <= 1e5;
+    if (!ok)
+      yc.fail(kv.second, what + ": max delay must be in " + (zero_ok ? "[" : "(") + "0, 1e5] s");
     s.max_delay_s.push_back(d);
   }
   return s;
+}
+
+Strata parse_strata(const YamlChecker& yc, const YAML::Node& n) {
+  yc.require_map(n, "strata", {"states", "counts"});
+  Strata st;
+  st.states = parse_states(yc, n["states"], "strata.states", true);
+  const YAML::Node counts = n["counts"];
+  if (!counts || !counts.IsMap() || counts.size() == 0) {
+    yc.fail(n, "strata.counts: expected a map of event name -> trials per state");
+  }
+  for (const auto& kv : counts) {
+    const std::string ev = kv.first.Scalar();
+    if (std::find(st.events.begin(), st.events.end(), ev) != st.events.end()) {
+      yc.fail(kv.first, "strata.counts: event '" + ev + "' listed twice");
+    }
+    if (!kv.second.IsSequence() || kv.second.size() != st.states.names.size()) {
+      yc.fail(kv.second, "strata.counts." + ev + ": expected a list of " +
+                             std::to_string(st.states.names.size()) +
+                             " trial counts, one per state of strata.states");
+    }
+    std::vector<std::uint64_t> row;
+    for (const auto& c : kv.second) {
+      const auto v = yc.as<std::int64_t>(c, "strata.counts." + ev);
+      if (v < 0 || v > 1000000) yc.fail(c, "strata.counts." + ev + ": expected 0..1000000");
+      row.push_back(static_cast<std::uint64_t>(v));
+    }
+    st.events.push_back(ev);
+    st.counts.push_back(row);
+  }
+  return st;
 }
 
 std::string fmt(double v) {
@@ -58,8 +92,9 @@ engine::Rng stream(const CampaignSpec& spec, std::uint64_t index, DispersionStre
 CampaignSpec load_campaign_spec(const std::string& path) {
   const YAML::Node root = YamlChecker::load_file(path);
   const YamlChecker yc(path);
-  yc.require_map(root, "campaign",
-                 {"name", "description", "scenario", "seed", "trials", "dispersions", "enumerate"});
+  yc.require_map(
+      root, "campaign",
+      {"name", "description", "scenario", "seed", "trials", "dispersions", "enumerate", "strata"});
   CampaignSpec c;
   c.file = path;
   c.name = yc.need<std::string>(root, "name");
@@ -141,6 +176,24 @@ CampaignSpec load_campaign_spec(const std::string& path) {
     if (c.event) yc.fail(e, "enumerate and dispersions.event cannot both be given");
     c.enumerate = en;
   }
+  if (const YAML::Node s = root["strata"]) {
+    if (c.event || c.enumerate) {
+      yc.fail(s, "strata cannot be combined with dispersions.event or enumerate");
+    }
+    c.strata = parse_strata(yc, s);
+    std::uint64_t n = 0;
+    for (const auto& row : c.strata->counts) {
+      for (const std::uint64_t k : row)
+        n += k;
+    }
+    if (n == 0) yc.fail(s, "strata.counts: no trials");
+    if (c.trials != 0 && c.trials != n) {
+      yc.fail(root["trials"], "trials: " + std::to_string(c.trials) +
+                                  " does not match the sum of strata.counts (" + std::to_string(n) +
+                                  "); omit it");
+    }
+    c.trials = n;
+  }
   if (c.trials == 0) yc.fail(root, "missing required key 'trials'");
   return c;
 }
@@ -191,6 +244,21 @@ TrialPlan plan_trial(const CampaignSpec& spec, std::uint64_t index) {
     const std::uint64_t cell = index % (en.events.size() * en.states.names.size());
     engine::Rng rng = stream(spec, index, kEvent);
     inject(en.events[cell / en.states.names.size()], en.states, cell % en.states.names.size(), rng);
+  }
+  if (spec.strata) {
+    const Strata& st = *spec.strata;
+    std::uint64_t first = 0;
+    for (std::size_t e = 0; e < st.events.size(); ++e) {
+      for (std::size_t s = 0; s < st.states.names.size(); ++s) {
+        if (index < first + st.counts[e][s]) {
+          engine::Rng rng = stream(spec, index, kEvent);
+          inject(st.events[e], st.states, s, rng);
+          e = st.events.size() - 1;  // done: leave both loops
+          break;
+        }
+        first += st.counts[e][s];
+      }
+    }
   }
   if (spec.fault) {
     engine::Rng rng = stream(spec, index, kFault);

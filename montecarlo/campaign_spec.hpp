@@ -46,6 +46,14 @@ struct Enumeration {
   int repeats = 1;
 };
 
+/// Stratified injection (the paper's Table I): exactly `counts[e][s]` trials inject event e
+/// in state s. Trials are laid out cell after cell, events in file order, states in file order.
+struct Strata {
+  std::vector<std::string> events;
+  InjectionStates states;  // max delay may be 0 here: inject at the first step in the state
+  std::vector<std::vector<std::uint64_t>> counts;  // [event][state]
+};
+
 /// A Monte Carlo campaign: a base scenario, dispersions, trial count and seed.
 struct CampaignSpec {
   std::string file;
@@ -57,6 +65,7 @@ struct CampaignSpec {
   std::optional<EventDispersion> event;
   std::optional<FaultDispersion> fault;
   std::optional<Enumeration> enumerate;
+  std::optional<Strata> strata;
   std::optional<Distribution> waypoints;
   std::optional<Distribution> mission_length_m;
   std::optional<Distribution> wind_mps;

@@ -3,4 +3,4 @@ find_package(nlohmann_json REQUIRED)
 # only: the report is regenerated from the campaign directory's files alone.
 msh_library(msh_reports reports
   SOURCES csv.cpp base64.cpp html.cpp svg_chart.cpp campaign_data.cpp report.cpp report_assets.cpp
-  DEPS nlohmann_json::nlohmann_json)
+  DEPS msh_config nlohmann_json::nlohmann_json)

@@ -19,8 +19,10 @@ using nlohmann::json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-const std::set<std::string> kOutcomes = {"completed", "landed_early", "emergency_landed",
-                                         "crash",     "hung",         "error"};
+// The outcomes trials.csv may hold (docs/campaign-outputs.md), in their documented order.
+const std::vector<std::string> kOutcomes = {"completed", "landed_early",   "emergency_landed",
+                                            "crash",     "unsafe_landing", "hung",
+                                            "invalid",   "error"};
 
 std::string read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -130,15 +132,19 @@ std::vector<TrialRow> load_trials(const fs::path& path, std::vector<std::string>
     }
     t.seed = r.get(i, "seed");
     t.outcome = r.get(i, "outcome");
-    if (!kOutcomes.count(t.outcome)) {
-      throw ReportError(t.where + ": unknown outcome '" + t.outcome +
-                        "' (expected completed, landed_early, emergency_landed, crash, hung or "
-                        "error)");
+    if (std::find(kOutcomes.begin(), kOutcomes.end(), t.outcome) == kOutcomes.end()) {
+      std::string known;
+      for (const auto& o : kOutcomes)
+        known += (known.empty() ? "" : ", ") + o;
+      throw ReportError(t.where + ": unknown outcome '" + t.outcome + "' (expected one of " +
+                        known + ")");
     }
     t.final_state = r.get(i, "final_state");
     t.injected_event = r.get(i, "injected_event");
+    t.intended_state = r.get(i, "intended_state");
     t.injected_state = r.get(i, "injected_state");
     t.injected_time_s = r.get_double(i, "injected_time_s");
+    t.delivered = r.get_int(i, "delivered");
     t.fault_kind = r.get(i, "fault_kind");
     t.fault_onset_s = r.get_double(i, "fault_onset_s");
     t.fault_magnitude = r.get_double(i, "fault_magnitude");

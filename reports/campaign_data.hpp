@@ -7,12 +7,13 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "config/input_error.hpp"
 
 namespace msh::reports {
 
 /// Bad or missing report input; the message names the file (and line where there is one).
-struct ReportError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ReportError : public msh::config::InputError {
+  using msh::config::InputError::InputError;
 };
 
 /// One row of trials.csv (columns in docs/campaign-outputs.md; absent cells are nullopt/"").
@@ -22,8 +23,10 @@ struct TrialRow {
   std::string outcome{};
   std::string final_state{};
   std::string injected_event{};
-  std::string injected_state{};
+  std::string intended_state{};  // the state the injection was meant for ("" = any)
+  std::string injected_state{};  // the state the FSM applied it in
   std::optional<double> injected_time_s{};
+  std::optional<std::int64_t> delivered{};  // 1 delivered in its intended state, 0 not
   std::string fault_kind{};
   std::optional<double> fault_onset_s{};
   std::optional<double> fault_magnitude{};

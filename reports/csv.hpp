@@ -8,12 +8,13 @@
 #include <string>
 #include <variant>
 #include <vector>
+#include "config/input_error.hpp"
 
 namespace msh::reports {
 
 /// Error in a CSV file or in the use of a CSV writer; the message starts with "file:line: ".
-struct CsvError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct CsvError : public msh::config::InputError {
+  using msh::config::InputError::InputError;
 };
 
 /// One cell to write: absent (empty cell), a signed or unsigned integer, a float, or text.

@@ -28,7 +28,9 @@ constexpr OutcomeStyle kOutcomeStyles[] = {
     {"landed_early", "Landed early", "#2aa198"},
     {"emergency_landed", "Emergency landing", "#f08c2e"},
     {"crash", "Crash", "#d9463b"},
+    {"unsafe_landing", "Unsafe landing", "#a0306a"},
     {"hung", "Hung", "#8e5fc2"},
+    {"invalid", "Invalid (injection not delivered)", "#b8a04a"},
     {"error", "Error", "#6b7280"},
 };
 
@@ -194,9 +196,16 @@ std::string section_summary(const CampaignData& d) {
       detected += t.detected.value_or(0) == 1 ? 1 : 0;
     }
   }
-  const std::int64_t crashes = counts.count("crash") ? counts["crash"] : 0;
-  const std::int64_t failed =
-      (counts.count("error") ? counts["error"] : 0) + (counts.count("hung") ? counts["hung"] : 0);
+  auto count_of = [&](const char* k) { return counts.count(k) ? counts[k] : std::int64_t{0}; };
+  const std::int64_t crashes = count_of("crash");
+  const std::int64_t unsafe_landings = count_of("unsafe_landing");
+  const std::int64_t failed = count_of("error") + count_of("hung");
+  std::int64_t intended = 0, delivered = 0;
+  for (const auto& t : d.trials) {
+    if (!t.delivered) continue;
+    ++intended;
+    delivered += *t.delivered == 1 ? 1 : 0;
+  }
   h += "<ul class=\"checks\">";
   h += check(
       incorrect == 0,
@@ -205,7 +214,19 @@ std::string section_summary(const CampaignData& d) {
           pct(static_cast<double>(transitions - incorrect), static_cast<double>(transitions), 2) +
           ")",
       "check-transitions");
-  h += check(crashes == 0, "Crashes: " + std::to_string(crashes), "check-crashes");
+  h += check(crashes == 0, "Crashes (a physical limit crossed): " + std::to_string(crashes),
+             "check-crashes");
+  h += check(unsafe_landings == 0,
+             "Unsafe landings (gentle touchdown on ground the truth hazard map marks unsafe): " +
+                 std::to_string(unsafe_landings),
+             "check-unsafe-landings");
+  if (intended > 0) {
+    h += check(delivered == intended,
+               "Injections delivered in their intended state: " + std::to_string(delivered) +
+                   " of " + std::to_string(intended) +
+                   " (the others are outcome 'invalid' and prove nothing)",
+               "check-delivered");
+  }
   if (faults > 0) {
     h += check(detected * 1000 >= faults * 985,
                "Healthguard detection accuracy: " +
@@ -269,18 +290,25 @@ std::string mix_text(const std::map<std::string, int>& mix) {
   return s;
 }
 
+/// Key of a Table I cell's count of delivered injections (beside the outcome counts; not an
+/// outcome name, so the bars and texts that walk kOutcomeStyles skip it).
+constexpr const char* kDeliveredKey = "#delivered";
+
 std::string section_table_i(const CampaignData& d) {
   std::string h =
-      "<section id=\"table-i-section\"><h2>Events &times; FSM state at injection "
+      "<section id=\"table-i-section\"><h2>Events &times; intended FSM state "
       "<span class=\"sub\">(the paper's Table I)</span></h2>";
   std::set<std::string> events, states;
   std::map<std::pair<std::string, std::string>, std::map<std::string, int>> cell;
   for (const auto& t : d.trials) {
     if (t.injected_event.empty()) continue;
-    const std::string st = t.injected_state.empty() ? "(none)" : t.injected_state;
+    // Cells are by the state the injection was meant for; each shows how many got there.
+    const std::string& where = t.intended_state.empty() ? t.injected_state : t.intended_state;
+    const std::string st = where.empty() ? "(none)" : where;
     events.insert(t.injected_event);
     states.insert(st);
     ++cell[{t.injected_event, st}][t.outcome];
+    if (t.delivered.value_or(1) == 1) ++cell[{t.injected_event, st}][kDeliveredKey];
   }
   if (events.empty()) {
     return h +
@@ -293,7 +321,8 @@ std::string section_table_i(const CampaignData& d) {
                 bool total) {
     int n = 0;
     for (const auto& [k, v] : mix)
-      n += v;
+      n += k == kDeliveredKey ? 0 : v;
+    const int dlv = mix.count(kDeliveredKey) ? mix.at(kDeliveredKey) : 0;
     const int emerg = mix.count("emergency_landed") ? mix.at("emergency_landed") : 0;
     std::string c = "<td class=\"t1-cell" + std::string(total ? " total" : "") +
                     (n == 0 ? " zero" : "") + "\" data-event=\"" + esc(e) + "\" data-state=\"" +
@@ -303,6 +332,8 @@ std::string section_table_i(const CampaignData& d) {
     if (n == 0) return c + "<span class=\"n\">0</span></td>";
     c += "<span class=\"n\">" + std::to_string(n) + "</span>";
     c += "<br>" + mini_bar(mix, n);
+    c += "<span class=\"dlv" + std::string(dlv < n ? " short" : "") + "\">" + std::to_string(dlv) +
+         "/" + std::to_string(n) + " delivered</span>";
     if (emerg) c += "<span class=\"emerg\">" + std::to_string(emerg) + " emergency</span>";
     return c + "</td>";
   };
@@ -356,7 +387,8 @@ std::string section_distance(const CampaignData& d) {
   const std::vector<Bin> bins = {{"< 200", 200.0 - 1e-9}, {"200–500", 500.0},
                                  {"501–800", 800.0},      {"801–1000", 1000.0},
                                  {"1001–1200", 1200.0},   {"> 1200", INFINITY}};
-  const std::vector<std::string> outs = {"completed", "landed_early", "emergency_landed", "crash"};
+  const std::vector<std::string> outs = {"completed", "landed_early", "emergency_landed", "crash",
+                                         "unsafe_landing"};
   std::vector<std::vector<double>> counts(outs.size(), std::vector<double>(bins.size(), 0.0));
   std::vector<int> per_bin(bins.size(), 0);
   int other = 0, none = 0;

@@ -4,7 +4,7 @@ namespace msh::reports {
 
 const char* const kReportCss = R"CSS(
 :root{--bg:#f4f6fa;--fg:#1f2937;--muted:#6b7280;--card:#fff;--line:#e5e7eb;--accent:#3b7dd8;
---completed:#3b7dd8;--landed_early:#2aa198;--emergency_landed:#f08c2e;--crash:#d9463b;--hung:#8e5fc2;--error:#6b7280}
+--completed:#3b7dd8;--landed_early:#2aa198;--emergency_landed:#f08c2e;--crash:#d9463b;--unsafe_landing:#a0306a;--hung:#8e5fc2;--invalid:#b8a04a;--error:#6b7280}
 *{box-sizing:border-box}
 body{margin:0;background:var(--bg);color:var(--fg);font:14px/1.45 system-ui,-apple-system,"Segoe UI",Roboto,"DejaVu Sans",sans-serif}
 header{background:linear-gradient(90deg,#1e3a5f,#b4532a);color:#fff;padding:18px 28px 10px;display:flex;flex-wrap:wrap;align-items:flex-end;justify-content:space-between;gap:10px}
@@ -31,6 +31,8 @@ h3{margin:6px 0 10px}
 .outcome-completed{background:var(--completed)}.outcome-landed_early{background:var(--landed_early)}
 .outcome-emergency_landed{background:var(--emergency_landed)}.outcome-crash{background:var(--crash)}
 .outcome-hung{background:var(--hung)}.outcome-error{background:var(--error)}
+.outcome-unsafe_landing{background:var(--unsafe_landing)}.outcome-invalid{background:var(--invalid)}
+.dlv{display:block;font-size:11px;color:#555}.dlv.short{color:#b00;font-weight:bold}
 .outcome-strip{display:block;border-radius:4px;margin:4px 0 10px}
 .checks{list-style:none;padding:0;margin:6px 0;display:flex;flex-wrap:wrap;gap:6px 22px}
 .check.ok{color:#15803d;font-weight:600}.check.bad{color:#b91c1c;font-weight:600}

@@ -79,6 +79,7 @@ std::shared_ptr<const ScenarioModel> ScenarioModel::load(const std::string& scen
     vehicle::apply_vehicle_overrides(&m->vehicle_, m->spec_.vehicle_overrides, scenario_path);
   }
   m->plan_ = autonomy::MissionParser::load_file(m->spec_.mission_plan);
+  if (!m->spec_.expected_fsm.empty()) m->expected_ = ExpectedFsm::load_file(m->spec_.expected_fsm);
   m->limits_ = limits_for(m->vehicle_);
   m->params_ = std::make_unique<autonomy::ParameterServer>(
       autonomy::Coordinator::default_parameters(m->spec_.autonomy_config));

@@ -8,6 +8,7 @@
 
 #include "autonomy/mission/mission_plan.hpp"
 #include "autonomy/params.hpp"
+#include "scenarios/expected_fsm.hpp"
 #include "scenarios/scenario_spec.hpp"
 #include "terrain/hazard_map.hpp"
 #include "terrain/heightmap_ray_caster.hpp"
@@ -53,6 +54,10 @@ class ScenarioModel {
   /// The autonomy's parameters: declared defaults, the config's parameter file, then the
   /// scenario's `autonomy.params` overrides.
   [[nodiscard]] const autonomy::ParameterServer& parameters() const { return *params_; }
+  /// What the transition oracle judges against: `autonomy.expected`, or the shipped spec.
+  [[nodiscard]] const ExpectedFsm& expected_fsm() const {
+    return expected_ ? *expected_ : ExpectedFsm::shipped();
+  }
   /// The scenario's terrain (seed = nullopt) or the generated terrain for a dispersed seed.
   [[nodiscard]] std::shared_ptr<const TerrainAssets> terrain(
       std::optional<std::uint64_t> seed = std::nullopt) const;
@@ -66,6 +71,7 @@ class ScenarioModel {
   autonomy::MissionPlan plan_;
   terrain::HazardLimits limits_;
   std::unique_ptr<autonomy::ParameterServer> params_;
+  std::optional<ExpectedFsm> expected_;
   std::optional<terrain::GeneratorParams> generator_;
   std::uint64_t terrain_seed_ = 0;
   mutable std::mutex mu_;

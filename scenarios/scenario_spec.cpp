@@ -123,9 +123,10 @@ ScenarioSpec load_scenario_spec(const std::string& path) {
 
   const YAML::Node autonomy = root["autonomy"];
   if (!autonomy) yc.fail(root, "missing required key 'autonomy'");
-  yc.require_map(autonomy, "autonomy", {"config", "params"});
+  yc.require_map(autonomy, "autonomy", {"config", "params", "expected"});
   if (!autonomy["config"]) yc.fail(autonomy, "autonomy: missing required key 'config'");
   s.autonomy_config = resolve(yc, autonomy["config"], "config");
+  if (autonomy["expected"]) s.expected_fsm = resolve(yc, autonomy["expected"], "expected");
   if (autonomy["params"]) s.autonomy_params = autonomy["params"];
 
   if (const YAML::Node r = root["rates"]) {

@@ -58,6 +58,7 @@ struct ScenarioSpec {
   // mission and autonomy
   std::string mission_plan;     // our YAML/JSON plan or a QGC .plan
   std::string autonomy_config;  // transition table + BT files
+  std::string expected_fsm;     // the oracle's specification ("" = the shipped one)
   YAML::Node autonomy_params;   // parameter overrides
   Rates rates;
   double wind_mps = 0.0;

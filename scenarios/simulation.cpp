@@ -74,7 +74,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
         spec_(model.spec()),
         terrain_(model.terrain(req.overrides.terrain_seed)),
         trace_(trace),
-        oracle_(spec_.autonomy_config,
+        oracle_(model.expected_fsm(),
                 // An event must cause its transition within two autonomy periods.
                 2 * (1000000000LL / spec_.rates.autonomy_hz) + 1) {
     build_vehicle();
@@ -91,10 +91,14 @@ class Simulation final : public autonomy::CoordinatorObserver {
 
   // --- CoordinatorObserver ---
   void on_transition(const autonomy::fsm::TransitionRecord& r) override {
+    note_delivery(r);
     if (r.outcome == autonomy::fsm::EventOutcome::kStale) {
       // A BT outcome of a state instance that was already left (re-entered in the same step):
       // the FSM drops it by design, so the oracle must not expect its transition.
       oracle_.on_dropped(r.time, state_, std::string(r.event_name));
+    }
+    if (r.outcome == autonomy::fsm::EventOutcome::kSelfTransition) {
+      oracle_.on_self_transition(r.time, state_, std::string(r.event_name));
     }
     if (r.outcome != autonomy::fsm::EventOutcome::kTransition) {
       trace_->event(SimTime::from_ns(r.time), "fsm", "self", std::string(r.event_name));
@@ -238,6 +242,12 @@ class Simulation final : public autonomy::CoordinatorObserver {
     coordinator_->set_observer(this);
     injections_ = o.events.empty() ? spec_.events : o.events;
     injected_.assign(injections_.size(), false);
+    if (!injections_.empty()) {
+      const EventInjection& first = injections_.front();
+      rec_.injected_event = first.event;
+      if (first.trigger == EventInjection::Trigger::kOnState) rec_.intended_state = first.state;
+      rec_.delivered = 0;  // until the FSM applies it
+    }
   }
 
   void schedule() {
@@ -304,13 +314,27 @@ class Simulation final : public autonomy::CoordinatorObserver {
       ev.source = autonomy::EventSource::kInjected;
       ev.stamp = now.ns();
       ev.detail = "injected";
-      coordinator_->post_event(ev);
-      if (rec_.injected_event.empty()) {
-        rec_.injected_event = e.event;
-        rec_.injected_state = state_;
+      if (std::isnan(rec_.injected_time_s)) {  // the first injection is the one recorded
         rec_.injected_time_s = now.seconds();
+        awaiting_delivery_ = true;
       }
+      coordinator_->post_event(ev);
     }
+  }
+
+  /// The first injection is delivered when the FSM applies it (transition or self-transition):
+  /// the state it was applied in is `injected_state`. The Coordinator dispatches events posted
+  /// before its step in that step, more urgent ones first, so a Healthguard event of the same
+  /// step can move the FSM on before the injected one is applied.
+  void note_delivery(const autonomy::fsm::TransitionRecord& r) {
+    if (!awaiting_delivery_ || r.event_name != rec_.injected_event || r.from_name.empty() ||
+        SimTime::from_ns(r.time).seconds() != rec_.injected_time_s) {
+      return;
+    }
+    awaiting_delivery_ = false;
+    rec_.injected_state = std::string(r.from_name);
+    rec_.delivered =
+        rec_.intended_state.empty() || rec_.intended_state == rec_.injected_state ? 1 : 0;
   }
 
   // Ground-truth bookkeeping at physics rate: distance, waypoints reached, airborne.
@@ -419,16 +443,24 @@ class Simulation final : public autonomy::CoordinatorObserver {
       safe_site = terrain_->hazard->is_safe(rec_.landing_x, rec_.landing_y);
       rec_.landing_verdict = safe_site ? "safe" : "unsafe";
     }
+    // Physical harm first (it happened, whatever the trial was for), then whether the trial
+    // tested what it was meant to, then how it ended.
     if (contact.crashed) {
       rec_.outcome = Outcome::kCrash;
       rec_.error = "crash: " + contact.crash_reason;
+    } else if (!safe_site) {
+      rec_.outcome = Outcome::kUnsafeLanding;
+      rec_.error = "gentle touchdown on ground the truth hazard map marks unsafe";
+    } else if (rec_.delivered == 0) {
+      rec_.outcome = Outcome::kInvalid;
+      rec_.error = "injected " + rec_.injected_event + " was not delivered in " +
+                   (rec_.intended_state.empty() ? std::string("time") : rec_.intended_state) +
+                   (rec_.injected_state.empty() ? std::string(" (never applied)")
+                                                : " (applied in " + rec_.injected_state + ")");
     } else if (timed_out || !coordinator_->finished()) {
       rec_.outcome = Outcome::kHung;
     } else if (airborne_ && !on_ground) {
       rec_.outcome = Outcome::kHung;  // final state reached in the air
-    } else if (!safe_site) {
-      rec_.outcome = Outcome::kCrash;  // touchdown on ground the hazard map marks unsafe
-      rec_.error = "touchdown on unsafe ground";
     } else if (emergency_) {
       rec_.outcome = Outcome::kEmergencyLanded;
     } else if (reached == plan_.waypoints.size() && reached > 0) {
@@ -454,6 +486,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
   autonomy::MissionPlan plan_;
   std::vector<EventInjection> injections_;
   std::vector<bool> injected_;
+  bool awaiting_delivery_ = false;  // the first injection is posted, not yet applied
   TrialRecord rec_;
   std::string state_;
   bool nav_dead_reckoning_ = false;

@@ -3,37 +3,14 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "scenarios/yaml_checker.hpp"
-
 namespace msh::scenarios {
 
-TransitionOracle::TransitionOracle(const std::string& autonomy_config, std::int64_t latency_ns)
-    : latency_ns_(latency_ns) {
-  const YAML::Node root = YamlChecker::load_file(autonomy_config);
-  const YamlChecker yc(autonomy_config);
-  const YAML::Node states = root["states"];
-  if (!states || !states.IsMap()) yc.fail(root, "oracle: no 'states' map");
-  for (const auto& s : states) {
-    const std::string name = s.first.Scalar();
-    final_[name] = s.second["final"] && s.second["final"].as<bool>();
-    auto& row = table_[name];
-    if (const YAML::Node tr = s.second["transitions"]) {
-      for (const auto& kv : tr)
-        row[kv.first.Scalar()] = kv.second.Scalar();
-    }
-  }
-}
+TransitionOracle::TransitionOracle(const ExpectedFsm& spec, std::int64_t latency_ns)
+    : spec_(spec), latency_ns_(latency_ns) {}
 
-std::string TransitionOracle::expected(const std::string& state, const std::string& event) const {
-  const auto s = table_.find(state);
-  if (s == table_.end()) return "";
-  const auto e = s->second.find(event);
-  return e == s->second.end() ? "" : e->second;
-}
-
-bool TransitionOracle::is_final(const std::string& state) const {
-  const auto it = final_.find(state);
-  return it != final_.end() && it->second;
+void TransitionOracle::finding(std::string what) {
+  ++incorrect_;
+  findings_.push_back(std::move(what));
 }
 
 void TransitionOracle::on_event(std::int64_t t_ns, const std::string& state,
@@ -43,7 +20,7 @@ void TransitionOracle::on_event(std::int64_t t_ns, const std::string& state,
 }
 
 // Events that would have left their state and saw no transition out of it within the allowed
-// latency (by time t) are missed transitions.
+// latency (by time t) are missed transitions; the others were self-transitions.
 void TransitionOracle::settle_before(std::int64_t t_ns) {
   auto it = pending_.begin();
   while (it != pending_.end()) {
@@ -51,11 +28,10 @@ void TransitionOracle::settle_before(std::int64_t t_ns) {
       ++it;
       continue;
     }
-    if (!expected(it->state, it->event).empty()) {
-      ++incorrect_;
-      findings_.push_back("missed transition: '" + it->event + "' in " + it->state +
-                          " at t=" + std::to_string(it->t_ns) + " ns should lead to " +
-                          expected(it->state, it->event));
+    const std::string want = spec_.target(it->state, it->event);
+    if (!want.empty()) {
+      finding("missed transition: '" + it->event + "' in " + it->state +
+              " at t=" + std::to_string(it->t_ns) + " ns should lead to " + want);
     }
     it = pending_.erase(it);
   }
@@ -65,41 +41,56 @@ bool TransitionOracle::on_transition(std::int64_t t_ns, const std::string& from,
                                      const std::string& to, const std::string& event) {
   settle_before(t_ns);
   ++transitions_;
-  bool ok = true;
   std::string why;
-  const std::string want = expected(from, event);
-  if (is_final(from)) {
-    ok = false;
+  const std::string want = spec_.target(from, event);
+  if (spec_.is_final(from)) {
     why = "transition out of final state " + from;
+  } else if (!spec_.knows_state(to)) {
+    why = "the specification has no state " + to;
   } else if (want != to) {
-    ok = false;
-    why = want.empty() ? "table has no transition for '" + event + "' in " + from
-                       : "table says " + from + " --" + event + "--> " + want + ", took " + to;
+    why = want.empty()
+              ? "the specification has no transition for '" + event + "' in " + from +
+                    " (a self-transition)"
+              : "the specification says " + from + " --" + event + "--> " + want + ", took " + to;
   }
-  const auto used = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& p) {
-    return p.state == from && p.event == event && p.t_ns <= t_ns;
+  const auto received = [&](const Pending& p) { return p.state == from && p.t_ns <= t_ns; };
+  const auto used = std::find_if(pending_.begin(), pending_.end(),
+                                 [&](const Pending& p) { return received(p) && p.event == event; });
+  if (used == pending_.end() && why.empty()) why = "'" + event + "' was never received in " + from;
+  // Priority: the most urgent received event that has a transition in `from` should win.
+  if (why.empty()) {
+    for (const Pending& p : pending_) {
+      if (!received(p) || p.event == event || spec_.target(from, p.event).empty()) continue;
+      if (spec_.rank(p.event) < spec_.rank(event)) {
+        why = "priority: '" + p.event + "' (received at t=" + std::to_string(p.t_ns) +
+              " ns) outranks '" + event + "' and leads to " + spec_.target(from, p.event);
+        break;
+      }
+    }
+  }
+  if (used != pending_.end()) pending_.erase(used);
+  // The FSM applies what is left of the step's events in the state it is now in.
+  for (Pending& p : pending_) {
+    if (received(p)) p.state = to;
+  }
+  if (!why.empty()) {
+    finding("t=" + std::to_string(t_ns) + " ns " + from + " -> " + to + " on '" + event +
+            "': " + why);
+  }
+  return why.empty();
+}
+
+void TransitionOracle::on_self_transition(std::int64_t t_ns, const std::string& state,
+                                          const std::string& event) {
+  const auto it = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& p) {
+    return p.state == state && p.event == event && p.t_ns <= t_ns;
   });
-  if (used == pending_.end()) {
-    if (ok) why = "'" + event + "' was never received in " + from;
-    ok = false;
+  if (it != pending_.end()) pending_.erase(it);
+  const std::string want = spec_.target(state, event);
+  if (!want.empty()) {
+    finding("t=" + std::to_string(t_ns) + " ns '" + event + "' left the FSM in " + state +
+            ": the specification says " + state + " --" + event + "--> " + want);
   }
-  // A transition to another state resolves every event received in `from` up to now: the one
-  // it used, and those that lost to it by priority. A re-entry (to == from) only uses its own
-  // event: the others still apply to the re-entered state.
-  if (to != from) {
-    pending_.erase(
-        std::remove_if(pending_.begin(), pending_.end(),
-                       [&](const Pending& p) { return p.state == from && p.t_ns <= t_ns; }),
-        pending_.end());
-  } else if (used != pending_.end()) {
-    pending_.erase(used);
-  }
-  if (!ok) {
-    ++incorrect_;
-    findings_.push_back("t=" + std::to_string(t_ns) + " ns " + from + " -> " + to + " on '" +
-                        event + "': " + why);
-  }
-  return ok;
 }
 
 void TransitionOracle::on_dropped(std::int64_t t_ns, const std::string& state,

@@ -12,8 +12,12 @@ const char* outcome_name(Outcome o) {
       return "emergency_landed";
     case Outcome::kCrash:
       return "crash";
+    case Outcome::kUnsafeLanding:
+      return "unsafe_landing";
     case Outcome::kHung:
       return "hung";
+    case Outcome::kInvalid:
+      return "invalid";
     case Outcome::kError:
       return "error";
   }

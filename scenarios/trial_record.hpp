@@ -9,17 +9,35 @@
 namespace msh::scenarios {
 
 /// Outcome of a trial, judged from ground truth (never from what the autonomy believes).
+/// DESIGN.md "Verdicts": the first three are safe, crash and unsafe_landing unsafe; hung,
+/// invalid and error say the trial proves nothing about the autonomy's safety.
 enum class Outcome : std::uint8_t {
   kCompleted,        // plan done, landed safely
   kLandedEarly,      // safe landing after a health event, plan not done
   kEmergencyLanded,  // safe landing through EmergencyLand
-  kCrash,            // impact / tilt / rotor contact / touchdown on unsafe ground
-  kHung,             // no final state by the time limit
-  kError,            // exception; `error` holds the message
+  kCrash,  // a physical limit crossed: impact, horizontal speed, tilt, rotor strike, tip-over
+  kUnsafeLanding,  // a gentle touchdown where the truth hazard map says unsafe
+  kHung,           // no final state by the time limit, or a final state in the air
+  kInvalid,        // the injection the trial was for was not delivered in its intended state
+  kError,          // exception; `error` holds the message
 };
 
-/// Lower-case name used in CSVs and reports ("completed", "emergency_landed", ...).
+/// Every outcome, in the order above (CSV summaries and reports list them so).
+inline constexpr Outcome kAllOutcomes[] = {
+    Outcome::kCompleted,     Outcome::kLandedEarly, Outcome::kEmergencyLanded, Outcome::kCrash,
+    Outcome::kUnsafeLanding, Outcome::kHung,        Outcome::kInvalid,         Outcome::kError};
+
+/// Lower-case name used in CSVs and reports ("completed", "unsafe_landing", ...).
 const char* outcome_name(Outcome o);
+
+/// Crash or unsafe landing: the autonomy let the vehicle come to harm.
+constexpr bool is_unsafe(Outcome o) {
+  return o == Outcome::kCrash || o == Outcome::kUnsafeLanding;
+}
+/// An outcome that makes `msh run` / `msh replay` exit 3: unsafe, hung or invalid.
+constexpr bool is_unsafe_or_invalid(Outcome o) {
+  return is_unsafe(o) || o == Outcome::kHung || o == Outcome::kInvalid;
+}
 
 inline constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
@@ -60,8 +78,10 @@ struct TrialRecord {
   Outcome outcome = Outcome::kError;
   std::string final_state;
   std::string injected_event;
-  std::string injected_state;
+  std::string intended_state;  // the state the injection was meant for ("" = any / none)
+  std::string injected_state;  // the state the FSM was in when it applied the event
   double injected_time_s = kNone;
+  int delivered = -1;  // -1 no injection, 0 not delivered in its intended state, 1 delivered
   std::string fault_kind;
   double fault_onset_s = kNone;
   double fault_magnitude = kNone;

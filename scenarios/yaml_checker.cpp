@@ -12,7 +12,7 @@ std::string where(const std::string& file, const YAML::Mark& mark) {
 }  // namespace
 
 YamlError::YamlError(const std::string& file, const YAML::Mark& mark, const std::string& message)
-    : std::runtime_error(where(file, mark) + ": " + message) {}
+    : msh::config::InputError(where(file, mark) + ": " + message) {}
 
 YAML::Node YamlChecker::load_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {

@@ -2,13 +2,14 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include "config/input_error.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 namespace msh::scenarios {
 
 /// Error in a user's YAML file; what() is "file:line:col: message".
-class YamlError : public std::runtime_error {
+class YamlError : public msh::config::InputError {
  public:
   YamlError(const std::string& file, const YAML::Mark& mark, const std::string& message);
 };

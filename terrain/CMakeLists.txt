@@ -5,5 +5,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 endif()
 msh_library(msh_terrain terrain
   SOURCES ${MSH_TERRAIN_SOURCES}
-  DEPS msh_engine Eigen3::Eigen ${MSH_TERRAIN_DEPS}
+  DEPS msh_config msh_engine Eigen3::Eigen ${MSH_TERRAIN_DEPS}
   PRIVATE_DEPS ${MSH_TERRAIN_PRIVATE_DEPS})

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include "config/input_error.hpp"
 
 #include <Eigen/Core>
 
@@ -11,8 +12,8 @@
 namespace msh::terrain {
 
 /// A DEM that cannot be imported; what() names the file and the problem.
-struct DemError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct DemError : public msh::config::InputError {
+  using msh::config::InputError::InputError;
 };
 
 /// How to import a DEM.

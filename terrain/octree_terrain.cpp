@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "config/input_error.hpp"
 #include "engine/trace.hpp"
 #include "terrain/grid_dda.hpp"
 
@@ -223,17 +224,17 @@ std::uint64_t OctreeTerrain::cache_key(const Heightmap& hm, const OctreeParams& 
 
 std::unique_ptr<OctreeTerrain> OctreeTerrain::load_bt(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open OctoMap file");
+  if (!in) throw config::InputError(path.string() + ": cannot open OctoMap file");
   // Check the header ourselves: OctoMap prints its own complaints to stderr.
   std::string first;
   std::getline(in, first);
   if (first.rfind("# Octomap OcTree binary file", 0) != 0) {
-    throw std::runtime_error(path.string() + ": not an OctoMap binary (.bt) file (bad header)");
+    throw config::InputError(path.string() + ": not an OctoMap binary (.bt) file (bad header)");
   }
   in.seekg(0);
   auto impl = std::make_unique<Impl>(0.1);
   if (!impl->tree.readBinary(in) || impl->tree.size() == 0) {
-    throw std::runtime_error(path.string() + ": not a valid OctoMap binary (.bt) file");
+    throw config::InputError(path.string() + ": not a valid OctoMap binary (.bt) file");
   }
   impl->update_bounds();
   impl->blocks_from_leaves();

@@ -9,5 +9,5 @@ msh_library(msh_vehicle vehicle
   SOURCES mars_atmosphere.cpp wind_model.cpp vehicle_params.cpp rotor_model.cpp motor_array.cpp battery.cpp
           fault_table.cpp estimator_model.cpp range_finder.cpp depth_camera.cpp
           land_detector.cpp flight_controller.cpp ode_terrain.cpp vehicle_sim.cpp
-  DEPS msh_engine msh_terrain Eigen3::Eigen
+  DEPS msh_config msh_engine msh_terrain Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::ODE yaml-cpp)

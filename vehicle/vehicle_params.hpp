@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "config/input_error.hpp"
 
 #include <Eigen/Core>
 
@@ -12,9 +13,9 @@ class Node;
 namespace msh::vehicle {
 
 /// A bad vehicle parameter file or override: the message starts with "file:line:col: ".
-class ParamError : public std::runtime_error {
+class ParamError : public msh::config::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using msh::config::InputError::InputError;
 };
 
 /// Where one rotor sits and which way it spins (body frame FLU, origin at the centre of mass).

@@ -25,10 +25,10 @@ struct ReplayArgs {
 int compare(const std::string& expected, const msh::scenarios::TrialRecord& r) {
   std::printf("outcome %s, final state %s, digest %s\n", msh::scenarios::outcome_name(r.outcome),
               r.final_state.c_str(), r.digest.c_str());
-  if (expected.empty()) return msh::app::kExitOk;
+  if (expected.empty()) return msh::app::trial_exit_code(r);
   if (expected == r.digest) {
     std::printf("digest matches the recorded %s\n", expected.c_str());
-    return msh::app::kExitOk;
+    return msh::app::trial_exit_code(r);
   }
   std::printf("DIGEST MISMATCH: recorded %s, replay %s\n", expected.c_str(), r.digest.c_str());
   return msh::app::kExitRunFailed;

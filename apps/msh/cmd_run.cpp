@@ -81,8 +81,7 @@ std::function<int()> setup(CLI::App& sub) {
         r.landing_verdict.c_str(), r.digest.c_str());
     if (!r.error.empty()) std::printf("error        %s\n", r.error.c_str());
     if (!a->out.empty()) msh::app::write_trial_outputs(a->out, trace, r);
-    return r.outcome == msh::scenarios::Outcome::kError ? static_cast<int>(msh::app::kExitRunFailed)
-                                                        : static_cast<int>(msh::app::kExitOk);
+    return msh::app::trial_exit_code(r);
   };
 }
 

@@ -22,7 +22,12 @@ enum ExitCode : int {
   kExitOk = 0,         // the job ran and succeeded
   kExitRunFailed = 1,  // the job ran and failed (a trial error, a digest mismatch, findings)
   kExitBadInput = 2,   // bad input or usage, or a subcommand not built yet
+  kExitUnsafe = 3,     // `run` / `replay`: the trial ended crash, unsafe_landing, hung or invalid
 };
+
+/// Exit code of a single trial (`msh run`, `msh replay`): 1 on a run error, 3 on an unsafe or
+/// invalid outcome, 0 otherwise.
+int trial_exit_code(const scenarios::TrialRecord& r);
 
 /// Thrown by a subcommand for bad user input; main prints the message and exits 2.
 struct BadInput : std::runtime_error {

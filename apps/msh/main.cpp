@@ -7,6 +7,7 @@
 #include <exception>
 #include <iostream>
 
+#include "config/input_error.hpp"
 #include "msh/commands.hpp"
 #include "msh/version.hpp"
 
@@ -83,6 +84,9 @@ int main(int argc, char** argv) {
   try {
     return action ? action() : static_cast<int>(msh::app::kExitBadInput);
   } catch (const msh::app::BadInput& e) {
+    spdlog::error("{}", e.what());
+    return msh::app::kExitBadInput;
+  } catch (const msh::config::InputError& e) {  // a file or bytes from outside: bad input
     spdlog::error("{}", e.what());
     return msh::app::kExitBadInput;
   } catch (const std::exception& e) {

@@ -5,7 +5,7 @@
 namespace msh::autonomy::bt {
 
 LoadError::LoadError(std::string file, int line, std::string message)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + message),
+    : msh::config::InputError(file + ":" + std::to_string(line) + ": " + message),
       file_(std::move(file)),
       line_(line),
       message_(std::move(message)) {}

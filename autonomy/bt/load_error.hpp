@@ -1,11 +1,12 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include "config/input_error.hpp"
 
 namespace msh::autonomy::bt {
 
 /// The single error type of tree loading and building: what() is "file:line: message".
-class LoadError : public std::runtime_error {
+class LoadError : public msh::config::InputError {
  public:
   /// An error at `file`:`line` (line 0 when there is no line, e.g. a missing main tree).
   LoadError(std::string file, int line, std::string message);

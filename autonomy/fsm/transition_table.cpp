@@ -18,7 +18,7 @@ std::string SourceLocation::str() const {
 }
 
 ConfigError::ConfigError(const SourceLocation& where, const std::string& message)
-    : std::runtime_error(where.str() + ": " + message), where_(where) {}
+    : msh::config::InputError(where.str() + ": " + message), where_(where) {}
 
 const std::vector<std::string>& TransitionTable::builtin_events() {
   static const std::vector<std::string> kBuiltin = {

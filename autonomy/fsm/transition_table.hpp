@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include "config/input_error.hpp"
 
 namespace msh::autonomy::fsm {
 
@@ -17,7 +18,7 @@ struct SourceLocation {
 };
 
 /// A configuration error; what() reads "file:line:col: message".
-class ConfigError : public std::runtime_error {
+class ConfigError : public msh::config::InputError {
  public:
   ConfigError(const SourceLocation& where, const std::string& message);
   /// Where the error is.

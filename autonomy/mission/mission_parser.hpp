@@ -1,4 +1,5 @@
 #pragma once
+#include "config/input_error.hpp"
 // Loading mission plans: our own format (YAML or JSON, one schema: docs/mission-plan.md) and
 // QGroundControl `.plan` import. Every error names the file, the place (line:col where the
 // format gives one) and the item/field path, e.g.
@@ -75,7 +76,7 @@
 namespace msh::autonomy {
 
 /// Invalid mission plan input. what() has all messages, one per line.
-class MissionError : public std::runtime_error {
+class MissionError : public msh::config::InputError {
  public:
   /// From the individual messages.
   explicit MissionError(std::vector<std::string> errors);

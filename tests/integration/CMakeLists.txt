@@ -29,3 +29,40 @@ if(TARGET msh)
   set_tests_properties(cli.replay_out_writes_the_trace PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "outcome completed.*time_s,kind,source,name,value,detail.*time_s,x,y,z.*time_s,source,name,state,detail")
 endif()
+
+# Exit codes (README): 2 bad input for every command, 3 an unsafe or invalid single trial.
+if(TARGET msh)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad-scenario.yaml "name: x\nterrain: [\n")
+  foreach(_cmd run replay)
+    add_test(NAME cli.${_cmd}_bad_yaml_exits_2
+      COMMAND bash -c "\"$@\" 2>&1; echo \"rc=$?\"" _ $<TARGET_FILE:msh> ${_cmd}
+              ${CMAKE_CURRENT_BINARY_DIR}/bad-scenario.yaml)
+    set_tests_properties(cli.${_cmd}_bad_yaml_exits_2 PROPERTIES LABELS unit
+      PASS_REGULAR_EXPRESSION "bad-scenario.yaml:3:1: .*rc=2")
+  endforeach()
+  add_test(NAME cli.campaign_bad_yaml_exits_2
+    COMMAND bash -c "\"$@\" 2>&1; echo \"rc=$?\"" _ $<TARGET_FILE:msh> campaign
+            ${CMAKE_CURRENT_BINARY_DIR}/bad-scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-campaign-out)
+  set_tests_properties(cli.campaign_bad_yaml_exits_2 PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "bad-scenario.yaml:3:1: .*rc=2")
+  add_test(NAME cli.verify_bad_yaml_exits_2
+    COMMAND bash -c "\"$@\" 2>&1; echo \"rc=$?\"" _ $<TARGET_FILE:msh> verify
+            ${CMAKE_CURRENT_BINARY_DIR}/bad-scenario.yaml)
+  set_tests_properties(cli.verify_bad_yaml_exits_2 PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "bad-scenario.yaml:3:1: .*rc=2")
+  add_test(NAME cli.run_invalid_injection_exits_3
+    COMMAND bash -c "\"$@\" 2>&1; echo \"rc=$?\"" _ $<TARGET_FILE:msh> run
+            ${CMAKE_SOURCE_DIR}/tests/data/scenarios/arroyo-invalid-injection.yaml)
+  set_tests_properties(cli.run_invalid_injection_exits_3 PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "outcome +invalid.*not delivered in Init.*rc=3")
+  add_test(NAME cli.replay_hung_exits_3
+    COMMAND bash -c "\"$@\" 2>&1; echo \"rc=$?\"" _ $<TARGET_FILE:msh> replay
+            ${CMAKE_SOURCE_DIR}/tests/data/scenarios/arroyo-time-limit.yaml)
+  set_tests_properties(cli.replay_hung_exits_3 PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "outcome hung.*rc=3")
+  add_test(NAME cli.run_completed_exits_0
+    COMMAND bash -c "\"$@\" >/dev/null 2>&1; echo \"rc=$?\"" _ $<TARGET_FILE:msh> run
+            ${CMAKE_SOURCE_DIR}/scenarios/data/arroyo.yaml)
+  set_tests_properties(cli.run_completed_exits_0 PROPERTIES LABELS integration
+    PASS_REGULAR_EXPRESSION "^rc=0")
+endif()

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -88,8 +89,7 @@ TEST_P(EventInEveryState, TakesTheTablesTransitionAndTerminates) {
   EXPECT_NE(r.outcome, Outcome::kCrash) << describe(r);
   EXPECT_NE(r.outcome, Outcome::kHung) << describe(r);
   // The transition taken right after the injection is the table's.
-  const TransitionOracle table(arroyo().spec().autonomy_config, 0);
-  const std::string want = table.expected(state, event);
+  const std::string want = ExpectedFsm::shipped().target(state, event);
   if (!want.empty()) {
     bool found = false;
     for (const auto& t : r.transition_rows) {
@@ -221,10 +221,51 @@ TEST(Trial, DivergingEstimatorLandsSafelyOnDeadReckoning) {
     EXPECT_LT(started, failure) << index;
   }
   const TrialRecord off = run_campaign_trial(default_without_dead_reckoning(), 66);
-  EXPECT_EQ(off.outcome, Outcome::kCrash) << describe(off);
+  // An upright, gentle touchdown on ground the truth hazard map calls unsafe: no physical limit
+  // was crossed, so it is an unsafe landing, not a crash.
+  EXPECT_EQ(off.outcome, Outcome::kUnsafeLanding) << describe(off);
   EXPECT_EQ(off.landing_verdict, "unsafe");
   for (const auto& e : off.events)
     EXPECT_NE(e.name, "DeadReckoningStarted");
+}
+
+TEST(Trial, EveryStratifiedInjectionIsDeliveredInItsState) {
+  const auto spec = montecarlo::load_campaign_spec(std::string(MSH_SOURCE_DIR) +
+                                                   "/tests/data/campaigns/strata-arroyo.yaml");
+  ASSERT_EQ(spec.trials, 8U);
+  const auto model = ScenarioModel::load(spec.scenario);
+  std::map<std::string, int> delivered;
+  for (std::uint64_t i = 0; i < spec.trials; ++i) {
+    const auto plan = montecarlo::plan_trial(spec, i);
+    TrialRequest req;
+    req.index = plan.index;
+    req.seed = plan.seed;
+    req.overrides = plan.overrides;
+    const TrialRecord r = run_trial(*model, req);
+    EXPECT_EQ(r.intended_state, plan.overrides.events.at(0).state) << i;
+    EXPECT_EQ(r.delivered, 1) << i << ": " << describe(r);
+    EXPECT_EQ(r.injected_state, r.intended_state) << i << ": " << describe(r);
+    EXPECT_NE(r.outcome, Outcome::kInvalid) << i << ": " << describe(r);
+    EXPECT_EQ(r.incorrect_transitions, 0) << i << ": " << describe(r);
+    delivered[r.injected_state] += r.delivered == 1 ? 1 : 0;
+  }
+  for (const char* st : {"Init", "Takeoff", "Mission", "Land"})
+    EXPECT_EQ(delivered[st], 2) << st;
+}
+
+TEST(Trial, AnInjectionThatNeverComesIsInvalidNotAPass) {
+  TrialOverrides o;
+  EventInjection e;
+  e.event = "BatteryLow";
+  e.trigger = EventInjection::Trigger::kOnState;
+  e.state = "Init";
+  e.delay_s = 30.0;  // Init is left long before
+  o.events.push_back(e);
+  const TrialRecord r = run(arroyo(), 7, o);
+  EXPECT_EQ(r.outcome, Outcome::kInvalid) << describe(r);
+  EXPECT_EQ(r.delivered, 0);
+  EXPECT_EQ(r.intended_state, "Init");
+  EXPECT_EQ(r.injected_state, "");
 }
 
 }  // namespace

@@ -101,6 +101,35 @@ TEST(CampaignSpec, EnumerationCoversEveryEventInEveryState) {
     EXPECT_EQ(v, 3) << k.first << "/" << k.second;
 }
 
+TEST(CampaignSpec, PaperEventsHasExactlyTableIsCountsPerCell) {
+  const CampaignSpec c = load_campaign_spec(std::string(MSH_SOURCE_DIR) +
+                                            "/scenarios/data/campaigns/paper-events.yaml");
+  ASSERT_EQ(c.trials, 170U);
+  std::map<std::pair<std::string, std::string>, int> cells;
+  for (std::uint64_t i = 0; i < c.trials; ++i) {
+    const TrialPlan p = plan_trial(c, i);
+    ASSERT_EQ(p.overrides.events.size(), 1U) << i;
+    const auto& e = p.overrides.events[0];
+    EXPECT_EQ(e.trigger, scenarios::EventInjection::Trigger::kOnState);
+    ++cells[{e.event, e.state}];
+  }
+  // The paper's Table I (Init / Takeoff / Mission / Land).
+  const std::map<std::string, std::vector<int>> table = {
+      {"StateEstimatorFailure", {7, 7, 8, 9}}, {"BatteryLow", {10, 8, 6, 9}},
+      {"BatteryCritical", {5, 8, 5, 7}},       {"EmergencyBattery", {6, 7, 6, 8}},
+      {"NoLandingSitesFound", {5, 8, 5, 7}},   {"LandingSiteCheckFailed", {7, 9, 7, 6}}};
+  const char* states[] = {"Init", "Takeoff", "Mission", "Land"};
+  std::size_t n = 0;
+  for (const auto& [ev, counts] : table) {
+    for (std::size_t s = 0; s < 4; ++s) {
+      const int got = cells[{ev, states[s]}];
+      EXPECT_EQ(got, counts[s]) << ev << " in " << states[s];
+      ++n;
+    }
+  }
+  EXPECT_EQ(cells.size(), n);
+}
+
 struct BadCase {
   const char* yaml;
   const char* expected;  // substring of the error
@@ -135,6 +164,14 @@ INSTANTIATE_TEST_SUITE_P(
                 ":4:1: campaign: unknown key 'bogus'"},
         BadCase{"name: x\nscenario: missing.yaml\ntrials: 3\n", "scenario: file"},
         BadCase{"name: x\nscenario: s.yaml\n", "missing required key 'trials'"},
+        BadCase{"name: x\nscenario: s.yaml\nstrata:\n  states: {Init: 0, Land: 2}\n"
+                "  counts: {A: [1]}\n",
+                ":5:15: strata.counts.A: expected a list of 2 trial counts"},
+        BadCase{"name: x\nscenario: s.yaml\ntrials: 4\nstrata:\n  states: {Init: 0}\n"
+                "  counts: {A: [2]}\n",
+                "does not match the sum of strata.counts (2)"},
+        BadCase{"name: x\nscenario: s.yaml\nstrata:\n  states: {Init: -1}\n  counts: {A: [2]}\n",
+                "strata.states: max delay must be in [0, 1e5] s"},
         BadCase{"name: x\nscenario: s.yaml\ntrials: -4\n", "trials: -4 is outside"},
         BadCase{"name: x\nscenario: s.yaml\ntrials: 2.5\n", "trials: expected an integer"},
         BadCase{

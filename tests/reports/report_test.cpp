@@ -169,7 +169,7 @@ TEST(Report, DistanceChartBarsMatchTheInput) {
       EXPECT_NEAR(ratio, px_per_mission, 0.02);
     }
   }
-  EXPECT_EQ(bars, 16);  // 4 bins × 4 series, no under/over bins in the fixture
+  EXPECT_EQ(bars, 20);  // 4 bins × 5 series, no under/over bins in the fixture
   EXPECT_GT(px_per_mission, 0);
   for (const char* b : bins)
     EXPECT_NE(chart.find(std::string(">") + b + "</text>"), std::string::npos);
@@ -369,7 +369,7 @@ TEST(ReportErrors, BadInputsNameTheFile) {
     write(d / "trials.csv", tr);
   }
   // 30 rows + header, and trial 17's error message spans two lines: the bad row is line 33.
-  EXPECT_NE(report_error(d).find("trials.csv:33: 3 fields, the header has 28"), std::string::npos)
+  EXPECT_NE(report_error(d).find("trials.csv:33: 3 fields, the header has 30"), std::string::npos)
       << report_error(d);
 
   d = variant("outcome");

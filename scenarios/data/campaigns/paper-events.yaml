@@ -1,17 +1,24 @@
-# The paper's first Monte Carlo series (Table I): 170 trials of the fixed default mission, each
-# with one random health event injected during Init, Takeoff, Mission or Land, to check that
-# the autonomy takes the table's transition and still reaches Terminate safely.
+# The paper's first Monte Carlo series, as its Table I defines it: 170 trials of the fixed
+# default mission, each with one health event injected in Init, Takeoff, Mission or Land, with
+# exactly the paper's count per event x state. It checks that the autonomy takes the expected
+# transition (the oracle's independent specification) and still reaches Terminate safely.
+# A trial whose event was not applied in its intended state is `invalid`, never a pass.
 name: paper-events
-description: 170 trials, random health events injected in Init, Takeoff, Mission and Land
+description: Table I, stratified - 170 trials, one health event in Init, Takeoff, Mission or Land
 scenario: ../default.yaml
 seed: 170
-trials: 170
+strata:
+  # state: largest delay after entering it [s], drawn uniformly in [0, max). Init is left at
+  # its first autonomy step today (its tree only loads the mission), so its events are
+  # injected at that step.
+  states: {Init: 0, Takeoff: 4, Mission: 150, Land: 6}
+  counts:                          # trials per state, in the order of `states` (Table I)
+    StateEstimatorFailure:  [7, 7, 8, 9]
+    BatteryLow:             [10, 8, 6, 9]
+    BatteryCritical:        [5, 8, 5, 7]
+    EmergencyBattery:       [6, 7, 6, 8]
+    NoLandingSitesFound:    [5, 8, 5, 7]
+    LandingSiteCheckFailed: [7, 9, 7, 6]
 dispersions:
-  event:
-    names: [StateEstimatorFailure, BatteryLow, BatteryCritical, EmergencyBattery,
-            NoLandingSitesFound, LandingSiteCheckFailed]
-    # state: largest delay after entering it [s] (short states get short delays so the event
-    # lands inside the state)
-    states: {Init: 0.5, Takeoff: 4, Mission: 150, Land: 6}
   wind_mps: {uniform: [0, 4]}
   sensor_noise_scale: {uniform: [0.8, 1.5]}
