@@ -7,7 +7,7 @@
 
 namespace msh::vehicle {
 
-Battery::Battery(const BatteryParams& p, std::uint64_t seed) : params_(p), rng_(seed) {
+Battery::Battery(const BatteryParams& p) : params_(p) {
   // Three datasheet points of the constant-current (i = i* = I_nom) discharge curve:
   //   V(0) = V_full, V(Q_exp) = V_exp, V(Q_nom) = V_nom, with B = 3 / Q_exp
   // (the exponential zone has decayed to e^-3 at its end, Tremblay et al. 2007). The model is
@@ -103,25 +103,6 @@ void Battery::step(double power, double dt, const FaultTable& faults, engine::Si
   energy_ += voltage_ * current_ * dt;
   it_ += i_cell * dt / 3600.0;
   i_filtered_ += filter_alpha_ * (i_cell - i_filtered_);
-}
-
-BatteryTelemetry Battery::telemetry(const FaultTable& faults, engine::SimTime now) {
-  BatteryTelemetry t;
-  t.voltage = voltage_;
-  t.current = current_;
-  t.state_of_charge = state_of_charge();
-  t.valid = true;
-  if (faults.empty()) return t;
-  if (faults.active(FaultComponent::kBattery, FaultType::kStuck, -1, now)) {
-    if (!frozen_latched_) frozen_ = t;
-    frozen_latched_ = true;
-    return frozen_;
-  }
-  frozen_latched_ = false;
-  if (const Fault* f = faults.active(FaultComponent::kBattery, FaultType::kNoisy, -1, now)) {
-    t.voltage += f->magnitude * rng_.normal();
-  }
-  return t;
 }
 
 }  // namespace msh::vehicle

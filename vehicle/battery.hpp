@@ -7,7 +7,8 @@
 
 namespace msh::vehicle {
 
-/// Battery telemetry as the flight controller reports it (BATTERY_STATUS).
+/// Battery telemetry as the flight controller reports it (BATTERY_STATUS), from the fuel gauge
+/// (vehicle/fuel_gauge.hpp), never from the cells' true state.
 struct BatteryTelemetry {
   double voltage = 0.0;          // pack [V]
   double current = 0.0;          // out of the pack [A]
@@ -25,7 +26,7 @@ struct BatteryTelemetry {
 /// the 2009 form exactly. The pack is cells_series x cells_parallel identical cells.
 class Battery {
  public:
-  Battery(const BatteryParams& params, std::uint64_t seed);
+  explicit Battery(const BatteryParams& params);
 
   /// Draws `power` [W] for dt [s]: solves P = V(i) i for the current. When the pack cannot
   /// deliver it (past the maximum-power point, or below cut-off) it delivers what it can.
@@ -42,8 +43,6 @@ class Battery {
   /// Open-circuit-like voltage of one cell at charge drawn it [Ah] and filtered current i* [A]
   /// with current i [A] (the model equation, exposed for tests).
   [[nodiscard]] double cell_voltage(double it, double i_filtered, double i) const;
-  /// Telemetry with the battery-sensor faults applied (stuck, noisy).
-  [[nodiscard]] BatteryTelemetry telemetry(const FaultTable& faults, engine::SimTime now);
   /// Extracted model constants.
   [[nodiscard]] double e0() const { return e0_; }
   [[nodiscard]] double k() const { return k_; }
@@ -55,7 +54,6 @@ class Battery {
   [[nodiscard]] int series_cells(const FaultTable& faults, engine::SimTime now) const;
 
   BatteryParams params_;
-  engine::Rng rng_;
   double e0_ = 0.0, k_ = 0.0, a_ = 0.0, b_ = 0.0;
   double q_eff_ = 0.0;       // capacity in use [Ah]
   double it_ = 0.0;          // per cell [Ah]
@@ -67,8 +65,6 @@ class Battery {
   bool cut_off_ = false;
   double cached_dt_ = -1.0;
   double filter_alpha_ = 0.0;
-  BatteryTelemetry frozen_;
-  bool frozen_latched_ = false;
 };
 
 /// Fraction [0, 1] of the motors' top speed a pack at `pack_voltage` allows: the motors' Kv is

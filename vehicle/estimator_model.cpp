@@ -9,17 +9,34 @@ EstimatorModel::EstimatorModel(const EstimatorParams& params, std::uint64_t seed
 
 void EstimatorModel::update(const TruthState& truth, double dt_update, const FaultTable& faults) {
   const engine::SimTime now = truth.stamp;
-  // Drift: a random walk in the distance flown, sigma^2 = k^2 d per horizontal axis.
-  const double d = (truth.p_W - last_p_).norm();
+  // Visual odometry: the camera's feature tracks measure the displacement since the last
+  // update, with an error of sigma^2 = k^2 d per horizontal axis (d the distance moved). The
+  // truth enters only here, as what the camera sees. The filter integrates the measured
+  // displacement, so its position error is a random walk in the distance flown.
+  const Eigen::Vector3d dp_true = truth.p_W - last_p_;
   last_p_ = truth.p_W;
+  const double s = params_.drift_per_sqrt_m * std::sqrt(dp_true.norm());
+  Eigen::Vector3d vo_noise;
+  vo_noise.x() = s * rng_.normal();
+  vo_noise.y() = s * rng_.normal();
+  vo_noise.z() = s * params_.vertical_drift_ratio * rng_.normal();
+  error_ += vo_noise;
+  const Eigen::Vector3d dp_measured = dp_true + vo_noise;
+  // The filter's own bookkeeping runs on what it measured, never on the truth.
+  const double d = dp_measured.norm();
   distance_ += d;
-  const double s = params_.drift_per_sqrt_m * std::sqrt(d);
-  error_.x() += s * rng_.normal();
-  error_.y() += s * rng_.normal();
-  error_.z() += s * params_.vertical_drift_ratio * rng_.normal();
   var_axis_ += params_.drift_per_sqrt_m * params_.drift_per_sqrt_m * d;
   for (int i = 0; i < 3; ++i)
     vel_noise_[i] = params_.velocity_noise * rng_.normal();
+  // The inertial prediction of the same displacement (IMU propagation, white velocity noise),
+  // which a divergence (below) corrupts. Its disagreement with the visual measurement, summed
+  // over a window of `kInnovationWindow` s and normalised by the filter's own variance of that
+  // sum, is the innovation statistic the Healthguard reads.
+  const double sigma_imu = params_.velocity_noise * dt_update;
+  Eigen::Vector2d imu_noise;
+  imu_noise.x() = sigma_imu * rng_.normal();
+  imu_noise.y() = sigma_imu * rng_.normal();
+  Eigen::Vector2d dp_predicted = dp_true.head<2>() + imu_noise;
   innovation_ = 0.0;
 
   // Map-based localisation fix: the error collapses to the fix residual.
@@ -44,8 +61,17 @@ void EstimatorModel::update(const TruthState& truth, double dt_update, const Fau
       const double a = rng_.uniform(0.0, 6.283185307179586);
       divergence_dir_ = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
     }
-    divergence_ += divergence_dir_ * (f->magnitude * dt_update);
-    innovation_ = std::max(innovation_, divergence_.norm() / std::sqrt(var_axis_));
+    const Eigen::Vector3d step = divergence_dir_ * (f->magnitude * dt_update);
+    divergence_ += step;
+    dp_predicted += step.head<2>();
+  }
+  const double forget = std::exp(-dt_update / kInnovationWindow);
+  residual_sum_ = forget * residual_sum_ + (dp_predicted - dp_measured.head<2>());
+  residual_var_ = forget * forget * residual_var_ + (s * s + sigma_imu * sigma_imu);
+  if (residual_var_ > 0.0) {
+    // Per axis a standard normal when prediction and measurement agree (a chi with two
+    // degrees of freedom: above 5 with probability e^-12.5).
+    innovation_ = std::max(innovation_, residual_sum_.norm() / std::sqrt(residual_var_));
   }
   if (const Fault* f = faults.active(FaultComponent::kEstimator, FaultType::kNoisy, -1, now)) {
     for (int i = 0; i < 3; ++i)
@@ -79,8 +105,12 @@ void EstimatorModel::step(const TruthState& truth, const FaultTable& faults) {
   e.omega_B = truth.omega_B;
   e.position_sigma = std::sqrt(2.0 * var_axis_);
   e.innovation = innovation_;
+  // Confidence falls with the filter's own sigma, and with an innovation past the gate: a
+  // chi with two degrees of freedom exceeds 5 with probability e^-12.5 (about once a day of
+  // 30 Hz updates), so agreement between prediction and measurement never lowers it.
+  constexpr double kInnovationGate = 5.0;
   e.confidence = std::exp(-e.position_sigma / params_.confidence_sigma) /
-                 (1.0 + std::max(0.0, innovation_ - 3.0));
+                 (1.0 + std::max(0.0, innovation_ - kInnovationGate));
   e.valid = true;
 
   // Output history (one entry per estimator update) for the delayed-output fault.

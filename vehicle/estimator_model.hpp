@@ -10,10 +10,16 @@ namespace msh::vehicle {
 
 /// Error model of a visual-inertial estimator (xVIO, Delaune et al. 2021) with map-based
 /// localisation fixes: estimate = truth + error, where the horizontal error is a random walk in
-/// the distance flown (VIO drift is about proportional to path length), bounded by periodic
-/// map-based fixes that reset it to a small residual. Attitude and body rates come from the
-/// IMU (truth here: gravity keeps tilt observable; yaw drift is folded into position drift).
-/// Faults (divergence, freeze, noise, delay, loss) act only on the output of this model.
+/// the distance flown (the integral of the visual-odometry displacement noise), bounded by
+/// periodic map-based fixes that reset it to a small residual. Attitude and body rates come
+/// from the IMU (truth here: gravity keeps tilt observable; yaw drift is folded into position
+/// drift).
+///
+/// What the estimator reports about itself comes from its measurements, never from its true
+/// error: position_sigma from the distance it measured, and the innovation statistic from the
+/// disagreement between the inertial prediction and the visual measurement of each
+/// displacement (and the map-fix residuals). A divergence fault corrupts the inertial
+/// prediction, so it shows in the innovation; freeze, noise, delay and loss act on the output.
 class EstimatorModel {
  public:
   EstimatorModel(const EstimatorParams& params, std::uint64_t seed);
@@ -42,6 +48,10 @@ class EstimatorModel {
   Eigen::Vector3d extra_noise_ = Eigen::Vector3d::Zero();  // [m]
   Eigen::Vector3d last_p_ = Eigen::Vector3d::Zero();
   double var_axis_ = 0.0;  // per horizontal axis [m^2]
+  /// Time constant of the innovation window [s].
+  static constexpr double kInnovationWindow = 1.0;
+  Eigen::Vector2d residual_sum_ = Eigen::Vector2d::Zero();  // inertial - visual, windowed [m]
+  double residual_var_ = 0.0;  // its variance, from the filter's noise model [m^2]
   double innovation_ = 0.0;
   double distance_ = 0.0;      // [m]
   double since_update_ = 0.0;  // [s]

@@ -88,7 +88,8 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
       faults_(config.faults),
       motors_(config.params.rotor, static_cast<int>(config.params.rotors.size()),
               seed_of(config, Stream::kVehicle)),
-      battery_(config.params.battery, seed_of(config, Stream::kBattery)),
+      battery_(config.params.battery),
+      gauge_(config.params.battery, FuelGaugeParams{}, seed_of(config, Stream::kBattery)),
       estimator_(config.params.estimator, seed_of(config, Stream::kEstimator)),
       lrf_(config.params.lrf, seed_of(config, Stream::kLrf)),
       camera_(config.params.camera, seed_of(config, Stream::kCamera)),
@@ -349,6 +350,7 @@ void VehicleSim::step_physics(engine::SimTime dt_time) {
   wind_.step(dt);
   motors_.step(fc_->rotor_commands(), dt, rho_, speed_scale_, faults_, now_);
   battery_.step(motors_.output().electrical_power + params_.avionics_power, dt, faults_, now_);
+  gauge_.step(battery_, dt);
   // Motor top speed follows the pack voltage below 90 % of its nominal voltage (motor Kv
   // sized for full speed there); a cut-off pack stops the motors.
   speed_scale_ = battery_.cut_off() ? 0.0 : motor_speed_scale(params_.battery, battery_.voltage());
@@ -400,7 +402,7 @@ void VehicleSim::step_controller(engine::SimTime now) {
   FcInputs in;
   in.now = now;
   in.estimate = estimator_.estimate();
-  in.battery = battery_.telemetry(faults_, now);
+  in.battery = gauge_.telemetry(battery_, faults_, now);
   in.air_density = density_at(in.estimate.p_W.z());
   fc_->update(in);
   if (trace_ != nullptr) {
@@ -412,7 +414,7 @@ void VehicleSim::step_controller(engine::SimTime now) {
 }
 
 BatteryTelemetry VehicleSim::battery_status() {
-  return battery_.telemetry(faults_, now_);
+  return gauge_.telemetry(battery_, faults_, now_);
 }
 
 RotorTelemetry VehicleSim::rotor_status() const {

@@ -11,6 +11,7 @@
 #include "vehicle/estimator_model.hpp"
 #include "vehicle/fault_table.hpp"
 #include "vehicle/flight_controller.hpp"
+#include "vehicle/fuel_gauge.hpp"
 #include "vehicle/motor_array.hpp"
 #include "vehicle/range_finder.hpp"
 #include "vehicle/vehicle_params.hpp"
@@ -135,6 +136,7 @@ class VehicleSim {
   std::unique_ptr<FlightController> fc_;
   MotorArray motors_;
   Battery battery_;
+  FuelGauge gauge_;  // what the flight software knows of the pack
   EstimatorModel estimator_;
   RangeFinder lrf_;
   DepthCamera camera_;

@@ -17,7 +17,7 @@ TEST(Battery, ModelPassesThroughDatasheetPoints) {
   // full, exponential-end and nominal-end points of the generic Li-ion curve.
   auto p = cell();
   p.cells_series = 1;
-  const Battery b(p, 1);
+  const Battery b(p);
   const double i = p.nominal_current;
   EXPECT_NEAR(b.cell_voltage(0.0, i, i), p.full_voltage, 1e-9);
   EXPECT_NEAR(b.cell_voltage(p.exp_capacity_ah, i, i), p.exp_voltage, 1e-9);
@@ -32,7 +32,7 @@ TEST(Battery, OneCDischargeCurve) {
   // settles, nearly all of the capacity delivered before the 2.5 V cut-off, and ~3.6 V average.
   auto p = cell();
   p.cells_series = 1;
-  Battery b(p, 1);
+  Battery b(p);
   const FaultTable none;
   double last_v = 1e9;
   double t = 0.0;
@@ -56,7 +56,7 @@ TEST(Battery, OneCDischargeCurve) {
 
 TEST(Battery, SagUnderLoadThenPolarisation) {
   const auto p = cell();
-  Battery b(p, 1);
+  Battery b(p);
   const FaultTable none;
   for (int k = 0; k < 10; ++k)
     b.step(10.0, 0.1, none, engine::SimTime::from_ms(100 * k));
@@ -76,7 +76,7 @@ TEST(Battery, SagUnderLoadThenPolarisation) {
 
 TEST(Battery, EnergyBookkeeping) {
   const auto p = cell();
-  Battery b(p, 1);
+  Battery b(p);
   const FaultTable none;
   double demanded = 0.0;
   double vi_dt = 0.0;

@@ -36,8 +36,12 @@ TEST(Estimator, DriftGrowsWithSqrtOfDistance) {
   // E|e_xy|^2 = 2 k^2 d = 2 * 0.0025 * 200 = 1.0 m^2.
   EXPECT_NEAR(sq / trials, 1.0, 0.2);
   const auto e = fly(p, 1, 40.0);
-  EXPECT_NEAR(e.distance_flown(), 200.0, 0.2);  // last update within 1/30 s of the end
-  EXPECT_NEAR(e.estimate().position_sigma, std::sqrt(2.0 * (0.05 * 0.05 + 0.0025 * 200.0)), 1e-3);
+  // The filter knows only the distance it measured: the visual displacements, noise included
+  // (+1 % here), never the true path.
+  EXPECT_NEAR(e.distance_flown(), 200.0, 3.0);
+  EXPECT_NE(e.distance_flown(), 200.0);
+  EXPECT_NEAR(e.estimate().position_sigma,
+              std::sqrt(2.0 * (0.05 * 0.05 + 0.0025 * e.distance_flown())), 1e-3);
   EXPECT_LT(e.estimate().confidence, 1.0);
 }
 
@@ -88,6 +92,43 @@ TEST(Estimator, DivergenceAndFreeze) {
   const auto f = fly(p, 1, 10.0, frozen);
   EXPECT_NEAR(f.estimate().p_W.x(), 10.0, 0.05);  // frozen at t = 2 s
   EXPECT_TRUE(f.estimate().valid);                // and it does not know it
+}
+
+/// Flies 5 m/s for `seconds` and returns the largest innovation seen after `from_s`.
+double max_innovation(const EstimatorParams& p, std::uint64_t seed, double seconds, double from_s,
+                      const FaultTable& faults) {
+  EstimatorModel e(p, seed);
+  double worst = 0.0;
+  for (int k = 0; k <= static_cast<int>(seconds * 400); ++k) {
+    TruthState t;
+    t.stamp = SimTime::from_ns(2500000LL * k);
+    t.p_W = Eigen::Vector3d(5.0 * t.stamp.seconds(), 0.0, 10.0);
+    t.v_W = Eigen::Vector3d(5.0, 0.0, 0.0);
+    e.step(t, faults);
+    if (t.stamp.seconds() >= from_s) worst = std::max(worst, e.estimate().innovation);
+  }
+  return worst;
+}
+
+TEST(Estimator, InnovationStaysInsideTheGateWhenPredictionAndMeasurementAgree) {
+  // The statistic is a chi with two degrees of freedom: over 10 trials x 60 s x 30 Hz it never
+  // reaches the gate of 5 (P = e^-12.5 per update), though the drift itself grows all along.
+  const EstimatorParams p;
+  for (std::uint64_t s = 0; s < 10; ++s) {
+    const double worst = max_innovation(p, 40 + s, 60.0, 0.0, FaultTable());
+    EXPECT_LT(worst, 5.0) << s;
+    EXPECT_GT(worst, 1.0) << s;  // a statistic, not a constant
+  }
+}
+
+TEST(Estimator, ADivergenceShowsInTheInnovationWithinASecond) {
+  // 0.5 m/s of divergence from t = 2 s: the inertial prediction leaves the visual measurement.
+  const EstimatorParams p;
+  FaultTable div;
+  div.add({FaultComponent::kEstimator, FaultType::kDegraded, -1, SimTime::from_whole_seconds(2),
+           SimTime::max(), 0.5});
+  EXPECT_LT(max_innovation(p, 3, 1.9, 0.0, div), 5.0);
+  EXPECT_GT(max_innovation(p, 3, 3.0, 2.5, div), 5.0);
 }
 
 }  // namespace

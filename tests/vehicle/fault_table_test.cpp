@@ -8,6 +8,7 @@
 #include "vehicle/battery.hpp"
 #include "vehicle/depth_camera.hpp"
 #include "vehicle/estimator_model.hpp"
+#include "vehicle/fuel_gauge.hpp"
 #include "vehicle/motor_array.hpp"
 #include "vehicle/range_finder.hpp"
 
@@ -49,7 +50,8 @@ struct Signature {
 Signature run_models(const FaultTable& faults) {
   const auto p = testing::preset("msh_hexacopter");
   MotorArray motors(p.rotor, 6, 11);
-  Battery battery(p.battery, 12);
+  Battery battery(p.battery);
+  FuelGauge gauge(p.battery, FuelGaugeParams{}, 12);
   EstimatorModel estimator(p.estimator, 13);
   RangeFinder lrf(p.lrf, 14);
   DepthCamera camera(p.camera, 15);
@@ -64,12 +66,13 @@ Signature run_models(const FaultTable& faults) {
     truth.v_W = Eigen::Vector3d(2.0, 0.0, 0.0);
     motors.step(cmd, 0.0025, 0.0187, 1.0, faults, now);
     battery.step(3000.0, 0.0025, faults, now);
+    gauge.step(battery, 0.0025);
     estimator.step(truth, faults);
     for (int i = 0; i < 6; ++i) {
       s.rotor.push_back(motors.output().speed[i]);
       s.rotor.push_back(motors.output().thrust[i]);
     }
-    const auto bt = battery.telemetry(faults, now);
+    const auto bt = gauge.telemetry(battery, faults, now);
     s.battery.insert(s.battery.end(), {bt.voltage, bt.current, bt.state_of_charge});
     const auto& e = estimator.estimate();
     s.estimator.insert(s.estimator.end(), {e.p_W.x(), e.p_W.y(), e.p_W.z(), e.v_W.x(),

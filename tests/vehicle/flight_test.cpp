@@ -90,7 +90,12 @@ TEST_P(HoverTest, HoverEquilibrium) {
   f.run(25.0);
   const auto& t = f.sim->truth();
   EXPECT_NEAR(t.p_W.z(), z_sp, 0.05);
-  EXPECT_LT(t.p_W.head<2>().norm(), 0.05);
+  // The controller holds the estimate on the setpoint; the truth is off by the estimator's
+  // visual-odometry drift of the climb (0.02 m/sqrt(m) x sqrt(10 m) = 0.06 m per axis).
+  const auto& e = f.sim->estimate();
+  EXPECT_LT(e.p_W.head<2>().norm(), 0.05);
+  EXPECT_LT((t.p_W - e.p_W + f.sim->estimator().error()).norm(), 0.01);
+  EXPECT_LT(t.p_W.head<2>().norm(), 0.3);
   EXPECT_LT(t.v_W.norm(), 0.05);
   EXPECT_LT(std::acos((t.q_WB * Eigen::Vector3d::UnitZ()).z()), 0.01);
   double thrust = 0.0;
