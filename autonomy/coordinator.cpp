@@ -15,12 +15,15 @@ void CoordinatorConfig::declare_parameters(ParameterServer* p) {
   // OFFBOARD setpoint minimum, COM_OF_LOSS_T 0.5 s).
   p->declare("autonomy.bt_rate_hz", d.bt_rate_hz, 1.0, 1000.0, "BT tick rate [Hz]");
   p->declare("autonomy.lsd.enabled", d.lsd_enabled, "run the Landing Site Manager");
+  p->declare("autonomy.lsd.max_slope_deg", d.lsd_max_slope_deg, 0.1, 89.9,
+             "steepest ground slope of a landing site [deg] (LsdParams::max_slope)");
 }
 
 CoordinatorConfig CoordinatorConfig::from_params(const ParameterServer& p) {
   CoordinatorConfig c;
   c.bt_rate_hz = p.get<double>("autonomy.bt_rate_hz");
   c.lsd_enabled = p.get<bool>("autonomy.lsd.enabled");
+  c.lsd_max_slope_deg = p.get<double>("autonomy.lsd.max_slope_deg");
   return c;
 }
 
@@ -66,7 +69,11 @@ Coordinator::Coordinator(const std::string& config_path, Connector& connector,
       plan_(std::move(plan)),
       healthguard_(HealthguardConfig::from_params(params)),
       queue_(table_, 64) {
-  if (config_.lsd_enabled) lsd_ = std::make_unique<lsd::LandingSiteManager>();
+  if (config_.lsd_enabled) {
+    lsd::LsdParams lp;
+    lp.max_slope = config_.lsd_max_slope_deg * M_PI / 180.0;
+    lsd_ = std::make_unique<lsd::LandingSiteManager>(lp);
+  }
   context_.connector = &nav_;
   context_.blackboard = &blackboard_;
   context_.plan = &plan_;

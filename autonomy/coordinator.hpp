@@ -53,10 +53,11 @@ class CoordinatorObserver {
 
 /// Settings of the Coordinator itself (parameters `autonomy.*`).
 struct CoordinatorConfig {
-  double bt_rate_hz = 20.0;  // BT tick rate [Hz]
-  bool lsd_enabled = true;   // run the Landing Site Manager on depth frames
+  double bt_rate_hz = 20.0;         // BT tick rate [Hz]
+  bool lsd_enabled = true;          // run the Landing Site Manager on depth frames
+  double lsd_max_slope_deg = 10.0;  // steepest ground a landing site may have [deg] (LsdParams)
 
-  /// Declares `autonomy.bt_rate_hz`, `autonomy.lsd.enabled`.
+  /// Declares `autonomy.bt_rate_hz`, `autonomy.lsd.enabled`, `autonomy.lsd.max_slope_deg`.
   static void declare_parameters(ParameterServer* params);
   /// Reads them back.
   [[nodiscard]] static CoordinatorConfig from_params(const ParameterServer& params);

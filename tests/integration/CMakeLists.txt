@@ -66,3 +66,9 @@ if(TARGET msh)
   set_tests_properties(cli.run_completed_exits_0 PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "^rc=0")
 endif()
+
+# The seeded-defect table (docs/verdicts.md): each defect caught by its campaign metric.
+msh_test(seeded_defect_tests
+  SOURCES seeded_defects_test.cpp
+  LIBS msh_scenarios
+  LABELS integration)
