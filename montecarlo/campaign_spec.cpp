@@ -163,7 +163,7 @@ CampaignSpec load_campaign_spec(const std::string& path) {
     Enumeration en;
     const Choice names = Choice::parse(yc, e["events"], YAML::Node(), "enumerate.events");
     en.events = names.names;
-    en.states = parse_states(yc, e["states"], "enumerate.states");
+    en.states = parse_states(yc, e["states"], "enumerate.states", true);
     en.repeats = static_cast<int>(yc.number_in(e, "repeats", 1, 1, 10000));
     const std::uint64_t n =
         en.events.size() * en.states.names.size() * static_cast<std::uint64_t>(en.repeats);

@@ -10,7 +10,9 @@ namespace msh::terrain {
 /// Exact ray casting against the bilinear heightmap surface: a two-level DDA over the grid
 /// (8 x 8-cell blocks with their max height, then cells), and within a cell the closed-form
 /// first root of the quadratic (ray z minus bilinear height), bisection as a fallback. Rays
-/// outside the grid's xy extent see no terrain. Holds a copy of the heightmap; immutable and
+/// outside the grid's xy extent see no terrain; a ray that enters the grid from outside below
+/// the surface hits where it enters (the grid's side is a wall). Holds a copy of the heightmap;
+/// immutable and
 /// safe to share between threads.
 ///
 /// Speed: the traversal steps with reciprocals of the direction (no divisions), and in a block

@@ -38,7 +38,8 @@ if(TARGET msh_autonomy)
   add_test(NAME build_rules.autonomy_cannot_include_engine
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target autonomy_include_violation)
   set_tests_properties(build_rules.autonomy_cannot_include_engine PROPERTIES
-    PASS_REGULAR_EXPRESSION "engine/sim_time.hpp: No such file or directory" LABELS unit)
+    PASS_REGULAR_EXPRESSION "engine/sim_time.hpp: No such file or directory|.engine/sim_time.hpp. file not found"
+    LABELS unit)
 endif()
 
 # DESIGN.md's rule "every random draw is its own statement" (GCC and Clang evaluate arguments
@@ -51,6 +52,6 @@ target_link_libraries(msh_draw_scan_main PRIVATE msh_draw_scan msh_warnings)
 msh_test(draw_scan_test SOURCES build_rules/draw_scan_test.cpp LIBS msh_draw_scan)
 add_test(NAME build_rules.one_random_draw_per_statement
          COMMAND msh_draw_scan_main engine autonomy terrain vehicle scenarios montecarlo reports
-                 hardware apps bench
+                 hardware apps bench tests
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(build_rules.one_random_draw_per_statement PROPERTIES LABELS unit)

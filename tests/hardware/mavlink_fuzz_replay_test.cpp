@@ -94,12 +94,15 @@ TEST(MavlinkFuzzReplay, RandomBytesAndMutatedStreamsHoldTheParserProperties) {
     std::vector<std::uint8_t> input;
     if (i % 2 == 0) {
       input.resize(rng.below(600));
-      for (auto& b : input)
-        b = rng.below(8) == 0 ? kMagicV2 : rng.byte();
+      for (auto& b : input) {
+        const bool magic = rng.below(8) == 0;  // one draw per statement (DESIGN.md)
+        b = magic ? kMagicV2 : rng.byte();
+      }
     } else {
       input = stream;
       for (int k = 0; k < 1 + static_cast<int>(rng.below(6)); ++k) {
-        input[rng.below(input.size())] = rng.byte();
+        const std::uint8_t v = rng.byte();  // (C++17 evaluates the right side first)
+        input[rng.below(input.size())] = v;
       }
     }
     ASSERT_TRUE(fuzz::check_parser(input.data(), input.size())) << "iteration " << i;

@@ -152,8 +152,10 @@ TEST(MavlinkParser, RandomGarbageWithMagicBytesLosesNoFrame) {
   int sent = 0;
   for (std::uint8_t i = 0; i < 200; ++i) {
     std::vector<std::uint8_t> g(rng.below(40));
-    for (auto& b : g)
-      b = rng.below(4) == 0 ? kMagicV2 : rng.byte();  // magic-rich garbage
+    for (auto& b : g) {
+      const bool magic = rng.below(4) == 0;  // magic-rich garbage, one draw per statement
+      b = magic ? kMagicV2 : rng.byte();
+    }
     append(&s, g);
     append(&s, heartbeat_frame(i));
     ++sent;

@@ -79,11 +79,17 @@ std::vector<test::Rock> rocks() {
   std::vector<test::Rock> out;
   test::TestRng rng(42);
   for (int i = 0; i < 14; ++i) {
-    out.push_back({-8.0 + 16.0 * rng.uniform(), -8.0 + 16.0 * rng.uniform(),
-                   0.1 + 0.2 * rng.uniform(), 0.2 + 0.4 * rng.uniform()});
+    // One draw per statement (DESIGN.md), in the braced list's left-to-right order.
+    const double x = -8.0 + 16.0 * rng.uniform();
+    const double y = -8.0 + 16.0 * rng.uniform();
+    const double h = 0.1 + 0.2 * rng.uniform();
+    const double r = 0.2 + 0.4 * rng.uniform();
+    out.push_back({x, y, h, r});
   }
   for (int i = 0; i < 10; ++i) {
-    out.push_back({-8.0 + 16.0 * rng.uniform(), -8.0 + 16.0 * rng.uniform(), 0.1, 0.03});
+    const double x = -8.0 + 16.0 * rng.uniform();
+    const double y = -8.0 + 16.0 * rng.uniform();
+    out.push_back({x, y, 0.1, 0.03});
   }
   return out;
 }

@@ -295,15 +295,20 @@ Ray random_ray(engine::Rng& rng, const Heightmap& hm) {
   const double res = hm.resolution();
   const double kind = rng.uniform(0.0, 1.0);
   Ray r;
-  const double margin = kind < 0.1 ? 20.0 : 0.0;  // some from outside the grid
-  r.o = Eigen::Vector3d(rng.uniform(lo.x() - margin, hi.x() + margin),
-                        rng.uniform(lo.y() - margin, hi.y() + margin), 0.0);
+  const double margin = kind < 0.1 ? 20.0 : 0.0;                    // some from outside the grid
+  const double ox = rng.uniform(lo.x() - margin, hi.x() + margin);  // one draw per statement
+  const double oy = rng.uniform(lo.y() - margin, hi.y() + margin);
+  r.o = Eigen::Vector3d(ox, oy, 0.0);
   if (kind > 0.95) {  // on grid lines / vertices
     r.o.x() = lo.x() + std::round((r.o.x() - lo.x()) / res) * res;
     if (kind > 0.975) r.o.y() = lo.y() + std::round((r.o.y() - lo.y()) / res) * res;
   }
   const double ground = hm.height_at(r.o.x(), r.o.y());
-  r.o.z() = ground + (kind > 0.1 && kind < 0.13 ? rng.uniform(-2.0, 0.05) : rng.uniform(0.1, 40.0));
+  if (kind > 0.1 && kind < 0.13) {
+    r.o.z() = ground + rng.uniform(-2.0, 0.05);
+  } else {
+    r.o.z() = ground + rng.uniform(0.1, 40.0);
+  }
   const double az = rng.uniform(0.0, 6.283185307179586);
   double el = -rng.uniform(0.17, 1.4);                          // 10-80 deg down
   if (kind > 0.13 && kind < 0.16) el = rng.uniform(-0.1, 0.3);  // level or upward
@@ -359,8 +364,11 @@ TEST(HeightmapRayCasterReference, BatchIsIdenticalToSingleCasts) {
   engine::Rng rng(16);
   for (int frame = 0; frame < 20; ++frame) {
     // A 64 x 48 depth frame from a random pose (some origins below the surface).
-    const Eigen::Vector3d o(rng.uniform(-25, 25), rng.uniform(-20, 20),
-                            hm.height_at(0, 0) + (frame == 3 ? -1.0 : rng.uniform(2, 30)));
+    // One draw per statement (DESIGN.md), z first: the order GCC picked for the arguments.
+    const double oz = hm.height_at(0, 0) + (frame == 3 ? -1.0 : rng.uniform(2, 30));
+    const double oy = rng.uniform(-20, 20);
+    const double ox = rng.uniform(-25, 25);
+    const Eigen::Vector3d o(ox, oy, oz);
     const double yaw = rng.uniform(0, 6.283185307179586);
     const double pitch = rng.uniform(0.2, 1.2);
     const Eigen::Vector3d fwd(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch),
@@ -398,13 +406,16 @@ TEST(HeightmapRayCasterReference, ShortRangeFramesInsideTheGridAreIdentical) {
           0.5 * std::min(hm.max_xy().x() - hm.min_xy().x(), hm.max_xy().y() - hm.min_xy().y());
       const double span = half - range - 1.0;
       ASSERT_GT(span, 0.0);
-      const Eigen::Vector3d o(mid.x() + rng.uniform(-span, span),
-                              mid.y() + rng.uniform(-span, span),
-                              hm.height_at(mid.x(), mid.y()) + rng.uniform(1.0, 8.0));
+      const double oz = hm.height_at(mid.x(), mid.y()) + rng.uniform(1.0, 8.0);  // z, y, x
+      const double oy = mid.y() + rng.uniform(-span, span);
+      const double ox = mid.x() + rng.uniform(-span, span);
+      const Eigen::Vector3d o(ox, oy, oz);
       std::vector<Eigen::Vector3d> dirs;
       for (int k = 0; k < 600; ++k) {
-        dirs.push_back(Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 0.2))
-                           .normalized());
+        const double dz = rng.uniform(-1, 0.2);  // z, y, x as above
+        const double dy = rng.uniform(-1, 1);
+        const double dx = rng.uniform(-1, 1);
+        dirs.push_back(Eigen::Vector3d(dx, dy, dz).normalized());
       }
       dirs.emplace_back(0.0, 0.0, -1.0);  // zero x and y
       dirs.emplace_back(1.0, 0.0, -0.3);  // zero y
@@ -436,7 +447,16 @@ TEST(HeightmapRayCasterReference, HitsAreTheFirstSurfaceCrossingOfADenseMarch) {
     const RayHit h = fast.cast(r.o, r.d, r.range);
     if (!h.hit || h.distance == 0.0) continue;
     ++checked;
-    EXPECT_NEAR(h.point.z(), hm.height_at(h.point.x(), h.point.y()), 1e-6) << k;
+    // On the surface, or on the grid's side where a ray from outside enters below the surface
+    // (the edge is a wall: the ray is below the terrain from its first point over the grid).
+    const double ground = hm.height_at(h.point.x(), h.point.y());
+    const bool on_side = h.point.x() == hm.min_xy().x() || h.point.x() == hm.max_xy().x() ||
+                         h.point.y() == hm.min_xy().y() || h.point.y() == hm.max_xy().y();
+    if (on_side && !hm.contains(r.o.x(), r.o.y())) {
+      EXPECT_LE(h.point.z(), ground + 1e-6) << k;
+    } else {
+      EXPECT_NEAR(h.point.z(), ground, 1e-6) << k;
+    }
     const Eigen::Vector3d d = r.d.normalized();
     const double step = 0.01;  // 1/25 of a cell
     for (double t = 0.0; t < h.distance - 1e-6; t += step) {

@@ -100,7 +100,10 @@ TEST_P(AnalyticTerrains, BothCastersHitWithinOneVoxelOfTheTruth) {
   const double voxel_diag = std::sqrt(3.0) * res;
   int hits = 0;
   for (int i = 0; i < 300; ++i) {
-    const Eigen::Vector3d o(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(10, 30) * 0.5);
+    const double oz = rng.uniform(10, 30) * 0.5;  // one draw per statement, z, y, x as GCC did
+    const double oy = rng.uniform(-4, 4);
+    const double ox = rng.uniform(-4, 4);
+    const Eigen::Vector3d o(ox, oy, oz);
     const double az = rng.uniform(0, 6.283185307179586);
     const double el = rng.uniform(0.6, 1.4);  // below the horizontal
     const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
@@ -144,7 +147,10 @@ TEST(RayCasters, AgreeOnGeneratedMarsTerrainWithinAVoxel) {
   engine::Rng rng(7);
   std::vector<double> diffs;
   for (int i = 0; i < 300; ++i) {
-    const Eigen::Vector3d o(rng.uniform(-15, 15), rng.uniform(-15, 15), rng.uniform(10, 30));
+    const double oz = rng.uniform(10, 30);  // one draw per statement, z, y, x as GCC did
+    const double oy = rng.uniform(-15, 15);
+    const double ox = rng.uniform(-15, 15);
+    const Eigen::Vector3d o(ox, oy, oz);
     const double az = rng.uniform(0, 6.283185307179586);
     const Eigen::Vector3d d(std::cos(az), std::sin(az), -1.0);  // 45 deg down
     const RayHit a = march.cast(o, d, 100.0);

@@ -8,5 +8,8 @@ seed: 333
 enumerate:
   events: [StateEstimatorFailure, BatteryLow, BatteryCritical, EmergencyBattery, ActuatorFailure,
            LinkLost, AltimeterInconsistent, NoLandingSitesFound, LandingSiteCheckFailed]
-  states: {Init: 0.5, PreChecks: 0.5, Takeoff: 4, Mission: 150, Land: 6}
+  # largest delay after entering the state [s]; Init and PreChecks are left at their first
+  # autonomy step today (their trees only load the plan and check health), so their events are
+  # injected at that step: with a longer delay they were never delivered (outcome `invalid`).
+  states: {Init: 0, PreChecks: 0, Takeoff: 4, Mission: 150, Land: 6}
   repeats: 3
