@@ -129,7 +129,7 @@ CampaignSpec load_campaign_spec(const std::string& path) {
       yc.require_map(e, "dispersions.event", {"names", "weights", "states"});
       EventDispersion ed;
       ed.events = Choice::parse(yc, e["names"], e["weights"], "dispersions.event.names");
-      ed.states = parse_states(yc, e["states"], "dispersions.event.states");
+      ed.states = parse_states(yc, e["states"], "dispersions.event.states", true);
       c.event = ed;
     }
     if (const YAML::Node f = d["fault"]) {

@@ -15,4 +15,6 @@ dispersions:
   event:
     names: [BatteryLow, BatteryCritical, StateEstimatorFailure, EmergencyBattery,
             NoLandingSitesFound, LandingSiteCheckFailed]
-    states: {Init: 0.5, Takeoff: 4, Mission: 150, Land: 6}
+    # largest delay after entering the state [s]; Init is left at its first autonomy step
+    # today, so its events are injected at that step (0.5 s was never reached: `invalid`).
+    states: {Init: 0, Takeoff: 4, Mission: 150, Land: 6}
