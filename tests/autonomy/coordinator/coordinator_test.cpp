@@ -266,13 +266,18 @@ TEST(Coordinator, SameInputsSameTransitions) {
   auto run_once = [] {
     Rig rig;
     rig.publish_site({22.0, 18.0, 0.0});
-    std::vector<TimeNs> times;
+    std::vector<std::string> seq;  // "time from->to on event", every transition
     rig.run(300 * kS);
-    for (const auto& r : rig.coordinator->transitions())
-      times.push_back(r.time);
-    return times;
+    for (const auto& r : rig.coordinator->transitions()) {
+      seq.push_back(std::to_string(r.time) + " " + std::string(r.from_name) + "->" +
+                    std::string(r.to_name) + " on " + std::string(r.event_name));
+    }
+    return seq;
   };
-  EXPECT_EQ(run_once(), run_once());
+  const auto first = run_once();
+  ASSERT_GE(first.size(), 6U);  // the whole nominal chain, Idle to Terminate
+  EXPECT_NE(first.back().find("->Terminate"), std::string::npos) << first.back();
+  EXPECT_EQ(first, run_once());
 }
 
 }  // namespace
