@@ -136,46 +136,49 @@ std::pair<Metrics, Metrics> control_and_defect(const Variant& defect,
   return {run_trials(build(control), trials), run_trials(build(defect), trials)};
 }
 
-TEST(SeededDefects, SwappedPrioritiesAreIncorrectTransitions) {
+/// A defect in the FSM's own table, flown on arroyo with `trial`: the oracle must count
+/// incorrect transitions with the defect and none with the shipped table.
+void expect_incorrect_transitions(const std::string& name,
+                                  std::function<std::string(std::string)> edit,
+                                  const TrialOverrides& trial) {
   Variant v;
-  v.name = "swapped_priorities";
+  v.name = name;
   v.scenario = "arroyo.yaml";
-  v.edit_config = [](std::string s) {
-    s = replace_after(s, "priorities:", "  - BatteryCritical\n", "  - PLACEHOLDER\n");
-    s = replace_after(s, "priorities:", "  - BatteryLow\n", "  - BatteryCritical\n");
-    return replace_after(s, "priorities:", "  - PLACEHOLDER\n", "  - BatteryLow\n");
-  };
-  // Both in the same step of Mission: BatteryCritical must win (EmergencyLand).
-  const auto [c, d] = control_and_defect(
-      v,
-      {events({on_state("BatteryLow", "Mission", 5), on_state("BatteryCritical", "Mission", 5)})});
+  v.edit_config = std::move(edit);
+  const auto [c, d] = control_and_defect(v, {trial});
   EXPECT_EQ(c.incorrect, 0) << c.detail;
   EXPECT_GT(d.incorrect, 0) << d.detail;
+}
+
+TEST(SeededDefects, SwappedPrioritiesAreIncorrectTransitions) {
+  // Both in the same step of Mission: BatteryCritical must win (EmergencyLand).
+  expect_incorrect_transitions(
+      "swapped_priorities",
+      [](std::string s) {
+        s = replace_after(s, "priorities:", "  - BatteryCritical\n", "  - PLACEHOLDER\n");
+        s = replace_after(s, "priorities:", "  - BatteryLow\n", "  - BatteryCritical\n");
+        return replace_after(s, "priorities:", "  - PLACEHOLDER\n", "  - BatteryLow\n");
+      },
+      events({on_state("BatteryLow", "Mission", 5), on_state("BatteryCritical", "Mission", 5)}));
 }
 
 TEST(SeededDefects, AMissingTransitionIsAnIncorrectTransition) {
-  Variant v;
-  v.name = "missing_transition";
-  v.scenario = "arroyo.yaml";
-  v.edit_config = [](std::string s) {
-    return replace_after(s, "  Mission:\n", "      BatteryCritical: EmergencyLand\n", "");
-  };
-  const auto [c, d] = control_and_defect(v, {events({on_state("BatteryCritical", "Mission", 5)})});
-  EXPECT_EQ(c.incorrect, 0) << c.detail;
-  EXPECT_GT(d.incorrect, 0) << d.detail;
+  expect_incorrect_transitions(
+      "missing_transition",
+      [](std::string s) {
+        return replace_after(s, "  Mission:\n", "      BatteryCritical: EmergencyLand\n", "");
+      },
+      events({on_state("BatteryCritical", "Mission", 5)}));
 }
 
 TEST(SeededDefects, AWrongTargetIsAnIncorrectTransition) {
-  Variant v;
-  v.name = "wrong_target";
-  v.scenario = "arroyo.yaml";
-  v.edit_config = [](std::string s) {
-    return replace_after(s, "  Mission:\n", "      BatteryLow: Land\n",
-                         "      BatteryLow: EmergencyLand\n");
-  };
-  const auto [c, d] = control_and_defect(v, {events({on_state("BatteryLow", "Mission", 5)})});
-  EXPECT_EQ(c.incorrect, 0) << c.detail;
-  EXPECT_GT(d.incorrect, 0) << d.detail;
+  expect_incorrect_transitions(
+      "wrong_target",
+      [](std::string s) {
+        return replace_after(s, "  Mission:\n", "      BatteryLow: Land\n",
+                             "      BatteryLow: EmergencyLand\n");
+      },
+      events({on_state("BatteryLow", "Mission", 5)}));
 }
 
 TEST(SeededDefects, ATreeThatNeverReturnsHangs) {

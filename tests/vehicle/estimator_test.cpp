@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -10,9 +12,11 @@ namespace {
 
 using engine::SimTime;
 
-/// Flies a straight line at 5 m/s for `seconds` and returns the final estimator.
+/// Flies a straight line at 5 m/s for `seconds` and returns the final estimator; `each` sees
+/// it after every step.
 EstimatorModel fly(const EstimatorParams& p, std::uint64_t seed, double seconds,
-                   const FaultTable& faults = FaultTable()) {
+                   const FaultTable& faults = FaultTable(),
+                   const std::function<void(const EstimatorModel&, double)>& each = {}) {
   EstimatorModel e(p, seed);
   for (int k = 0; k <= static_cast<int>(seconds * 400); ++k) {
     TruthState t;
@@ -20,6 +24,7 @@ EstimatorModel fly(const EstimatorParams& p, std::uint64_t seed, double seconds,
     t.p_W = Eigen::Vector3d(5.0 * t.stamp.seconds(), 0.0, 10.0);
     t.v_W = Eigen::Vector3d(5.0, 0.0, 0.0);
     e.step(t, faults);
+    if (each) each(e, t.stamp.seconds());
   }
   return e;
 }
@@ -94,19 +99,13 @@ TEST(Estimator, DivergenceAndFreeze) {
   EXPECT_TRUE(f.estimate().valid);                // and it does not know it
 }
 
-/// Flies 5 m/s for `seconds` and returns the largest innovation seen after `from_s`.
+/// The largest innovation seen after `from_s` on fly()'s line.
 double max_innovation(const EstimatorParams& p, std::uint64_t seed, double seconds, double from_s,
                       const FaultTable& faults) {
-  EstimatorModel e(p, seed);
   double worst = 0.0;
-  for (int k = 0; k <= static_cast<int>(seconds * 400); ++k) {
-    TruthState t;
-    t.stamp = SimTime::from_ns(2500000LL * k);
-    t.p_W = Eigen::Vector3d(5.0 * t.stamp.seconds(), 0.0, 10.0);
-    t.v_W = Eigen::Vector3d(5.0, 0.0, 0.0);
-    e.step(t, faults);
-    if (t.stamp.seconds() >= from_s) worst = std::max(worst, e.estimate().innovation);
-  }
+  fly(p, seed, seconds, faults, [&](const EstimatorModel& e, double t) {
+    if (t >= from_s) worst = std::max(worst, e.estimate().innovation);
+  });
   return worst;
 }
 
