@@ -55,3 +55,19 @@ add_test(NAME build_rules.one_random_draw_per_statement
                  hardware apps bench tests
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(build_rules.one_random_draw_per_statement PROPERTIES LABELS unit)
+
+# DESIGN.md "Verdicts": SimConnector builds the autonomy's telemetry from sensor- and
+# estimator-model outputs only; the scan is shown to catch a connector that reads the truth.
+add_test(NAME build_rules.sim_connector_reads_only_onboard_outputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_rules/onboard_only.sh
+                 scenarios/sim_connector.hpp scenarios/sim_connector.cpp
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME build_rules.onboard_only_scan_catches_truth
+         COMMAND bash -c "\"$@\" 2>&1; echo \"rc=$?\"" _
+                 ${CMAKE_CURRENT_SOURCE_DIR}/build_rules/onboard_only.sh
+                 tests/build_rules/onboard_only_violation.cpp.txt
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(build_rules.sim_connector_reads_only_onboard_outputs
+                     build_rules.onboard_only_scan_catches_truth PROPERTIES LABELS unit)
+set_tests_properties(build_rules.onboard_only_scan_catches_truth PROPERTIES
+  PASS_REGULAR_EXPRESSION "violation.cpp.txt:4:.*battery\\(\\).*violation.cpp.txt:5:.*truth\\(\\).*rc=1")
