@@ -25,7 +25,7 @@ include(MshModule)
 # Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md).
 add_compile_options(-ffp-contract=off)
 
-# Link-time optimisation of native Release builds (docs/decisions.md, session 4): inlining
+# Link-time optimisation of native Release builds (docs/decisions.md): inlining
 # across translation units makes a whole trial ~10 % faster with bit-identical results (the
 # floating-point options travel with the code). Sanitizer, debug and cross builds go without.
 option(MSH_LTO "Link-time optimisation for native Release builds" ON)
