@@ -19,11 +19,6 @@ using nlohmann::json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The outcomes trials.csv may hold (docs/campaign-outputs.md), in their documented order.
-const std::vector<std::string> kOutcomes = {"completed", "landed_early",   "emergency_landed",
-                                            "crash",     "unsafe_landing", "hung",
-                                            "invalid",   "error"};
-
 std::string read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ReportError(path.string() + ": cannot open for reading");
@@ -132,9 +127,9 @@ std::vector<TrialRow> load_trials(const fs::path& path, std::vector<std::string>
     }
     t.seed = r.get(i, "seed");
     t.outcome = r.get(i, "outcome");
-    if (std::find(kOutcomes.begin(), kOutcomes.end(), t.outcome) == kOutcomes.end()) {
+    if (std::find(kOutcomeNames.begin(), kOutcomeNames.end(), t.outcome) == kOutcomeNames.end()) {
       std::string known;
-      for (const auto& o : kOutcomes)
+      for (const auto& o : kOutcomeNames)
         known += (known.empty() ? "" : ", ") + o;
       throw ReportError(t.where + ": unknown outcome '" + t.outcome + "' (expected one of " +
                         known + ")");

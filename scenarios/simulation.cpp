@@ -314,21 +314,22 @@ class Simulation final : public autonomy::CoordinatorObserver {
       ev.source = autonomy::EventSource::kInjected;
       ev.stamp = now.ns();
       ev.detail = "injected";
-      if (std::isnan(rec_.injected_time_s)) {  // the first injection is the one recorded
+      if (i == 0) {  // the first listed injection is the one the trial records
         rec_.injected_time_s = now.seconds();
+        injected_at_ns_ = now.ns();
         awaiting_delivery_ = true;
       }
       coordinator_->post_event(ev);
     }
   }
 
-  /// The first injection is delivered when the FSM applies it (transition or self-transition):
-  /// the state it was applied in is `injected_state`. The Coordinator dispatches events posted
-  /// before its step in that step, more urgent ones first, so a Healthguard event of the same
-  /// step can move the FSM on before the injected one is applied.
+  /// The first listed injection is delivered when the FSM applies it (transition or
+  /// self-transition): the state it was applied in is `injected_state`. The Coordinator dispatches
+  /// events posted before its step in that step, more urgent ones first, so a Healthguard event of
+  /// the same step can move the FSM on before the injected one is applied.
   void note_delivery(const autonomy::fsm::TransitionRecord& r) {
     if (!awaiting_delivery_ || r.event_name != rec_.injected_event || r.from_name.empty() ||
-        SimTime::from_ns(r.time).seconds() != rec_.injected_time_s) {
+        r.time != injected_at_ns_) {
       return;
     }
     awaiting_delivery_ = false;
@@ -486,7 +487,8 @@ class Simulation final : public autonomy::CoordinatorObserver {
   autonomy::MissionPlan plan_;
   std::vector<EventInjection> injections_;
   std::vector<bool> injected_;
-  bool awaiting_delivery_ = false;  // the first injection is posted, not yet applied
+  bool awaiting_delivery_ = false;   // the first injection is posted, not yet applied
+  std::int64_t injected_at_ns_ = 0;  // when it was posted (the step that applies it)
   TrialRecord rec_;
   std::string state_;
   bool nav_dead_reckoning_ = false;

@@ -63,7 +63,11 @@ void FuelGauge::step(const Battery& pack, double dt) {
     i_filtered_ = i_cell;
     soc_ = pack.cut_off() ? 0.0 : soc_from_voltage(v, i, i_filtered_);
   }
-  i_filtered_ += (1.0 - std::exp(-dt / battery_.filter_time_constant)) * (i_cell - i_filtered_);
+  if (dt != filter_dt_) {  // the physics step is fixed: one exp per trial, not per step
+    filter_dt_ = dt;
+    filter_alpha_ = 1.0 - std::exp(-dt / battery_.filter_time_constant);
+  }
+  i_filtered_ += filter_alpha_ * (i_cell - i_filtered_);
   soc_ = std::clamp(soc_ - i * dt / 3600.0 / capacity_ah_, 0.0, 1.0);
   if (pack.cut_off()) return;
   const double rest_current = params_.rest_c_rate * capacity_ah_;

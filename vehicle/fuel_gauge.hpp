@@ -63,7 +63,9 @@ class FuelGauge {
   double voltage_gain_ = 1.0;
   double capacity_ah_ = 0.0;  // learned, pack [Ah]
   double soc_ = 1.0;
-  double i_filtered_ = 0.0;  // measured cell current through the curve's polarisation filter [A]
+  double i_filtered_ = 0.0;    // measured cell current through the curve's polarisation filter [A]
+  double filter_dt_ = -1.0;    // the step the filter factor below is for [s]
+  double filter_alpha_ = 0.0;  // 1 - exp(-dt / filter_time_constant)
   double since_correction_ = 0.0;  // [s]
   double rest_for_ = 0.0;          // [s]
   bool initialised_ = false;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <map>
 
+#include "reports/campaign_columns.hpp"
+#include "scenarios/trial_record.hpp"
 #include "scenarios/yaml_checker.hpp"
 
 namespace msh::montecarlo {
@@ -128,6 +130,15 @@ TEST(CampaignSpec, PaperEventsHasExactlyTableIsCountsPerCell) {
     }
   }
   EXPECT_EQ(cells.size(), n);
+}
+
+TEST(CampaignSpec, WriterAndReaderKnowTheSameOutcomes) {
+  // trials.csv is written from scenarios::Outcome and read by reports, which cannot link the
+  // simulator: the two lists must agree, name for name and in order.
+  std::vector<std::string> written;
+  for (const scenarios::Outcome o : scenarios::kAllOutcomes)
+    written.emplace_back(scenarios::outcome_name(o));
+  EXPECT_EQ(written, reports::kOutcomeNames);
 }
 
 struct BadCase {
