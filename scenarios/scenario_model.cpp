@@ -119,7 +119,7 @@ TerrainAssets ScenarioModel::build_terrain(std::uint64_t seed) const {
   }
   a.hazard = std::make_unique<terrain::HazardMap>(a.terrain, limits_);
   a.caster = std::make_unique<terrain::HeightmapRayCaster>(a.terrain.heightmap);
-  a.ode = std::make_unique<vehicle::OdeTerrain>(a.terrain.heightmap);
+  a.ode = std::make_unique<vehicle::OdeTerrain>(a.terrain.heightmap, a.terrain.rocks);
   a.home_W = safe_home(a.terrain.heightmap, *a.hazard);
   return a;
 }

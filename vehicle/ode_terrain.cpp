@@ -8,7 +8,20 @@
 
 namespace msh::vehicle {
 
-OdeTerrain::OdeTerrain(const terrain::Heightmap& heightmap) : heightmap_(heightmap) {
+namespace {
+
+// The smallest float not below v (block maxima are floats; a bound must not round down).
+float float_at_least(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+}  // namespace
+
+OdeTerrain::OdeTerrain(const terrain::Heightmap& heightmap, std::span<const terrain::Rock> rocks,
+                       double min_rock_height)
+    : heightmap_(heightmap) {
   const int cols = heightmap.cols();
   const int rows = heightmap.rows();
   samples_.resize(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
@@ -34,6 +47,104 @@ OdeTerrain::OdeTerrain(const terrain::Heightmap& heightmap) : heightmap_(heightm
       b = std::max(b, static_cast<float>(heightmap.cell(c, r)));
     }
   }
+  max_top_ = max_h_;
+  index_rocks(rocks, min_rock_height);
+}
+
+void OdeTerrain::index_rocks(std::span<const terrain::Rock> rocks, double min_rock_height) {
+  for (const terrain::Rock& rk : rocks) {
+    const double a = 0.5 * rk.diameter;
+    const double h = rk.height;
+    if (!(h > min_rock_height) || !(a > 0.0) || !rk.center.allFinite() ||
+        !std::isfinite(rk.base_z) || !std::isfinite(a) || !std::isfinite(h))
+      continue;
+    RockSphere s;
+    s.radius = (a * a + h * h) / (2.0 * h);
+    s.top = rk.base_z + h;
+    s.center = Eigen::Vector3d(rk.center.x(), rk.center.y(), s.top - s.radius);
+    rocks_.push_back(s);
+    max_rock_radius_ = std::max(max_rock_radius_, s.radius);
+    max_top_ = std::max(max_top_, s.top);
+    // The cull's bound: every block the sphere's horizontal disc overlaps holds its top.
+    int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
+    sample_window(s.center.x(), s.center.y(), s.radius, &c0, &c1, &r0, &r1);
+    const float top = float_at_least(s.top);
+    for (int br = r0 / kBlock; br <= r1 / kBlock; ++br) {
+      for (int bc = c0 / kBlock; bc <= c1 / kBlock; ++bc) {
+        float& b = block_max_[static_cast<std::size_t>(br) * static_cast<std::size_t>(block_cols_) +
+                              static_cast<std::size_t>(bc)];
+        b = std::max(b, top);
+      }
+    }
+  }
+  if (rocks_.empty()) return;
+  // Bucket by centre (counting sort: rock-list order within a bucket).
+  const Eigen::Vector2d ext = heightmap_.max_xy() - heightmap_.min_xy();
+  bucket_cols_ = static_cast<int>(ext.x() / kRockBucket) + 1;
+  bucket_rows_ = static_cast<int>(ext.y() / kRockBucket) + 1;
+  const std::size_t n_buckets =
+      static_cast<std::size_t>(bucket_cols_) * static_cast<std::size_t>(bucket_rows_);
+  std::vector<std::uint32_t> bucket_of(rocks_.size());
+  bucket_start_.assign(n_buckets + 1, 0);
+  for (std::size_t i = 0; i < rocks_.size(); ++i) {
+    const Eigen::Vector2d rel = (rocks_[i].center.head<2>() - heightmap_.min_xy()) / kRockBucket;
+    const int bc = std::clamp(static_cast<int>(std::floor(rel.x())), 0, bucket_cols_ - 1);
+    const int br = std::clamp(static_cast<int>(std::floor(rel.y())), 0, bucket_rows_ - 1);
+    bucket_of[i] = static_cast<std::uint32_t>(br * bucket_cols_ + bc);
+    ++bucket_start_[bucket_of[i] + 1];
+  }
+  for (std::size_t b = 0; b < n_buckets; ++b)
+    bucket_start_[b + 1] += bucket_start_[b];
+  bucket_rocks_.resize(rocks_.size());
+  std::vector<std::uint32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
+  for (std::size_t i = 0; i < rocks_.size(); ++i)
+    bucket_rocks_[fill[bucket_of[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+void OdeTerrain::rocks_near(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                            std::vector<std::uint32_t>* out) const {
+  if (rocks_.empty()) return;
+  const Eigen::Vector2d o = heightmap_.min_xy();
+  const double reach = max_rock_radius_;
+  auto bucket = [](double v, int n) {
+    // Clamped before the cast: far outside the map is a border bucket (NaN: the first).
+    const double b = std::floor(v / kRockBucket);
+    return std::isnan(b) ? 0 : static_cast<int>(std::clamp(b, 0.0, static_cast<double>(n - 1)));
+  };
+  const int b0 = bucket(lo.x() - reach - o.x(), bucket_cols_);
+  const int b1 = bucket(hi.x() + reach - o.x(), bucket_cols_);
+  const int q0 = bucket(lo.y() - reach - o.y(), bucket_rows_);
+  const int q1 = bucket(hi.y() + reach - o.y(), bucket_rows_);
+  for (int br = q0; br <= q1; ++br) {
+    for (int bc = b0; bc <= b1; ++bc) {
+      const auto b = static_cast<std::size_t>(br * bucket_cols_ + bc);
+      for (std::uint32_t k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k) {
+        const std::uint32_t i = bucket_rocks_[k];
+        const RockSphere& s = rocks_[i];
+        const Eigen::Vector3d c = s.center;
+        const double r = s.radius;
+        if (c.x() + r < lo.x() || c.x() - r > hi.x() || c.y() + r < lo.y() || c.y() - r > hi.y() ||
+            s.top < lo.z() || c.z() - r > hi.z())
+          continue;
+        out->push_back(i);
+      }
+    }
+  }
+}
+
+double OdeTerrain::surface_at(double x, double y) const {
+  double h = height_at(x, y);
+  if (rocks_.empty()) return h;
+  // Shared read-only by concurrent trials: no scratch member (this is not a per-step query).
+  std::vector<std::uint32_t> near;
+  rocks_near(Eigen::Vector3d(x, y, -1e300), Eigen::Vector3d(x, y, 1e300), &near);
+  for (std::uint32_t i : near) {
+    const RockSphere& s = rocks_[i];
+    const double d2 = (s.center.head<2>() - Eigen::Vector2d(x, y)).squaredNorm();
+    if (d2 < s.radius * s.radius)
+      h = std::max(h, s.center.z() + std::sqrt(s.radius * s.radius - d2));
+  }
+  return h;
 }
 
 double OdeTerrain::height_at(double x, double y) const {

@@ -60,6 +60,10 @@ struct VehicleSim::Ode {
   dBodyID body = nullptr;
   dGeomID ground_plane = nullptr;
   std::unique_ptr<OdeTerrain::Geom> terrain_geom;
+  // One sphere for every rock of the terrain (OdeTerrain::rocks): in no space, posed and sized
+  // per candidate rock and collided by dCollide only. Null when the terrain has no rocks.
+  dGeomID rock = nullptr;
+  std::vector<std::uint32_t> rocks_near;  // collide()'s candidates, reused
   // The vehicle's collision shapes are not attached to the body: ODE's step would re-pose every
   // attached geom (11 of them, with a lock each) at every step, ~200 instructions a geom, while
   // collide() needs them only near the ground. collide() poses them from the body there, with
@@ -73,6 +77,7 @@ struct VehicleSim::Ode {
 
   ~Ode() {
     terrain_geom.reset();
+    if (rock) dGeomDestroy(rock);
     if (contacts) dJointGroupDestroy(contacts);
     if (space) dSpaceDestroy(space);  // destroys the geoms still in it
     if (world) {
@@ -141,6 +146,10 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
     o.terrain_geom = std::make_unique<OdeTerrain::Geom>(*terrain_, o.space);
     dGeomSetData(o.terrain_geom->geom(),
                  reinterpret_cast<void*>(static_cast<std::intptr_t>(kGround)));
+    if (!terrain_->rocks().empty()) {
+      o.rock = dCreateSphere(nullptr, 1.0);
+      dGeomSetData(o.rock, reinterpret_cast<void*>(static_cast<std::intptr_t>(kGround)));
+    }
   } else {
     o.ground_plane = dCreatePlane(o.space, 0.0, 0.0, 1.0, ground_z_);
     dGeomSetData(o.ground_plane, reinterpret_cast<void*>(static_cast<std::intptr_t>(kGround)));
@@ -154,7 +163,7 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
       h = -1e300;
       for (const auto& f : g.feet_B) {
         const Eigen::Vector2d xy = p.head<2>() + Eigen::Rotation2Dd(config.start_yaw) * f.head<2>();
-        h = std::max(h, terrain_->height_at(xy.x(), xy.y()));
+        h = std::max(h, terrain_->surface_at(xy.x(), xy.y()));
       }
     }
     p.z() = h - lowest_foot + 1e-4;
@@ -289,21 +298,37 @@ void VehicleSim::collide() {
             ? terrain_->max_height_near(0.5 * (aabb[0] + aabb[1]), 0.5 * (aabb[2] + aabb[3]), half)
             : ground_z_;
     if (aabb[4] > under + 0.05) continue;
-    const int n = dCollide(g, ground, kMaxContacts, cg, sizeof(dContactGeom));
-    if (n <= 0) continue;
-    contact_this_step_ = true;
-    const auto kind = static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(g)));
-    if (kind == kRotor) strike_rotor_ = true;
-    if (kind == kBody) strike_body_ = true;
-    for (int i = 0; i < n; ++i) {
-      dContact c{};
-      c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-      c.surface.mu = params_.gear.friction;
-      c.surface.soft_erp = kContactErp;
-      c.surface.soft_cfm = kContactCfm;
-      c.geom = cg[i];
-      dJointID j = dJointCreateContact(o.world, o.contacts, &c);
-      dJointAttach(j, o.body, nullptr);
+    // Contacts of shape g with `other` (the heightfield, the plane or a rock), all alike.
+    auto touch = [&](dGeomID other) {
+      const int n = dCollide(g, other, kMaxContacts, cg, sizeof(dContactGeom));
+      if (n <= 0) return;
+      contact_this_step_ = true;
+      const auto kind = static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(g)));
+      if (kind == kRotor) strike_rotor_ = true;
+      if (kind == kBody) strike_body_ = true;
+      for (int i = 0; i < n; ++i) {
+        dContact c{};
+        c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+        c.surface.mu = params_.gear.friction;
+        c.surface.soft_erp = kContactErp;
+        c.surface.soft_cfm = kContactCfm;
+        c.geom = cg[i];
+        dJointID j = dJointCreateContact(o.world, o.contacts, &c);
+        dJointAttach(j, o.body, nullptr);
+      }
+    };
+    touch(ground);
+    if (o.rock == nullptr) continue;
+    // The rocks whose bounding box meets the shape's (max_height_near holds their tops, so the
+    // culls above never skip a shape touching one). Fixed order: deterministic contacts.
+    o.rocks_near.clear();
+    terrain_->rocks_near(Eigen::Vector3d(aabb[0], aabb[2], aabb[4]),
+                         Eigen::Vector3d(aabb[1], aabb[3], aabb[5]), &o.rocks_near);
+    for (std::uint32_t k : o.rocks_near) {
+      const RockSphere& s = terrain_->rocks()[k];
+      dGeomSphereSetRadius(o.rock, s.radius);
+      dGeomSetPosition(o.rock, s.center.x(), s.center.y(), s.center.z());
+      touch(o.rock);
     }
   }
 }
