@@ -396,6 +396,9 @@ void Px4MavlinkConnector::handle(const mavlink::Frame& frame) {
     case ml::SysStatus::kId:
       on_sys_status(*frame.as<ml::SysStatus>());
       break;
+    case ml::EscStatus::kId:
+      on_esc_status(*frame.as<ml::EscStatus>());
+      break;
     case ml::DistanceSensor::kId:
       on_distance(*frame.as<ml::DistanceSensor>());
       break;
@@ -501,6 +504,19 @@ void Px4MavlinkConnector::on_distance(const mavlink::DistanceSensor& ds) {
   tm_.range.valid = ds.current_distance > 0 && ds.current_distance >= ds.min_distance &&
                     ds.current_distance <= ds.max_distance && cos_tilt > 0.0;
   tm_.range.agl = tm_.range.valid ? d * cos_tilt : 0.0;
+}
+
+void Px4MavlinkConnector::on_esc_status(const mavlink::EscStatus& esc) {
+  // ESC_STATUS gives measured speeds only: the commanded ones stay 0 (unknown) over MAVLink.
+  constexpr double kRadPerSPerRpm = 2.0 * 3.141592653589793 / 60.0;
+  const int rotors = std::clamp(config_.rotor_count, 0, autonomy::ActuatorStatus::kMaxRotors);
+  tm_.actuators.rotor_count = rotors;
+  for (int k = 0; k < 4; ++k) {
+    const int i = esc.index + k;
+    if (i >= rotors) break;
+    tm_.actuators.measured[static_cast<std::size_t>(i)] =
+        std::abs(static_cast<double>(esc.rpm[static_cast<std::size_t>(k)])) * kRadPerSPerRpm;
+  }
 }
 
 }  // namespace msh::hardware

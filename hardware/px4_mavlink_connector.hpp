@@ -32,6 +32,8 @@ struct Px4ConnectorConfig {
                                          // tens of Hz; <= 0: judge by heartbeats only)
   double estimate_timeout = 0.5;         // position age after which the estimate is invalid [s]
   std::size_t status_text_history = 32;  // STATUSTEXT messages kept
+  int rotor_count = 6;                   // ESCs of the airframe (ESC_STATUS slots beyond are
+                                         // not rotors): the MSH hexacopter's six
 };
 
 /// How a command (COMMAND_LONG) ended, or that it has not yet.
@@ -144,6 +146,7 @@ class Px4MavlinkConnector final : public autonomy::Connector {
   void on_battery(const mavlink::BatteryStatusMsg& bs);
   void on_sys_status(const mavlink::SysStatus& ss);
   void on_distance(const mavlink::DistanceSensor& ds);
+  void on_esc_status(const mavlink::EscStatus& esc);
   void queue_command(mavlink::CommandLong message, bool needs_offboard_stream);
   void pump_commands(autonomy::TimeNs t);
   void transmit(PendingCommand* pending, autonomy::TimeNs t);

@@ -215,6 +215,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
       }
     }
     vehicle_ = std::make_unique<vehicle::VehicleSim>(cfg);
+    if (req_.truth_report_offset) vehicle_->set_truth_report_offset(*req_.truth_report_offset);
     vehicle_->set_trace(trace_);
     conn_ = std::make_unique<SimConnector>(vehicle_.get(), terrain_->home_W);
     conn_->set_link_loss(link_loss_at_);
@@ -383,7 +384,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
     const bool battery_event = e.name == autonomy::events::kBatteryLow ||
                                e.name == autonomy::events::kBatteryCritical ||
                                e.name == autonomy::events::kEmergencyBattery;
-    if (battery_event && vehicle_->battery().state_of_charge() < 0.40) return;
+    if (battery_event && vehicle_->battery_truth().state_of_charge < 0.40) return;
     ++rec_.false_alarms;
   }
 
@@ -413,8 +414,9 @@ class Simulation final : public autonomy::CoordinatorObserver {
     s.est_y = e.p_W.y();
     s.est_z = e.p_W.z();
     s.agl = t.p_W.z() - terrain_->terrain.heightmap.height_at(t.p_W.x(), t.p_W.y());
-    s.soc = vehicle_->battery().state_of_charge();
-    s.voltage = vehicle_->battery().voltage();
+    const vehicle::BatteryTruth bat = vehicle_->battery_truth();
+    s.soc = bat.state_of_charge;
+    s.voltage = bat.voltage;
     s.state = state_;
     rec_.series.push_back(s);
   }
@@ -430,7 +432,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
       rec_.events.push_back({rec_.sim_time_s, "oracle", "IncorrectTransition", state_, f});
     }
     rec_.distance_flown_m = distance_;
-    rec_.energy_used_wh = vehicle_->battery().energy_drawn() / 3600.0;
+    rec_.energy_used_wh = vehicle_->battery_truth().energy_drawn_j / 3600.0;
     std::size_t reached = 0;
     for (const auto& r : reached_at_)
       reached += r ? 1 : 0;

@@ -1,10 +1,12 @@
 #pragma once
 #include <cstdint>
+#include <optional>
 
 #include "engine/trace.hpp"
 #include "scenarios/scenario_model.hpp"
 #include "scenarios/scenario_spec.hpp"
 #include "scenarios/trial_record.hpp"
+#include "vehicle/vehicle_state.hpp"
 
 namespace msh::scenarios {
 
@@ -14,6 +16,9 @@ struct TrialRequest {
   std::uint64_t seed = 1;   // the trial's seed; every component's RNG stream derives from it
   TrialOverrides overrides;
   bool series = true;  // fill TrialRecord::series (1 Hz + transitions)
+  /// Set only by the onboard-only test: offsets what the vehicle's ground-truth accessors
+  /// report (vehicle::TruthReportOffset). The autonomy must not notice; the verdicts do.
+  std::optional<vehicle::TruthReportOffset> truth_report_offset;
 };
 
 /// Runs one whole trial in lockstep (DESIGN.md "One trial, as data flows"): fault injection ->

@@ -339,6 +339,7 @@ struct SitlEndpoint::Impl {
     if (config.link_rx_hz == 0) config.link_rx_hz = r.controller_hz;
     check_rate(config.heartbeat_hz, "heartbeat");
     check_rate(config.status_hz, "status");
+    check_rate(config.esc_hz, "esc");
     check_rate(config.state_hz, "state");
     check_rate(config.link_rx_hz, "link rx");
     if (config.link_kill_at_s && !(*config.link_kill_at_s >= 0.0)) {
@@ -421,6 +422,8 @@ struct SitlEndpoint::Impl {
                        [this](SimTime now) { send_heartbeat(now); });
     sched.add_periodic("status", Period::hz(config.status_hz), kPhaseTelemetry,
                        [this](SimTime now) { send_status(now); });
+    sched.add_periodic("esc", Period::hz(config.esc_hz), kPhaseTelemetry,
+                       [this](SimTime now) { send_esc(now); });
     sched.add_periodic("state", Period::hz(config.state_hz), kPhaseTelemetry,
                        [this](SimTime now) { send_state(now); });
     if (config.record_samples) {
@@ -692,16 +695,33 @@ struct SitlEndpoint::Impl {
       }
       bs.current_battery = clamp_cast<std::int16_t>(bat.current * 100.0);
       bs.battery_remaining = clamp_cast<std::int8_t>(bat.state_of_charge * 100.0);
-      bs.current_consumed =
-          clamp_cast<std::int32_t>(vehicle->battery().charge_drawn_ah() * 1000.0);  // [mAh]
+      // As the gauge counted them (PX4 reports its own integration, not the cells' charge).
+      const vehicle::FuelGauge& gauge = vehicle->fuel_gauge();
+      bs.current_consumed = clamp_cast<std::int32_t>(gauge.charge_counted_ah() * 1000.0);  // [mAh]
       bs.energy_consumed =
-          clamp_cast<std::int32_t>(vehicle->battery().energy_drawn() / 100.0);  // [J] -> [hJ]
+          clamp_cast<std::int32_t>(gauge.energy_counted_j() / 100.0);  // [J] -> [hJ]
     }
     send(now, bs);
 
     ml::ExtendedSysState es;
     es.landed_state = mav_landed(fc.landed_state());
     send(now, es);
+  }
+
+  void send_esc(SimTime now) {
+    // What the ESCs measure (the motor model's speeds): four per ESC_STATUS, in motor order.
+    constexpr double kRpmPerRadPerS = 60.0 / (2.0 * 3.141592653589793);
+    const vehicle::RotorTelemetry rotors = vehicle->rotor_status();
+    for (int first = 0; first < rotors.count; first += 4) {
+      ml::EscStatus esc;
+      esc.time_usec = static_cast<std::uint64_t>(now.ns() / 1000);
+      esc.index = static_cast<std::uint8_t>(first);
+      for (int k = 0; k < 4 && first + k < rotors.count; ++k) {
+        esc.rpm[static_cast<std::size_t>(k)] = clamp_cast<std::int32_t>(
+            rotors.measured[static_cast<std::size_t>(first + k)] * kRpmPerRadPerS);
+      }
+      send(now, esc);
+    }
   }
 
   void send_state(SimTime now) {

@@ -42,6 +42,7 @@ struct SitlConfig {
   int heartbeat_hz = 1;            // MAVLink heartbeat: 1 Hz
   int status_hz = 2;               // SYS_STATUS, BATTERY_STATUS, EXTENDED_SYS_STATE
   int state_hz = 0;                // ATTITUDE, LOCAL_POSITION_NED, ODOMETRY; 0: telemetry_hz
+  int esc_hz = 10;                 // ESC_STATUS (MAVLink's recommended ~10 Hz)
   int link_rx_hz = 0;              // how often received bytes are read; 0: controller_hz
   bool keep_trace_records = true;  // keep the trace's events (print/write them); digest always
   bool record_samples = false;     // also sample the vehicle state into the trace at trace_hz
@@ -84,6 +85,7 @@ struct SitlVerdict {
 /// heartbeat_hz and at once on a mode or arming change),
 /// SYS_STATUS, BATTERY_STATUS, EXTENDED_SYS_STATE (status_hz), ATTITUDE, LOCAL_POSITION_NED,
 /// ODOMETRY with covariance (state_hz; only while the estimate is valid, as PX4 does),
+/// ESC_STATUS with each rotor's measured speed, four ESCs a message (esc_hz),
 /// DISTANCE_SENSOR (each LRF sample) and STATUSTEXT (each FC event); it answers COMMAND_LONG
 /// DO_SET_MODE / COMPONENT_ARM_DISARM / NAV_LAND with COMMAND_ACK as the FC decides, and
 /// applies SET_POSITION_TARGET_LOCAL_NED (MAV_FRAME_LOCAL_NED; position, velocity, or

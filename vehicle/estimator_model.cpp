@@ -87,6 +87,7 @@ void EstimatorModel::step(const TruthState& truth, const FaultTable& faults) {
     started_ = true;
     last_p_ = truth.p_W;
     last_stamp_ = now;
+    start_stamp_ = now;
   }
   since_update_ += (now - last_stamp_).seconds();
   last_stamp_ = now;
@@ -111,7 +112,9 @@ void EstimatorModel::step(const TruthState& truth, const FaultTable& faults) {
   constexpr double kInnovationGate = 5.0;
   e.confidence = std::exp(-e.position_sigma / params_.confidence_sigma) /
                  (1.0 + std::max(0.0, innovation_ - kInnovationGate));
-  e.valid = true;
+  // No state before the static initialisation is over (EstimatorParams::init_time).
+  e.valid = (now - start_stamp_).seconds() >= params_.init_time;
+  if (!e.valid) e.confidence = 0.0;
 
   // Output history (one entry per estimator update) for the delayed-output fault.
   if (updated) {

@@ -18,7 +18,8 @@ namespace msh::vehicle {
 /// What the estimator reports about itself comes from its measurements, never from its true
 /// error: position_sigma from the distance it measured, and the innovation statistic from the
 /// disagreement between the inertial prediction and the visual measurement of each
-/// displacement (and the map-fix residuals). A divergence fault corrupts the inertial
+/// displacement (and the map-fix residuals). After power-on it reports no valid state for
+/// `init_time` (its static initialisation). A divergence fault corrupts the inertial
 /// prediction, so it shows in the innovation; freeze, noise, delay and loss act on the output.
 class EstimatorModel {
  public:
@@ -60,6 +61,7 @@ class EstimatorModel {
   bool started_ = false;
   bool frozen_latched_ = false;
   engine::SimTime last_stamp_;
+  engine::SimTime start_stamp_;  // first step: the initialisation starts [s]
   StateEstimate out_;
   StateEstimate frozen_;
   std::array<StateEstimate, kHistory> history_ = {};

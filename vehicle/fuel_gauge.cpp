@@ -69,6 +69,8 @@ void FuelGauge::step(const Battery& pack, double dt) {
   }
   i_filtered_ += filter_alpha_ * (i_cell - i_filtered_);
   soc_ = std::clamp(soc_ - i * dt / 3600.0 / capacity_ah_, 0.0, 1.0);
+  charge_counted_ah_ += i * dt / 3600.0;
+  energy_counted_j_ += v * i * dt;
   if (pack.cut_off()) return;
   const double rest_current = params_.rest_c_rate * capacity_ah_;
   rest_for_ = std::abs(i) < rest_current ? rest_for_ + dt : 0.0;

@@ -47,6 +47,10 @@ class FuelGauge {
   [[nodiscard]] double state_of_charge() const { return soc_; }
   /// The capacity the gauge counts against [Ah] (pack).
   [[nodiscard]] double learned_capacity_ah() const { return capacity_ah_; }
+  /// Charge and energy drawn as the gauge counted them from its own measurements (what PX4
+  /// reports as BATTERY_STATUS current_consumed / energy_consumed) [Ah], [J].
+  [[nodiscard]] double charge_counted_ah() const { return charge_counted_ah_; }
+  [[nodiscard]] double energy_counted_j() const { return energy_counted_j_; }
 
  private:
   /// The SoC at which the curve gives `voltage` [V, pack] under `current` [A, pack] with the
@@ -63,6 +67,8 @@ class FuelGauge {
   double voltage_gain_ = 1.0;
   double capacity_ah_ = 0.0;  // learned, pack [Ah]
   double soc_ = 1.0;
+  double charge_counted_ah_ = 0.0;
+  double energy_counted_j_ = 0.0;
   double i_filtered_ = 0.0;    // measured cell current through the curve's polarisation filter [A]
   double filter_dt_ = -1.0;    // the step the filter factor below is for [s]
   double filter_alpha_ = 0.0;  // 1 - exp(-dt / filter_time_constant)

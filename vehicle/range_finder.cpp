@@ -40,6 +40,15 @@ LrfReading RangeFinder::sample(const TruthState& truth, const StateEstimate& est
     r.valid = r.distance >= params_.min_range && r.distance <= params_.max_range;
     if (!r.valid) r.distance = 0.0;
   }
+  // Booting (LrfParams::startup_time): no reading yet, though the draws above keep the stream.
+  if (!started_) {
+    started_ = true;
+    start_ = now;
+  }
+  if ((now - start_).seconds() < params_.startup_time) {
+    r.valid = false;
+    r.distance = 0.0;
+  }
   if (r.valid) {
     const double cos_down = -(estimate.q_WB * beam_B_).z();
     r.agl = r.distance * cos_down;

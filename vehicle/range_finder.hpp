@@ -19,7 +19,8 @@ struct LrfReading {
 
 /// Single-beam laser range finder (Lightware SF11/C-class: 0.2-100 m). The beam leaves the
 /// mount along body -z tilted by `tilt` towards body +x; range noise sigma = a + b * range;
-/// random dropouts; no return outside [min_range, max_range]. Produces a sample when called.
+/// random dropouts; no return outside [min_range, max_range]; none for `startup_time` after the
+/// first sample (power-on). Produces a sample when called.
 class RangeFinder {
  public:
   RangeFinder(const LrfParams& params, std::uint64_t seed);
@@ -35,6 +36,8 @@ class RangeFinder {
   engine::Rng rng_;
   Eigen::Vector3d beam_B_ = -Eigen::Vector3d::UnitZ();
   LrfReading last_;
+  engine::SimTime start_;  // first sample: power-on
+  bool started_ = false;
   bool stuck_latched_ = false;
   std::array<LrfReading, kHistory> history_ = {};
   std::size_t head_ = 0;

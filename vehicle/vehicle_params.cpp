@@ -228,6 +228,7 @@ void read_all(VehicleParams* p, MapReader& r) {
     m.scalar("fix_sigma", &e.fix_sigma);
     m.scalar("initial_sigma", &e.initial_sigma);
     m.scalar("confidence_sigma", &e.confidence_sigma);
+    m.scalar("init_time", &e.init_time);
   });
   r.map("lrf", [&](MapReader& m) {
     auto& l = p->lrf;
@@ -238,6 +239,7 @@ void read_all(VehicleParams* p, MapReader& r) {
     m.scalar("dropout_probability", &l.dropout_probability);
     m.vec3("position", &l.position_B);
     m.scalar("tilt", &l.tilt);
+    m.scalar("startup_time", &l.startup_time);
   });
   r.map("camera", [&](MapReader& m) {
     auto& c = p->camera;
@@ -353,6 +355,9 @@ void validate_located(const VehicleParams& v, const Locator& loc) {
           "battery.initial_soc in (0, 1]");
   require(estimator.update_rate > 0.0, loc, "estimator.update_rate",
           "estimator.update_rate must be > 0");
+  require(estimator.init_time >= 0.0, loc, "estimator.init_time",
+          "estimator.init_time must be >= 0");
+  require(lrf.startup_time >= 0.0, loc, "lrf.startup_time", "lrf.startup_time must be >= 0");
   require(lrf.min_range >= 0.0 && lrf.max_range > lrf.min_range, loc, "lrf.max_range",
           "lrf ranges must satisfy 0 <= min_range < max_range");
   require(camera.width > 0 && camera.height > 0 && camera.fx > 0.0 && camera.fy > 0.0, loc,

@@ -113,6 +113,11 @@ struct EstimatorParams {
   double fix_sigma = 0.3;             // residual 1-sigma error after a fix [m]
   double initial_sigma = 0.05;        // [m]
   double confidence_sigma = 5.0;      // confidence = exp(-sigma / this) [m]
+  // Static initialisation after power-on: the filter averages the IMU at rest for gravity
+  // alignment and gyro bias, and waits for its first feature tracks, before it publishes a
+  // state (PX4's EKF2 likewise publishes no local position before its tilt alignment). Not a
+  // published xVIO figure: a configuration of the model [s].
+  double init_time = 2.0;
 };
 
 /// Laser range finder (Lightware SF11/C-class: 0.2-100 m, accuracy +-0.1 m per its datasheet).
@@ -124,6 +129,9 @@ struct LrfParams {
   double dropout_probability = 0.01;                     // per sample [-]
   Eigen::Vector3d position_B = Eigen::Vector3d::Zero();  // mount [m]
   double tilt = 0.0;  // from straight down, towards body +x [rad]
+  // Power-on to the first valid reading (the sensor boots and its filter fills); a
+  // configuration of the model, not a datasheet figure [s].
+  double startup_time = 0.5;
 };
 
 /// Pinhole camera producing SfM depth points (OpenCV convention: x right, y down, z forward).

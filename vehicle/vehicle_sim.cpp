@@ -211,6 +211,28 @@ void VehicleSim::read_truth() {
   truth_.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
   truth_.v_W = Eigen::Vector3d(v[0], v[1], v[2]);
   truth_.omega_B = truth_.q_WB.conjugate() * Eigen::Vector3d(w[0], w[1], w[2]);
+  update_reported();
+}
+
+void VehicleSim::update_reported() {
+  if (!has_report_offset_) return;
+  reported_ = truth_;
+  reported_.p_W += report_offset_.position;
+}
+
+void VehicleSim::set_truth_report_offset(const TruthReportOffset& offset) {
+  report_offset_ = offset;
+  has_report_offset_ = true;
+  update_reported();
+}
+
+BatteryTruth VehicleSim::battery_truth() const {
+  BatteryTruth b;
+  b.state_of_charge = battery_.state_of_charge() + report_offset_.state_of_charge;
+  b.voltage = battery_.voltage();
+  b.charge_drawn_ah = battery_.charge_drawn_ah();
+  b.energy_drawn_j = battery_.energy_drawn();
+  return b;
 }
 
 void VehicleSim::apply_forces(double dt) {
@@ -393,6 +415,7 @@ void VehicleSim::step_physics(engine::SimTime dt_time) {
   if (resting_ && light && !contact_.crashed) {
     now_ += dt_time;
     truth_.stamp = now_;
+    update_reported();
     estimator_.step(truth_, faults_);
     return;
   }

@@ -62,6 +62,14 @@ struct ContactStatus {
   double touchdown_tilt = 0.0;                              // [rad]
 };
 
+/// The pack's true state (ground truth, for verdicts: the autonomy sees the fuel gauge).
+struct BatteryTruth {
+  double state_of_charge = 0.0;  // [0..1]
+  double voltage = 0.0;          // terminal voltage [V]
+  double charge_drawn_ah = 0.0;  // [Ah]
+  double energy_drawn_j = 0.0;   // [J]
+};
+
 /// One trial's simulated helicopter: the ODE world (rigid body, landing gear and rotor
 /// collision shapes, terrain), Mars atmosphere and wind, motors and rotors, battery, estimator
 /// model, PX4-like flight controller and on-demand sensors. Not thread-safe; one per trial,
@@ -87,11 +95,17 @@ class VehicleSim {
   /// The flight controller: request_mode / arm / disarm / send_setpoint go here.
   [[nodiscard]] FlightController& fc() { return *fc_; }
   [[nodiscard]] const FlightController& fc() const { return *fc_; }
-  [[nodiscard]] const TruthState& truth() const { return truth_; }
+  /// Ground truth (with the TruthReportOffset, if one is set).
+  [[nodiscard]] const TruthState& truth() const { return has_report_offset_ ? reported_ : truth_; }
   [[nodiscard]] const StateEstimate& estimate() const { return estimator_.estimate(); }
   /// Battery telemetry with battery-sensor faults applied.
   [[nodiscard]] BatteryTelemetry battery_status();
-  [[nodiscard]] const Battery& battery() const { return battery_; }
+  /// The pack's true state (with the TruthReportOffset, if one is set).
+  [[nodiscard]] BatteryTruth battery_truth() const;
+  /// What the pack's fuel gauge counted (an onboard output).
+  [[nodiscard]] const FuelGauge& fuel_gauge() const { return gauge_; }
+  /// See TruthReportOffset.
+  void set_truth_report_offset(const TruthReportOffset& offset);
   [[nodiscard]] RotorTelemetry rotor_status() const;
   [[nodiscard]] const MotorArray& motors() const { return motors_; }
   [[nodiscard]] const ContactStatus& contact() const { return contact_; }
@@ -125,6 +139,7 @@ class VehicleSim {
   void pose_geoms();
   void collide();
   void read_truth();
+  void update_reported();
   void check_contacts(const Eigen::Vector3d& v_before, double dt);
   void crash(const std::string& reason);
   void emit(std::string_view name, std::string_view detail);
@@ -145,6 +160,9 @@ class VehicleSim {
   double ground_z_ = 0.0;
   double bounding_radius_ = 0.0;
   TruthState truth_;
+  TruthState reported_;  // truth_ with report_offset_ (truth() returns it when set)
+  TruthReportOffset report_offset_;
+  bool has_report_offset_ = false;
   engine::SimTime now_;
   double rho_ = 0.0;
   double density_z_ = -1e300;  // altitude of the cached density [m]

@@ -29,4 +29,13 @@ struct StateEstimate {
   bool valid = false;
 };
 
+/// Offsets added to what the ground-truth accessors report (truth().p_W,
+/// battery_truth().state_of_charge), never to what the models compute with. The onboard-only
+/// test (tests/integration/trial_test.cpp, Trial.AutonomyIsBlindToTruth) sets them and shows
+/// that the autonomy, and everything but the verdicts, does not change.
+struct TruthReportOffset {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // [m]
+  double state_of_charge = 0.0;                        // [-]
+};
+
 }  // namespace msh::vehicle

@@ -6,6 +6,7 @@
 #endif
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "autonomy/nodes/node_base.hpp"
 
@@ -92,7 +93,8 @@ class IsLanded final : public bt::ConditionNode {
   MissionContext* ctx_;
 };
 
-/// WaitUntilReady: Running until the link is up and the estimate valid (Idle state).
+/// WaitUntilReady: Running until the flight controller link is up (Idle state). The sensors
+/// are Init's to wait for (WaitSensorsReady).
 class WaitUntilReady final : public MissionAction {
  public:
   using MissionAction::MissionAction;
@@ -100,9 +102,139 @@ class WaitUntilReady final : public MissionAction {
  private:
   NodeStatus on_start() override { return on_running(); }
   NodeStatus on_running() override {
-    return tm().link.connected && tm().estimate.valid ? NodeStatus::kSuccess : NodeStatus::kRunning;
+    return tm().link.connected ? NodeStatus::kSuccess : NodeStatus::kRunning;
   }
   void on_halted() override {}
+};
+
+/// WaitSensorsReady [max_innovation] (Init): Running until every preflight sensor has been
+/// valid and consistent for `sensors_settle_s`: the link; the estimator past its
+/// initialisation (valid, confidence at least `min_confidence`, innovation inside its gate);
+/// the range finder seeing the ground under the gear (a valid reading within the last
+/// kRangeMaxAge, at most `max_ground_agl`: single dropouts are normal and do not restart the
+/// wait); the battery monitor; the land detector on the ground. It never fails by itself: the
+/// tree's Timeout bounds it.
+class WaitSensorsReady final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+  static PortsList provided_ports() {
+    return {bt::optional_input_port<double>(
+        "max_innovation", "estimator innovation gate [-] (default 5, a 5-sigma chi gate)")};
+  }
+
+ private:
+  static constexpr TimeNs kRangeMaxAge = 250'000'000;  // [ns]
+  NodeStatus on_start() override {
+    ok_since_ = -1;
+    range_ok_at_ = -1;
+    max_innovation_ = 5.0;
+    get_input("max_innovation", &max_innovation_);
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    const VehicleTelemetry& t = tm();
+    const TimeNs now = clock();
+    if (t.range.valid && std::isfinite(t.range.agl) && t.range.agl <= cfg().max_ground_agl)
+      range_ok_at_ = now;
+    else if (t.range.valid)
+      range_ok_at_ = -1;  // a valid reading that does not see the ground under the gear
+    const bool estimator = t.estimate.valid && t.estimate.confidence >= cfg().min_confidence &&
+                           t.estimate.innovation < max_innovation_;
+    const bool range = range_ok_at_ >= 0 && now - range_ok_at_ <= kRangeMaxAge;
+    const bool ok = t.link.connected && estimator && range && t.battery.valid &&
+                    t.landed == LandedState::kOnGround;
+    if (!ok) {
+      ok_since_ = -1;
+      return NodeStatus::kRunning;
+    }
+    if (ok_since_ < 0) ok_since_ = now;
+    return static_cast<double>(now - ok_since_) >= cfg().sensors_settle_s * kNsPerS
+               ? NodeStatus::kSuccess
+               : NodeStatus::kRunning;
+  }
+  void on_halted() override {}
+  TimeNs ok_since_ = -1;
+  TimeNs range_ok_at_ = -1;
+  double max_innovation_ = 5.0;
+};
+
+/// RotorSpinUpTest (PreChecks): arms on the ground, holds the rotors at idle for
+/// `spinup_time_s` (PX4's COM_SPOOLUP_TIME), then for `spinup_check_s` compares every rotor's
+/// measured speed (ESC telemetry) with its command (or, on a link without commands, with the
+/// rotors' mean); disarms, and succeeds if every rotor stayed within `spinup_tolerance`.
+/// Failure (after disarming) when a rotor is out of tolerance or there is no ESC telemetry;
+/// Failure when arming or disarming times out.
+class RotorSpinUpTest final : public MissionAction {
+ public:
+  using MissionAction::MissionAction;
+
+ private:
+  enum class Phase : std::uint8_t { kArming, kSpooling, kChecking, kDisarming };
+  NodeStatus on_start() override {
+    phase_ = Phase::kArming;
+    passed_ = true;
+    start_clock();
+    return on_running();
+  }
+  NodeStatus on_running() override {
+    switch (phase_) {
+      case Phase::kArming:
+        if (tm().armed) {
+          phase_ = Phase::kSpooling;
+          start_clock();
+          return NodeStatus::kRunning;
+        }
+        if (elapsed() > cfg().mode_timeout_s) return NodeStatus::kFailure;
+        vehicle().arm();
+        return NodeStatus::kRunning;
+      case Phase::kSpooling:
+        if (!tm().armed) return NodeStatus::kFailure;  // disarmed under us
+        if (elapsed() >= cfg().spinup_time_s) {
+          phase_ = Phase::kChecking;
+          start_clock();
+        }
+        return NodeStatus::kRunning;
+      case Phase::kChecking:
+        if (!tm().armed || !rotors_agree()) {
+          passed_ = false;
+          return disarm_next();
+        }
+        if (elapsed() >= cfg().spinup_check_s) return disarm_next();
+        return NodeStatus::kRunning;
+      case Phase::kDisarming:
+        if (!tm().armed) return passed_ ? NodeStatus::kSuccess : NodeStatus::kFailure;
+        if (elapsed() > cfg().mode_timeout_s) return NodeStatus::kFailure;
+        vehicle().disarm();
+        return NodeStatus::kRunning;
+    }
+    return NodeStatus::kFailure;
+  }
+  NodeStatus disarm_next() {
+    phase_ = Phase::kDisarming;
+    start_clock();
+    vehicle().disarm();
+    return NodeStatus::kRunning;
+  }
+  /// Every rotor within tolerance of its command; where the link carries no commands (MAVLink's
+  /// ESC_STATUS has measured speeds only) of the rotors' mean speed, which must be above zero:
+  /// at idle every rotor is commanded alike.
+  [[nodiscard]] bool rotors_agree() const {
+    const ActuatorStatus& a = tm().actuators;
+    if (a.rotor_count <= 0) return false;
+    double mean = 0.0;
+    for (int i = 0; i < a.rotor_count; ++i)
+      mean += a.measured[static_cast<std::size_t>(i)] / a.rotor_count;
+    for (int i = 0; i < a.rotor_count; ++i) {
+      const double cmd = a.commanded[static_cast<std::size_t>(i)];
+      const double ref = cmd > 0.0 ? cmd : mean;
+      const double meas = a.measured[static_cast<std::size_t>(i)];
+      if (!(ref > 0.0) || !(std::abs(meas - ref) <= cfg().spinup_tolerance * ref)) return false;
+    }
+    return true;
+  }
+  void on_halted() override {}
+  Phase phase_ = Phase::kArming;
+  bool passed_ = true;
 };
 
 /// SetMode mode="Offboard|AutoLand|Position|...": requests the mode until telemetry shows it
@@ -413,6 +545,8 @@ void register_flight_nodes(bt::Factory& f, MissionContext* ctx) {
   f.register_node_type<IsLanded>("IsLanded", ctx);
   f.register_node_type<PositionTrusted>("PositionTrusted", ctx);
   f.register_node_type<WaitUntilReady>("WaitUntilReady", ctx);
+  f.register_node_type<WaitSensorsReady>("WaitSensorsReady", ctx);
+  f.register_node_type<RotorSpinUpTest>("RotorSpinUpTest", ctx);
   f.register_node_type<SetMode>("SetMode", ctx);
   f.register_node_type<Arm>("Arm", ctx);
   f.register_node_type<Disarm>("Disarm", ctx);

@@ -42,6 +42,16 @@ void MissionNodeConfig::declare_parameters(ParameterServer* p) {
   p->declare(key("search_speed"), d.search_speed, 0.1, 20.0, "search speed [m/s]");
   p->declare(key("point_tolerance"), d.point_tolerance, 0.05, 10.0,
              "pattern point reached within [m]");
+  p->declare(key("sensors_settle_s"), d.sensors_settle_s, 0.0, 60.0,
+             "Init: preflight sensors valid and agreeing for [s]");
+  p->declare(key("max_ground_agl"), d.max_ground_agl, 0.1, 10.0,
+             "Init: range finder reading on the ground at most [m]");
+  p->declare(key("spinup_time_s"), d.spinup_time_s, 0.0, 10.0,
+             "PreChecks: rotor spool-up before the check (PX4 COM_SPOOLUP_TIME) [s]");
+  p->declare(key("spinup_check_s"), d.spinup_check_s, 0.0, 10.0,
+             "PreChecks: rotor speeds compared with their commands for [s]");
+  p->declare(key("spinup_tolerance"), d.spinup_tolerance, 0.01, 1.0,
+             "PreChecks: relative rotor speed error at most [-]");
 }
 
 MissionNodeConfig MissionNodeConfig::from_params(const ParameterServer& p) {
@@ -65,6 +75,11 @@ MissionNodeConfig MissionNodeConfig::from_params(const ParameterServer& p) {
   c.search_spacing = d("search_spacing");
   c.search_speed = d("search_speed");
   c.point_tolerance = d("point_tolerance");
+  c.sensors_settle_s = d("sensors_settle_s");
+  c.max_ground_agl = d("max_ground_agl");
+  c.spinup_time_s = d("spinup_time_s");
+  c.spinup_check_s = d("spinup_check_s");
+  c.spinup_tolerance = d("spinup_tolerance");
   return c;
 }
 

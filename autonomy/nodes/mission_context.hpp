@@ -37,6 +37,15 @@ struct MissionNodeConfig {
   double search_spacing = 5.0;      // [m]
   double search_speed = 2.0;        // [m/s]
   double point_tolerance = 0.5;     // a pattern point / position is reached within [m]
+  // Init's WaitSensorsReady: every preflight sensor valid and agreeing for this long [s].
+  double sensors_settle_s = 1.0;
+  double max_ground_agl = 1.0;  // on the ground the range finder reads at most [m]
+  // PreChecks' RotorSpinUpTest: after arming, PX4 holds the rotors at idle for
+  // COM_SPOOLUP_TIME (default 1.0 s) before any motion; the test then compares each rotor's
+  // measured speed with its command for spinup_check_s.
+  double spinup_time_s = 1.0;     // [s]
+  double spinup_check_s = 1.0;    // [s]
+  double spinup_tolerance = 0.1;  // |measured - commanded| / commanded at most [-]
 
   /// Declares every `autonomy.nodes.*` parameter with its default and range.
   static void declare_parameters(ParameterServer* params);

@@ -172,7 +172,7 @@ void FakeConnector::integrate(double dt_s) {
   tm_.estimate.v_W = v;
   tm_.range.agl = p.z() - config_.ground_z;
   tm_.range.distance = tm_.range.agl;
-  tm_.range.valid = true;
+  tm_.range.valid = range_valid_;
 
   // Land detector and auto-disarm.
   const bool touching = p.z() <= config_.ground_z + 0.02 && v.z() >= -1e-9;
@@ -192,8 +192,8 @@ void FakeConnector::integrate(double dt_s) {
   // Actuators follow their command exactly (faults are scripted through mutable_telemetry()).
   for (int i = 0; i < tm_.actuators.rotor_count; ++i) {
     const double w = tm_.armed ? 300.0 : 0.0;  // nominal hover speed of a small rotor [rad/s]
-    tm_.actuators.commanded[static_cast<size_t>(i)] = w;
-    tm_.actuators.measured[static_cast<size_t>(i)] = w;
+    tm_.actuators.commanded[static_cast<size_t>(i)] = report_commands_ ? w : 0.0;
+    tm_.actuators.measured[static_cast<size_t>(i)] = w * rotor_factor_[static_cast<size_t>(i)];
   }
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -53,6 +54,14 @@ class FakeConnector final : public Connector {
   void set_refuse_arm(bool refuse) { refuse_arm_ = refuse; }
   /// Makes mode requests for `mode` be refused.
   void set_refuse_mode(FlightMode mode, bool refuse);
+  /// Rotor `rotor` spins at `factor` x its command from now on (1 = healthy, 0 = dead).
+  void set_rotor_factor(int rotor, double factor) {
+    rotor_factor_.at(static_cast<std::size_t>(rotor)) = factor;
+  }
+  /// Reports the rotors' commanded speeds while true (over MAVLink they are not: 0 = unknown).
+  void set_report_rotor_commands(bool report) { report_commands_ = report; }
+  /// The range finder gives no reading while false.
+  void set_range_valid(bool valid) { range_valid_ = valid; }
   /// Queues a depth frame for poll_depth_frame.
   void push_depth_frame(DepthFrame frame) { frames_.push_back(std::move(frame)); }
   /// Every command received, e.g. "mode Offboard", "arm", "setpoint pos 0 0 5".
@@ -83,6 +92,9 @@ class FakeConnector final : public Connector {
   TimeNs last_setpoint_ = -1;
   TimeNs landed_since_ = -1;
   bool refuse_arm_ = false;
+  bool range_valid_ = true;
+  bool report_commands_ = true;
+  std::array<double, ActuatorStatus::kMaxRotors> rotor_factor_ = {1, 1, 1, 1, 1, 1, 1, 1};
   std::vector<FlightMode> refused_modes_;
   std::vector<DepthFrame> frames_;
   std::vector<Scripted> script_;

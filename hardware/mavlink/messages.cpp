@@ -14,7 +14,7 @@ constexpr MessageInfo info_of() {
 }
 
 constexpr auto make_table() {
-  std::array<MessageInfo, 13> t = {
+  std::array<MessageInfo, 14> t = {
       info_of<Heartbeat>(),
       info_of<SysStatus>(),
       info_of<Attitude>(),
@@ -28,6 +28,7 @@ constexpr auto make_table() {
       info_of<ExtendedSysState>(),
       info_of<StatusText>(),
       info_of<Odometry>(),
+      info_of<EscStatus>(),
   };
   std::sort(t.begin(), t.end(),
             [](const MessageInfo& a, const MessageInfo& b) { return a.id < b.id; });

@@ -250,6 +250,27 @@ struct DistanceSensor {
   }
 };
 
+/// ESC_STATUS (291): the speed, voltage and current of four ESCs (motor order), from `index`.
+struct EscStatus {
+  static constexpr std::uint32_t kId = 291;
+  static constexpr std::string_view kName = "ESC_STATUS";
+  static constexpr std::uint8_t kCrcExtra = 10;
+  static constexpr std::size_t kBaseLength = 57;
+  static constexpr std::size_t kMaxLength = 57;
+
+  std::uint64_t time_usec = 0;           // [us]
+  std::array<std::int32_t, 4> rpm = {};  // [rpm], negative for reverse rotation
+  std::array<float, 4> voltage = {};     // [V]
+  std::array<float, 4> current = {};     // [A]
+  std::uint8_t index = 0;                // first ESC of this message: 0, 4, 8, ...
+
+  /// Visits the fields in wire order.
+  template <class S, class V>
+  static constexpr void visit(S& s, V& v) {
+    v(s.time_usec), v(s.rpm), v(s.voltage), v(s.current), v(s.index);
+  }
+};
+
 /// COMMAND_LONG (76): a command with seven float parameters, answered by COMMAND_ACK.
 struct CommandLong {
   static constexpr std::uint32_t kId = 76;
@@ -435,6 +456,7 @@ static_assert(wire::payload_size<Odometry>() == Odometry::kMaxLength);
 static_assert(wire::payload_size<BatteryStatusMsg>() == BatteryStatusMsg::kMaxLength);
 static_assert(wire::payload_size<ExtendedSysState>() == ExtendedSysState::kMaxLength);
 static_assert(wire::payload_size<DistanceSensor>() == DistanceSensor::kMaxLength);
+static_assert(wire::payload_size<EscStatus>() == EscStatus::kMaxLength);
 static_assert(wire::payload_size<CommandLong>() == CommandLong::kMaxLength);
 static_assert(wire::payload_size<CommandAck>() == CommandAck::kMaxLength);
 static_assert(wire::payload_size<SetPositionTargetLocalNed>() ==

@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   double rate_hz = 20.0;
   double max_time_s = 0.0;
   bool keep_startup_pages = false;
+  msh::hardware::Px4ConnectorConfig link_config;
   app.add_option("--config", config, "autonomy config (transition table + trees)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -95,6 +96,9 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate_hz, "control loop rate [Hz]")->check(CLI::Range(1.0, 1000.0));
   app.add_option("--max-time", max_time_s, "stop after this many seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--rotors", link_config.rotor_count,
+                 "rotors (ESCs) of the airframe, in ESC_STATUS order (default 6)")
+      ->check(CLI::Range(1, msh::autonomy::ActuatorStatus::kMaxRotors));
   app.add_flag("--keep-startup-pages", keep_startup_pages,
                "do not release start-up memory before the loop (for measurements)");
   try {
@@ -114,7 +118,7 @@ int main(int argc, char** argv) {
       params.apply_override(o);
     msh::autonomy::MissionPlan plan = msh::autonomy::MissionParser::load_file(mission);
     connector = std::make_unique<msh::hardware::Px4MavlinkConnector>(
-        msh::mavlink::open_transport(link), msh::hardware::monotonic_clock_ns);
+        msh::mavlink::open_transport(link), msh::hardware::monotonic_clock_ns, link_config);
     coordinator = std::make_unique<Coordinator>(config, *connector, params, std::move(plan));
     coordinator->set_observer(&log);
   } catch (const std::exception& e) {

@@ -55,6 +55,8 @@ bool check_frame(const Frame& f) {
       return reencodes<ExtendedSysState>(f);
     case DistanceSensor::kId:
       return reencodes<DistanceSensor>(f);
+    case EscStatus::kId:
+      return reencodes<EscStatus>(f);
     case CommandLong::kId:
       return reencodes<CommandLong>(f);
     case CommandAck::kId:

@@ -192,6 +192,11 @@ const std::vector<MessageDef>& definitions() {
         F("int8_t", "battery_remaining"), X("int32_t", "time_remaining"),
         X("uint8_t", "charge_state"), X("uint16_t", "voltages_ext", 4), X("uint8_t", "mode"),
         X("uint32_t", "fault_bitmask")}},
+      {"ESC_STATUS",
+       291,
+       10,
+       {F("uint8_t", "index"), F("uint64_t", "time_usec"), F("int32_t", "rpm", 4),
+        F("float", "voltage", 4), F("float", "current", 4)}},
       {"EXTENDED_SYS_STATE", 245, 130, {F("uint8_t", "vtol_state"), F("uint8_t", "landed_state")}},
       {"STATUSTEXT",
        253,
@@ -292,6 +297,7 @@ TEST(MavlinkDefinitions, CrcExtraLengthsAndWireOrderOfEveryMessage) {
   check_message<BatteryStatusMsg>("BATTERY_STATUS");
   check_message<ExtendedSysState>("EXTENDED_SYS_STATE");
   check_message<DistanceSensor>("DISTANCE_SENSOR");
+  check_message<EscStatus>("ESC_STATUS");
   check_message<CommandLong>("COMMAND_LONG");
   check_message<CommandAck>("COMMAND_ACK");
   check_message<SetPositionTargetLocalNed>("SET_POSITION_TARGET_LOCAL_NED");
@@ -417,6 +423,18 @@ TEST(MavlinkDefinitions, NamedFieldOffsets) {
     EXPECT_EQ(read_at<std::uint16_t>(p, offset_of(d, "voltages_ext") + 2 * 3), 4004);
     EXPECT_EQ(p[offset_of(d, "mode")], 1);
     EXPECT_EQ(read_at<std::uint32_t>(p, offset_of(d, "fault_bitmask")), 0x80U);
+  }
+  {
+    const MessageDef& d = def("ESC_STATUS");
+    EscStatus m;
+    m.time_usec = 77, m.rpm = {1000, -2000, 3000, 4000}, m.voltage = {22.5F, 0, 0, 0},
+    m.current = {0, 0, 0, 3.5F}, m.index = 4;
+    const auto p = payload_of(m);
+    EXPECT_EQ(p[offset_of(d, "index")], 4);
+    EXPECT_EQ(read_at<std::uint64_t>(p, offset_of(d, "time_usec")), 77U);
+    EXPECT_EQ(read_at<std::int32_t>(p, offset_of(d, "rpm") + 4), -2000);
+    EXPECT_EQ(read_at<float>(p, offset_of(d, "voltage")), 22.5F);
+    EXPECT_EQ(read_at<float>(p, offset_of(d, "current") + 12), 3.5F);
   }
   {
     const MessageDef& d = def("DISTANCE_SENSOR");

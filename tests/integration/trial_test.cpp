@@ -220,13 +220,59 @@ TEST(Trial, DivergingEstimatorLandsSafelyOnDeadReckoning) {
     EXPECT_GE(started, 0.0) << index;
     EXPECT_LT(started, failure) << index;
   }
-  const TrialRecord off = run_campaign_trial(default_without_dead_reckoning(), 66);
+  const TrialRecord off = run_campaign_trial(default_without_dead_reckoning(), 98);
   // An upright, gentle touchdown on ground the truth hazard map calls unsafe: no physical limit
   // was crossed, so it is an unsafe landing, not a crash.
   EXPECT_EQ(off.outcome, Outcome::kUnsafeLanding) << describe(off);
   EXPECT_EQ(off.landing_verdict, "unsafe");
   for (const auto& e : off.events)
     EXPECT_NE(e.name, "DeadReckoningStarted");
+}
+
+// DESIGN.md "Verdicts": the autonomy sees only sensor and estimator outputs. The same trial
+// twice, the second with every ground-truth accessor of the vehicle reporting a different truth
+// (position off by metres, state of charge off by 0.6): the true position error and true SoC
+// the verdicts see change, and nothing else may. A SimConnector, injector or model that read the
+// truth accessors would change the digest (the trace of physics, commands, FSM, BTs and
+// Healthguard). Trials with a capacity fade and with an estimator divergence, where the truth
+// differs most from what the vehicle measures.
+TEST(Trial, AutonomyIsBlindToTruth) {
+  const auto spec = montecarlo::load_campaign_spec(kData + "campaigns/paper-health.yaml");
+  const auto model = ScenarioModel::load(kData + "default.yaml");
+  int checked = 0;
+  for (std::uint64_t index = 0; index < spec.trials && checked < 2; ++index) {
+    const auto plan = montecarlo::plan_trial(spec, index);
+    const bool wanted =
+        !plan.overrides.faults.empty() && (plan.overrides.faults[0].component == "battery" ||
+                                           plan.overrides.faults[0].component == "estimator");
+    if (!wanted) continue;
+    TrialRequest req;
+    req.index = plan.index;
+    req.seed = plan.seed;
+    req.overrides = plan.overrides;
+    const TrialRecord a = run_trial(*model, req);
+    vehicle::TruthReportOffset off;
+    off.position = Eigen::Vector3d(7.5, -4.0, 0.25);
+    off.state_of_charge = -0.6;  // below every SoC threshold: a leak cannot hide
+    req.truth_report_offset = off;
+    const TrialRecord b = run_trial(*model, req);
+    ASSERT_EQ(a.outcome == Outcome::kError, false) << a.error;
+    // Blind: the same trace, transitions and events.
+    EXPECT_EQ(a.digest, b.digest) << index;
+    ASSERT_EQ(a.transition_rows.size(), b.transition_rows.size()) << index;
+    for (std::size_t k = 0; k < a.transition_rows.size(); ++k) {
+      EXPECT_EQ(a.transition_rows[k].time_s, b.transition_rows[k].time_s) << index;
+      EXPECT_EQ(a.transition_rows[k].event, b.transition_rows[k].event) << index;
+    }
+    ASSERT_EQ(a.events.size(), b.events.size()) << index;
+    // The offsets reached what the verdicts read: the true track and the true SoC moved.
+    ASSERT_FALSE(a.series.empty());
+    ASSERT_EQ(a.series.size(), b.series.size());
+    EXPECT_NEAR(b.series.back().x - a.series.back().x, 7.5, 1e-9) << index;
+    EXPECT_NEAR(b.series.back().soc - a.series.back().soc, -0.6, 1e-9) << index;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
 }
 
 TEST(Trial, EveryStratifiedInjectionIsDeliveredInItsState) {

@@ -91,10 +91,10 @@ double simulated_hover_power(const VehicleParams& p, double* rho) {
   Flyer f(config(p));
   EXPECT_TRUE(f.takeoff_offboard(f.sim->truth().p_W + Eigen::Vector3d(0, 0, 5.0)));
   f.run(15.0);
-  double e0 = f.sim->battery().energy_drawn();
+  double e0 = f.sim->battery_truth().energy_drawn_j;
   f.run(5.0);
   *rho = f.sim->air_density();
-  return (f.sim->battery().energy_drawn() - e0) / 5.0;
+  return (f.sim->battery_truth().energy_drawn_j - e0) / 5.0;
 }
 
 TEST(HoverPower, IngenuitySimulatedHover) {

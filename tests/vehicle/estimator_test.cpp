@@ -79,8 +79,30 @@ TEST(Estimator, HoverDoesNotDrift) {
   EXPECT_TRUE(e.estimate().valid);
 }
 
+TEST(Estimator, NoStateDuringStaticInitialisation) {
+  EstimatorParams p;
+  p.init_time = 2.0;
+  EstimatorModel e(p, 5);
+  TruthState t;
+  t.p_W = Eigen::Vector3d(1.0, 2.0, 3.0);
+  double first_valid = -1.0;
+  for (int k = 0; k < 1200; ++k) {  // 3 s at 400 Hz
+    t.stamp = SimTime::from_ns(2500000LL * k);
+    e.step(t, FaultTable());
+    if (e.estimate().valid && first_valid < 0.0) first_valid = t.stamp.seconds();
+    if (!e.estimate().valid) {
+      EXPECT_EQ(e.estimate().confidence, 0.0) << "at " << t.stamp.seconds() << " s";
+    }
+  }
+  // Valid from the first update at or after init_time (30 Hz updates, so within 1/30 s).
+  EXPECT_GE(first_valid, 2.0);
+  EXPECT_LT(first_valid, 2.0 + 1.0 / 30.0 + 1e-9);
+  EXPECT_GT(e.estimate().confidence, 0.9);
+}
+
 TEST(Estimator, DivergenceAndFreeze) {
   EstimatorParams p;
+  p.init_time = 0.0;
   p.drift_per_sqrt_m = 0.0;
   FaultTable div;
   div.add({FaultComponent::kEstimator, FaultType::kDegraded, -1, SimTime::from_whole_seconds(2),

@@ -42,6 +42,23 @@ TEST(FuelGauge, StartsFromTheRestVoltageAndCountsWithinItsErrors) {
   }
 }
 
+TEST(FuelGauge, CountsChargeAndEnergyFromItsOwnMeasurements) {
+  // What goes out as BATTERY_STATUS current_consumed / energy_consumed: within the current
+  // sensor's errors of the truth (gain 0.5 % 1 sigma, offset 0.04 A max: 4 sigma + offset),
+  // and not the truth itself.
+  const auto p = pack();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Battery b(p);
+    FuelGauge g(p, FuelGaugeParams{}, seed);
+    double t = 0.0;
+    fly(&b, &g, 600.0, 600.0, FaultTable(), &t);
+    const double q = b.charge_drawn_ah();
+    EXPECT_NEAR(g.charge_counted_ah(), q, 0.02 * q + 0.04 * t / 3600.0) << seed;
+    EXPECT_NE(g.charge_counted_ah(), q) << seed;
+    EXPECT_NEAR(g.energy_counted_j(), b.energy_drawn(), 0.025 * b.energy_drawn()) << seed;
+  }
+}
+
 TEST(FuelGauge, ACapacityLostInFlightIsNotKnownAtOnce) {
   // Half the capacity lost at t = 61 s: from then on the true SoC falls twice as fast as the
   // coulombs counted against the learned capacity say. The gauge reads high; only the voltage

@@ -28,6 +28,7 @@ StateEstimate est_of(const TruthState& t) {
 
 TEST(RangeFinder, FlatGroundNoiseAndRange) {
   LrfParams p;
+  p.startup_time = 0.0;  // booting has its own test
   p.dropout_probability = 0.0;
   RangeFinder lrf(p, 7);
   const testing::PlaneCaster ground(0.0);
@@ -50,8 +51,28 @@ TEST(RangeFinder, FlatGroundNoiseAndRange) {
   EXPECT_FALSE(lrf.sample(low, est_of(low), ground, none).valid);  // below 0.2 m
 }
 
+TEST(RangeFinder, NoReadingWhileBooting) {
+  LrfParams p;
+  p.startup_time = 0.5;
+  p.dropout_probability = 0.0;
+  RangeFinder lrf(p, 7);
+  const testing::PlaneCaster ground(0.0);
+  const FaultTable none;
+  // Powered on at t = 10 s (its first sample): nothing until 10.5 s, then every sample.
+  for (int k = 0; k < 100; ++k) {
+    auto t = at(5.0);
+    t.stamp = SimTime::from_ms(10000 + 10 * k);
+    const auto r = lrf.sample(t, est_of(t), ground, none);
+    EXPECT_EQ(r.valid, k >= 50) << "at " << t.stamp.seconds() << " s";
+    if (!r.valid) {
+      EXPECT_EQ(r.distance, 0.0);
+    }
+  }
+}
+
 TEST(RangeFinder, TiltedMountAndAttitudeGiveAgl) {
   LrfParams p;
+  p.startup_time = 0.0;  // booting has its own test
   p.dropout_probability = 0.0;
   p.noise_sigma = 0.0;
   p.noise_per_m = 0.0;
@@ -76,6 +97,7 @@ TEST(RangeFinder, TiltedMountAndAttitudeGiveAgl) {
 
 TEST(RangeFinder, DropoutRate) {
   LrfParams p;
+  p.startup_time = 0.0;  // booting has its own test
   p.dropout_probability = 0.2;
   RangeFinder lrf(p, 9);
   const testing::PlaneCaster ground(0.0);

@@ -19,6 +19,10 @@ inline VehicleParams preset(const std::string& name, const std::string& override
 inline VehicleSimConfig config(const VehicleParams& p, std::uint64_t trial = 1) {
   VehicleSimConfig c;
   c.params = p;
+  // These are flight tests: they start with the sensors up (the estimator's initialisation
+  // and the range finder's boot have their own tests, sensors_test.cpp / estimator_test.cpp).
+  c.params.estimator.init_time = 0.0;
+  c.params.lrf.startup_time = 0.0;
   c.campaign_seed = 42;
   c.trial_index = trial;
   return c;

@@ -86,6 +86,7 @@ estimator:
   fix_sigma: 0.3
   initial_sigma: 0.05
   confidence_sigma: 5.0
+  init_time: 2.0
 lrf:
   min_range: 0.2
   max_range: 100.0
@@ -94,6 +95,7 @@ lrf:
   dropout_probability: 0.01
   position: [0.0, 0.0, -0.2]
   tilt: 0.0
+  startup_time: 0.5
 camera:
   width: 64
   height: 48

@@ -15,6 +15,6 @@ dispersions:
   event:
     names: [BatteryLow, BatteryCritical, StateEstimatorFailure, EmergencyBattery,
             NoLandingSitesFound, LandingSiteCheckFailed]
-    # largest delay after entering the state [s]; Init is left at its first autonomy step
-    # today, so its events are injected at that step (0.5 s was never reached: `invalid`).
-    states: {Init: 0, Takeoff: 4, Mission: 150, Land: 6}
+    # largest delay after entering the state [s], inside what each state lasts: Init ~3 s
+    # (sensor warm-up, docs/autonomy.md), Takeoff ~20 s, Mission ~395 s, Land ~30 s.
+    states: {Init: 2.5, Takeoff: 4, Mission: 150, Land: 6}

@@ -8,8 +8,8 @@ seed: 333
 enumerate:
   events: [StateEstimatorFailure, BatteryLow, BatteryCritical, EmergencyBattery, ActuatorFailure,
            LinkLost, AltimeterInconsistent, NoLandingSitesFound, LandingSiteCheckFailed]
-  # largest delay after entering the state [s]; Init and PreChecks are left at their first
-  # autonomy step today (their trees only load the plan and check health), so their events are
-  # injected at that step: with a longer delay they were never delivered (outcome `invalid`).
-  states: {Init: 0, PreChecks: 0, Takeoff: 4, Mission: 150, Land: 6}
+  # largest delay after entering the state [s], inside what each state lasts in the default
+  # mission: Init ~3 s (sensor warm-up), PreChecks ~2.2 s (rotor spin-up test), Takeoff ~20 s
+  # (docs/autonomy.md). A later delay would not be delivered (outcome `invalid`).
+  states: {Init: 2.5, PreChecks: 1.8, Takeoff: 4, Mission: 150, Land: 6}
   repeats: 3

@@ -8,10 +8,10 @@ description: Table I, stratified - 170 trials, one health event in Init, Takeoff
 scenario: ../default.yaml
 seed: 170
 strata:
-  # state: largest delay after entering it [s], drawn uniformly in [0, max). Init is left at
-  # its first autonomy step today (its tree only loads the mission), so its events are
-  # injected at that step.
-  states: {Init: 0, Takeoff: 4, Mission: 150, Land: 6}
+  # state: largest delay after entering it [s], drawn uniformly in [0, max), each bound inside
+  # what the state lasts in the default mission: Init ~3 s (sensor warm-up), Takeoff ~20 s,
+  # Mission ~395 s, Land ~30 s (docs/autonomy.md).
+  states: {Init: 2.5, Takeoff: 4, Mission: 150, Land: 6}
   counts:                          # trials per state, in the order of `states` (Table I)
     StateEstimatorFailure:  [7, 7, 8, 9]
     BatteryLow:             [10, 8, 6, 9]

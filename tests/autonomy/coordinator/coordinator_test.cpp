@@ -210,10 +210,21 @@ TEST(Coordinator, SearchFindsASiteThenLandsAtTheMostConfident) {
   EXPECT_NEAR(rig.vehicle.telemetry().estimate.p_W.y(), 10.0, 0.6);
 }
 
-TEST(Coordinator, RefusedArmingAbortsTheTakeoffAndTerminates) {
+TEST(Coordinator, RefusedArmingFailsThePreChecks) {
+  // PreChecks' rotor spin-up test arms first: a vehicle that will not arm never takes off.
   Rig rig;
   rig.vehicle.set_refuse_arm(true);
   rig.run(120 * kS);
+  ASSERT_TRUE(rig.coordinator->finished());
+  EXPECT_EQ(rig.trace.log.back(), "PreChecks>Failure>Terminate");
+}
+
+TEST(Coordinator, RefusedArmingAbortsTheTakeoffAndTerminates) {
+  // Arming passes the spin-up test, then is refused once Takeoff asks for it.
+  Rig rig;
+  rig.run(120 * kS, [&](TimeNs) {
+    if (rig.coordinator->current_state() == "Takeoff") rig.vehicle.set_refuse_arm(true);
+  });
   ASSERT_TRUE(rig.coordinator->finished());
   EXPECT_EQ(rig.trace.log.back(), "Takeoff>TakeoffAborted>Terminate");
 }

@@ -93,6 +93,89 @@ TEST(MissionNodes, ArmRefusedFailsAfterTheModeTimeout) {
   EXPECT_GE(rig.vehicle.now(), 3000 * kMs);  // mode_timeout_s = 3
 }
 
+TEST(MissionNodes, WaitSensorsReadyWaitsForEverySensorToSettle) {
+  Rig rig;
+  auto& tm = rig.vehicle.mutable_telemetry();
+  tm.estimate.valid = false;  // the estimator initialises until 2 s
+  rig.vehicle.at(2000 * kMs,
+                 [](testing::FakeConnector& v) { v.mutable_telemetry().estimate.valid = true; });
+  rig.vehicle.set_range_valid(false);  // and the range finder boots until 2.5 s
+  rig.vehicle.at(2500 * kMs, [](testing::FakeConnector& v) { v.set_range_valid(true); });
+  bt::Tree t = rig.tree("<WaitSensorsReady/>");
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
+  // Every sensor up from 2.5 s, then sensors_settle_s = 1 s of agreement: done at 3.5 s (the
+  // 20 Hz tick sees it by 3.55 s).
+  EXPECT_GE(rig.vehicle.now(), 3500 * kMs);
+  EXPECT_LE(rig.vehicle.now(), 3600 * kMs);
+}
+
+TEST(MissionNodes, WaitSensorsReadyRestartsWhenTheEstimatorDisagrees) {
+  Rig rig;
+  // A burst of innovation at 0.5 s (the estimate disagreeing with its measurements) restarts
+  // the settling: success one settle time after it clears at 0.8 s, not at 1 s.
+  rig.vehicle.at(500 * kMs, [](testing::FakeConnector& v) {
+    v.mutable_telemetry().estimate.innovation = 8.0;
+  });
+  rig.vehicle.at(800 * kMs, [](testing::FakeConnector& v) {
+    v.mutable_telemetry().estimate.innovation = 0.5;
+  });
+  bt::Tree t = rig.tree("<WaitSensorsReady/>");
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
+  EXPECT_GE(rig.vehicle.now(), 1800 * kMs);
+  EXPECT_LE(rig.vehicle.now(), 1900 * kMs);
+  // And a range finder that does not see the ground under the gear never settles.
+  Rig high;
+  high.vehicle.mutable_telemetry().estimate.p_W.z() = 3.0;  // reads 3 m: not on the ground
+  bt::Tree never = high.tree("<Timeout msec=\"5000\"><WaitSensorsReady/></Timeout>");
+  EXPECT_EQ(high.run(never), bt::NodeStatus::kFailure);
+}
+
+TEST(MissionNodes, RotorSpinUpTestArmsChecksAndDisarms) {
+  Rig rig;
+  bt::Tree t = rig.tree("<RotorSpinUpTest/>");
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
+  EXPECT_FALSE(rig.vehicle.telemetry().armed);
+  // Arm, 1 s spool-up, 1 s check, disarm: a little over 2 s.
+  EXPECT_GE(rig.vehicle.now(), 2000 * kMs);
+  EXPECT_LE(rig.vehicle.now(), 2300 * kMs);
+  const auto& log = rig.vehicle.command_log();
+  ASSERT_GE(log.size(), 2U);
+  EXPECT_EQ(log.front(), "arm");
+  EXPECT_EQ(log.back(), "disarm");
+}
+
+TEST(MissionNodes, RotorSpinUpTestFailsOnASlowRotorAndDisarms) {
+  for (const double factor : {0.0, 0.85, 1.15}) {
+    Rig rig;
+    rig.vehicle.set_rotor_factor(2, factor);  // beyond the 10 % tolerance
+    bt::Tree t = rig.tree("<RotorSpinUpTest/>");
+    EXPECT_EQ(rig.run(t), bt::NodeStatus::kFailure) << factor;
+    EXPECT_FALSE(rig.vehicle.telemetry().armed) << factor;
+  }
+  Rig ok;
+  ok.vehicle.set_rotor_factor(2, 0.95);  // inside it
+  bt::Tree t = ok.tree("<RotorSpinUpTest/>");
+  EXPECT_EQ(ok.run(t), bt::NodeStatus::kSuccess);
+}
+
+TEST(MissionNodes, RotorSpinUpTestWithoutCommandsComparesTheRotors) {
+  // Over MAVLink only measured speeds arrive (ESC_STATUS): rotors are judged against their mean.
+  Rig healthy;
+  healthy.vehicle.set_report_rotor_commands(false);
+  bt::Tree t = healthy.tree("<RotorSpinUpTest/>");
+  EXPECT_EQ(healthy.run(t), bt::NodeStatus::kSuccess);
+  Rig slow;
+  slow.vehicle.set_report_rotor_commands(false);
+  slow.vehicle.set_rotor_factor(1, 0.7);  // 0.7 against a mean of 0.925 of the others' speed
+  bt::Tree s = slow.tree("<RotorSpinUpTest/>");
+  EXPECT_EQ(slow.run(s), bt::NodeStatus::kFailure);
+  Rig none;
+  none.vehicle.mutable_telemetry().actuators.rotor_count = 0;  // no ESC telemetry at all
+  bt::Tree n = none.tree("<RotorSpinUpTest/>");
+  EXPECT_EQ(none.run(n), bt::NodeStatus::kFailure);
+  EXPECT_FALSE(none.vehicle.telemetry().armed);
+}
+
 TEST(MissionNodes, SelectLandingSiteClosestAndMostConfident) {
   Rig rig;
   lsd::LandingSite near;
