@@ -2,6 +2,7 @@
 // fault detection, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -273,6 +274,36 @@ TEST(Trial, AutonomyIsBlindToTruth) {
     ++checked;
   }
   EXPECT_EQ(checked, 2);
+}
+
+// crash is physical, unsafe_landing is the hazard map's: one trial of each, side by side.
+TEST(Trial, ACrashIsPhysicalAnUnsafeLandingIsGentle) {
+  const auto model = ScenarioModel::load(std::string(MSH_SOURCE_DIR) +
+                                         "/tests/data/scenarios/arroyo-blind-landing.yaml");
+  TrialRequest req;
+  req.seed = model->spec().seed;
+  const TrialRecord gentle = run_trial(*model, req);
+  EXPECT_EQ(gentle.outcome, Outcome::kUnsafeLanding) << describe(gentle);
+  EXPECT_EQ(gentle.landing_verdict, "unsafe");
+  EXPECT_EQ(gentle.error.rfind("crash", 0), std::string::npos) << gentle.error;
+  EXPECT_TRUE(is_unsafe(gentle.outcome));
+
+  // Two rotors of the six cut 20 s into the flight: the vehicle falls.
+  for (const int rotor : {0, 3}) {
+    FaultInjection f;
+    f.component = "rotor";
+    f.index = rotor;
+    f.type = "off";
+    f.onset_s = 20.0;
+    req.overrides.faults.push_back(f);
+  }
+  const TrialRecord fall = run_trial(*model, req);
+  EXPECT_EQ(fall.outcome, Outcome::kCrash) << describe(fall);
+  const std::string reason = fall.error.substr(fall.error.find(": ") + 2);
+  const std::vector<std::string> physical = {"impact_speed", "horizontal_speed", "touchdown_tilt",
+                                             "rotor_strike", "body_strike",      "tipover"};
+  EXPECT_NE(std::find(physical.begin(), physical.end(), reason), physical.end()) << fall.error;
+  EXPECT_TRUE(is_unsafe(fall.outcome));
 }
 
 TEST(Trial, EveryStratifiedInjectionIsDeliveredInItsState) {
