@@ -95,7 +95,7 @@ if(TARGET msh AND TARGET msh-voxl2)
   set_tests_properties(hil.arroyo_battery_critical PROPERTIES LABELS hil TIMEOUT 200)
 
   add_test(NAME hil.arroyo_link_loss
-    COMMAND ${_hil_run} --speed 4 --duration 400 --link-kill-at 22 --link-kill-for 30
+    COMMAND ${_hil_run} --speed 4 --duration 400 --link-kill-at 45 --link-kill-for 30
             --expect landed_safe --companion-rc 0 --out ${_hil_dir}/hil_arroyo_link_loss
             --expect-log "Takeoff -> Mission on Success"
             --expect-log "event LinkLost monitor=link"
