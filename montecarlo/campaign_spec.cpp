@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include "engine/rng.hpp"
 #include "scenarios/yaml_checker.hpp"
@@ -11,7 +10,6 @@
 namespace msh::montecarlo {
 namespace {
 
-namespace fs = std::filesystem;
 using scenarios::YamlChecker;
 
 InjectionStates parse_states(const YamlChecker& yc, const YAML::Node& n, const std::string& what,
@@ -99,11 +97,8 @@ CampaignSpec load_campaign_spec(const std::string& path) {
   c.file = path;
   c.name = yc.need<std::string>(root, "name");
   c.description = yc.get<std::string>(root, "description", "");
-  const std::string rel = yc.need<std::string>(root, "scenario");
-  const fs::path sp =
-      fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(path).parent_path() / rel;
-  if (!fs::exists(sp)) yc.fail(root["scenario"], "scenario: file '" + sp.string() + "' not found");
-  c.scenario = fs::weakly_canonical(sp).string();
+  if (!root["scenario"]) yc.fail(root, "missing required key 'scenario'");
+  c.scenario = yc.existing_file(root["scenario"], "scenario");
   c.seed = yc.get<std::uint64_t>(root, "seed", 1);
   if (root["trials"]) {
     const double t = yc.number_in(root, "trials", 0, 1, 1e7);

@@ -11,11 +11,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string resolve(const YamlChecker& yc, const YAML::Node& node, const char* what) {
-  const std::string rel = yc.as<std::string>(node, what);
-  const fs::path p =
-      fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(yc.file()).parent_path() / rel;
-  if (!fs::exists(p)) yc.fail(node, std::string(what) + ": file '" + p.string() + "' not found");
-  return fs::weakly_canonical(p).string();
+  return yc.existing_file(node, what);
 }
 
 int rate(const YamlChecker& yc, const YAML::Node& map, const char* key, int fallback, int lo,

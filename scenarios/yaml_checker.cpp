@@ -58,4 +58,17 @@ double YamlChecker::number_in(const YAML::Node& map, const char* key, double fal
   return v;
 }
 
+std::string YamlChecker::existing_file(const YAML::Node& node, const char* what) const {
+  namespace fs = std::filesystem;
+  const std::string rel = as<std::string>(node, what);
+  const fs::path p =
+      fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(file_).parent_path() / rel;
+  std::error_code ec;
+  if (!fs::exists(p, ec) || ec)
+    fail(node, std::string(what) + ": file '" + p.string() + "' not found");
+  const fs::path canonical = fs::weakly_canonical(p, ec);
+  if (ec) fail(node, std::string(what) + ": cannot resolve '" + p.string() + "'");
+  return canonical.string();
+}
+
 }  // namespace msh::scenarios

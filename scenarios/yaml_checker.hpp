@@ -25,6 +25,10 @@ class YamlChecker {
 
   [[nodiscard]] const std::string& file() const { return file_; }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const;
+  /// `node` names a file, relative to this file's directory unless absolute: its canonical
+  /// path, or an error at `node` when it does not exist (a path the OS refuses, too long or
+  /// malformed, is reported the same way, never as a filesystem_error).
+  [[nodiscard]] std::string existing_file(const YAML::Node& node, const char* what) const;
   /// Requires `node` to be a map whose keys are all in `allowed`.
   void require_map(const YAML::Node& node, std::string_view what,
                    std::initializer_list<std::string_view> allowed) const;

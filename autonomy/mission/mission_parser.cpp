@@ -180,6 +180,10 @@ void load_json(std::string_view text, Doc* doc) {
     if (pos != std::string::npos) msg = msg.substr(pos);
     throw MissionError(
         {doc->source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": JSON " + msg});
+  } catch (const json::exception& e) {
+    // A document that parses but cannot be held (a number beyond double's range: found by
+    // fuzz_mission_plan); nlohmann reports no position for these.
+    throw MissionError({doc->source + ": JSON " + e.what()});
   }
   json_marks(text, doc);
 }
@@ -208,7 +212,8 @@ const char* kind(const json& j) {
 }
 
 std::string shown(const json& j) {
-  std::string s = j.dump();
+  // Invalid UTF-8 in the input is shown as U+FFFD, not thrown (found by fuzz_mission_plan).
+  std::string s = j.dump(-1, ' ', false, json::error_handler_t::replace);
   if (s.size() > 40) s = s.substr(0, 37) + "...";
   return std::string(kind(j)) + " " + s;
 }
@@ -958,7 +963,7 @@ std::string read_file(const std::string& path) {
 }
 
 std::string quote(const std::string& s) {
-  return json(s).dump();
+  return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 }  // namespace

@@ -141,6 +141,9 @@ TEST(CampaignSpec, WriterAndReaderKnowTheSameOutcomes) {
   EXPECT_EQ(written, reports::kOutcomeNames);
 }
 
+// A campaign naming a path the OS refuses (5000 characters).
+const std::string kTooLongPath = "name: x\nscenario: " + std::string(5000, 'g') + "\ntrials: 3\n";
+
 struct BadCase {
   const char* yaml;
   const char* expected;  // substring of the error
@@ -174,6 +177,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"name: x\nscenario: s.yaml\ntrials: 3\nbogus: 1\n",
                 ":4:1: campaign: unknown key 'bogus'"},
         BadCase{"name: x\nscenario: missing.yaml\ntrials: 3\n", "scenario: file"},
+        // A path the OS refuses (a 5000-character name): not found, not a filesystem_error
+        // (found by fuzz_scenario_yaml).
+        BadCase{kTooLongPath.c_str(), ":2:11: scenario: file"},
         BadCase{"name: x\nscenario: s.yaml\n", "missing required key 'trials'"},
         BadCase{"name: x\nscenario: s.yaml\nstrata:\n  states: {Init: 0, Land: 2}\n"
                 "  counts: {A: [1]}\n",

@@ -361,5 +361,21 @@ TEST(MissionParser, AllErrorsOfAFileAreReported) {
   }
 }
 
+// Found by fuzz_mission_plan: both ended in an exception other than MissionError.
+TEST(MissionParser, HostileBytesGiveAClearError) {
+  // Invalid UTF-8 where a number belongs: the message shows it, it does not throw on it.
+  try {
+    (void)MissionParser::parse_yaml("version: 1\nwaypoints:\n  - {x: \"a\xaa\", y: 2, z: 3}\n",
+                                    "m.yaml");
+    FAIL();
+  } catch (const MissionError& e) {
+    EXPECT_NE(std::string(e.what()).find("m.yaml:3:"), std::string::npos) << e.what();
+  }
+  // A number beyond double's range in JSON.
+  EXPECT_THROW((void)MissionParser::parse_qgc_plan("{\"fileType\": 3333e33333333333333}", "m.plan"),
+               MissionError);
+  EXPECT_THROW((void)MissionParser::parse_json("[1e999999999999]", "m.json"), MissionError);
+}
+
 }  // namespace
 }  // namespace msh::autonomy

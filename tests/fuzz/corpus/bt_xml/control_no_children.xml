@@ -1,0 +1,8 @@
+<root BTCPP_format="4">
+  <BehaviorTree ID="Main">
+    <Fallback>
+      <AlwaysSuccess/>
+      <ReactiveSequence/>
+    </Fallback>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,10 @@
+<root BTCPP_format="4">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Inverter>
+        <AlwaysSuccess/>
+        <AlwaysFailure/>
+      </Inverter>
+    </Sequence>
+  </BehaviorTree>
+</root>
