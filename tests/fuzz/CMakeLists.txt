@@ -43,6 +43,19 @@ if(TARGET msh_autonomy)
   msh_fuzzer(fuzz_bt_xml SOURCE fuzz_bt_xml.cpp INSTRUMENT ${_bt_sources} LIBS msh_autonomy)
 endif()
 
+if(TARGET msh_autonomy)
+  file(GLOB _fsm_sources ${CMAKE_SOURCE_DIR}/autonomy/fsm/*.cpp)
+  msh_fuzzer(fuzz_config_yaml SOURCE fuzz_config_yaml.cpp
+             INSTRUMENT ${CMAKE_SOURCE_DIR}/autonomy/params.cpp ${_fsm_sources}
+             LIBS msh_autonomy DEFINES MSH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
+
+if(TARGET msh_terrain)
+  find_package(GDAL CONFIG REQUIRED)  # the importer compiled in here includes GDAL's headers
+  msh_fuzzer(fuzz_dem SOURCE fuzz_dem.cpp INSTRUMENT ${CMAKE_SOURCE_DIR}/terrain/dem_importer.cpp
+             LIBS msh_terrain GDAL::GDAL)
+endif()
+
 if(TARGET msh_montecarlo AND TARGET msh_scenarios)
   msh_fuzzer(fuzz_scenario_yaml SOURCE fuzz_scenario_yaml.cpp
              INSTRUMENT ${CMAKE_SOURCE_DIR}/scenarios/scenario_spec.cpp
