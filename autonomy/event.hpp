@@ -18,11 +18,11 @@ enum class EventSource : std::uint8_t {
 
 /// An event routed by the Coordinator to the FSM. Names are the transition table's keys.
 struct Event {
-  std::string name;                         // e.g. "BatteryLow"
+  std::string name;  // e.g. "BatteryLow"
   EventSource source = EventSource::kOperator;
-  TimeNs stamp = 0;                         // when it was raised, Connector clock [ns]
-  double measurement = 0.0;                 // the value that caused it (SoC, sigma, ...)
-  std::string detail;                       // human-readable context
+  TimeNs stamp = 0;          // when it was raised, Connector clock [ns]
+  double measurement = 0.0;  // the value that caused it (SoC, sigma, ...)
+  std::string detail;        // human-readable context
 };
 
 /// Names of the events the shipped autonomy knows. The transition table may only use these

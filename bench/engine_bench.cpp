@@ -41,26 +41,30 @@ BENCHMARK(BM_SchedulerOneShotEvent);
 
 void BM_RngU64(benchmark::State& state) {
   Rng rng(1);
-  for (auto _ : state) benchmark::DoNotOptimize(rng.next_u64());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(rng.next_u64());
 }
 BENCHMARK(BM_RngU64);
 
 void BM_RngUniform(benchmark::State& state) {
   Rng rng(1);
-  for (auto _ : state) benchmark::DoNotOptimize(rng.uniform());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(rng.uniform());
 }
 BENCHMARK(BM_RngUniform);
 
 void BM_RngNormal(benchmark::State& state) {
   Rng rng(1);
-  for (auto _ : state) benchmark::DoNotOptimize(rng.normal());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(rng.normal());
 }
 BENCHMARK(BM_RngNormal);
 
 void BM_TraceSample(benchmark::State& state) {
   msh::engine::Trace trace;
   std::int64_t t = 0;
-  for (auto _ : state) trace.sample(SimTime::from_ns(++t), "vehicle", "z", 1.5);
+  for (auto _ : state)
+    trace.sample(SimTime::from_ns(++t), "vehicle", "z", 1.5);
   benchmark::DoNotOptimize(trace.digest());
 }
 BENCHMARK(BM_TraceSample);

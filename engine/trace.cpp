@@ -34,8 +34,8 @@ void Trace::event(SimTime t, std::string_view source, std::string_view name,
   hash_.str(detail);
   ++count_;
   if (keep_records_) {
-    records_.push_back(Record{t, Kind::kEvent, std::string(source), std::string(name),
-                              std::string(detail), 0.0});
+    records_.push_back(
+        Record{t, Kind::kEvent, std::string(source), std::string(name), std::string(detail), 0.0});
   }
 }
 

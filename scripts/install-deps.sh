@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs, from Debian's packages, whatever msh needs and is missing.
 # Idempotent: checks with dpkg-query first and calls apt only when something is missing.
-# Usage: scripts/install-deps.sh [--with-browser] [--with-cross]
+# Usage: scripts/install-deps.sh [--with-browser] [--with-clang] [--with-cross]
+#   --with-clang: Debian's Clang 14 with its sanitizer/libFuzzer runtime and clang-format (the
+#   `clang` preset, the fuzzers and the format check of .ci/run).
 #   --with-cross: also scripts/install-cross.sh (the aarch64 cross toolchain, qemu-user and the
 #   arm64 libraries msh-voxl2 links), after the native packages.
 set -euo pipefail
@@ -16,6 +18,7 @@ with_cross=0
 for arg in "$@"; do
   case "$arg" in
     --with-browser) pkgs+=(chromium) ;;
+    --with-clang) pkgs+=(clang-14 libclang-rt-14-dev clang-format-14) ;;
     --with-cross) with_cross=1 ;;
     *) echo "install-deps.sh: unknown option '$arg'" >&2; exit 2 ;;
   esac

@@ -2,4 +2,6 @@
 // build_rules.autonomy_cannot_include_engine passes only if this fails to compile.
 #include "engine/sim_time.hpp"
 
-int autonomy_include_violation() { return static_cast<int>(msh::engine::SimTime().ns()); }
+int autonomy_include_violation() {
+  return static_cast<int>(msh::engine::SimTime().ns());
+}

@@ -18,7 +18,8 @@ TEST(Rng, GoldenValuesSeed0) {
   const std::uint64_t expected[] = {0x99ec5f36cb75f2b4ULL, 0xbf6e1f784956452aULL,
                                     0x1a5f849d4933e6e0ULL, 0x6aa594f1262d2d2cULL,
                                     0xbba5ad4a1f842e59ULL};
-  for (std::uint64_t e : expected) EXPECT_EQ(rng.next_u64(), e);
+  for (std::uint64_t e : expected)
+    EXPECT_EQ(rng.next_u64(), e);
 }
 
 TEST(Rng, GoldenValuesSeed42) {
@@ -26,7 +27,8 @@ TEST(Rng, GoldenValuesSeed42) {
   const std::uint64_t expected[] = {0x15780b2e0c2ec716ULL, 0x6104d9866d113a7eULL,
                                     0xae17533239e499a1ULL, 0xecb8ad4703b360a1ULL,
                                     0xfde6dc7fe2ec5e64ULL};
-  for (std::uint64_t e : expected) EXPECT_EQ(rng.next_u64(), e);
+  for (std::uint64_t e : expected)
+    EXPECT_EQ(rng.next_u64(), e);
 }
 
 TEST(Rng, SplitMixFirstOutputMatchesPublishedValue) {
@@ -49,7 +51,8 @@ TEST(Rng, DeriveSeedNoCollisionsOverAMillionIndicesAndStreams) {
   std::vector<std::uint64_t> seeds;
   seeds.reserve(3000000);
   for (std::uint64_t i = 0; i < 1000000; ++i) {
-    for (std::uint64_t s = 1; s <= 3; ++s) seeds.push_back(derive_seed(12345, i, s));
+    for (std::uint64_t s = 1; s <= 3; ++s)
+      seeds.push_back(derive_seed(12345, i, s));
   }
   std::sort(seeds.begin(), seeds.end());
   EXPECT_EQ(std::adjacent_find(seeds.begin(), seeds.end()), seeds.end());
@@ -107,7 +110,8 @@ TEST(Rng, ExponentialMoments) {
 TEST(Rng, BernoulliRate) {
   Rng rng(5);
   int hits = 0;
-  for (int i = 0; i < kDraws; ++i) hits += rng.bernoulli(0.3) ? 1 : 0;
+  for (int i = 0; i < kDraws; ++i)
+    hits += rng.bernoulli(0.3) ? 1 : 0;
   EXPECT_NEAR(hits / static_cast<double>(kDraws), 0.3, 0.002);
 }
 
@@ -120,7 +124,8 @@ TEST(Rng, UniformIntIsUnbiasedAndInRange) {
     ASSERT_LE(v, 3);
     ++counts[static_cast<std::size_t>(v + 3)];
   }
-  for (int c : counts) EXPECT_NEAR(c, 100000, 1500);
+  for (int c : counts)
+    EXPECT_NEAR(c, 100000, 1500);
   EXPECT_THROW(rng.uniform_index(0), std::invalid_argument);
   EXPECT_THROW(rng.uniform_int(2, 1), std::invalid_argument);
 }
@@ -129,7 +134,8 @@ TEST(Rng, ChooseWeighted) {
   Rng rng(8);
   const double w[] = {1.0, 0.0, 3.0};
   std::vector<int> counts(3, 0);
-  for (int i = 0; i < 400000; ++i) ++counts[rng.choose_weighted(w)];
+  for (int i = 0; i < 400000; ++i)
+    ++counts[rng.choose_weighted(w)];
   EXPECT_EQ(counts[1], 0);
   EXPECT_NEAR(counts[0] / 400000.0, 0.25, 0.004);
   EXPECT_NEAR(counts[2] / 400000.0, 0.75, 0.004);
