@@ -60,7 +60,7 @@ class Coordinator::Relay final : public fsm::FsmObserver {
 };
 
 Coordinator::Coordinator(const std::string& config_path, Connector& connector,
-                         const ParameterServer& params, MissionPlan plan, Options options)
+                         const ParameterServer& params, MissionPlan plan, const Options& options)
     : table_(fsm::TransitionTable::load_file(config_path)),
       connector_(connector),
       config_(CoordinatorConfig::from_params(params)),

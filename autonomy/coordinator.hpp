@@ -94,7 +94,7 @@ class Coordinator {
   /// been declared (see default_parameters). Throws fsm::ConfigError, bt::LoadError,
   /// ParamError or std::invalid_argument on bad input.
   Coordinator(const std::string& config_path, Connector& connector, const ParameterServer& params,
-              MissionPlan plan, Options options = {});
+              MissionPlan plan, const Options& options = {});
   Coordinator(const Coordinator&) = delete;
   Coordinator& operator=(const Coordinator&) = delete;
   Coordinator(Coordinator&&) = delete;

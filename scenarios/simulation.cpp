@@ -460,10 +460,8 @@ class Simulation final : public autonomy::CoordinatorObserver {
                    (rec_.intended_state.empty() ? std::string("time") : rec_.intended_state) +
                    (rec_.injected_state.empty() ? std::string(" (never applied)")
                                                 : " (applied in " + rec_.injected_state + ")");
-    } else if (timed_out || !coordinator_->finished()) {
-      rec_.outcome = Outcome::kHung;
-    } else if (airborne_ && !on_ground) {
-      rec_.outcome = Outcome::kHung;  // final state reached in the air
+    } else if (timed_out || !coordinator_->finished() || (airborne_ && !on_ground)) {
+      rec_.outcome = Outcome::kHung;  // no final state in time, or one reached in the air
     } else if (emergency_) {
       rec_.outcome = Outcome::kEmergencyLanded;
     } else if (reached == plan_.waypoints.size() && reached > 0) {

@@ -18,7 +18,7 @@ with_cross=0
 for arg in "$@"; do
   case "$arg" in
     --with-browser) pkgs+=(chromium) ;;
-    --with-clang) pkgs+=(clang-14 libclang-rt-14-dev clang-format-14) ;;
+    --with-clang) pkgs+=(clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14) ;;
     --with-cross) with_cross=1 ;;
     *) echo "install-deps.sh: unknown option '$arg'" >&2; exit 2 ;;
   esac

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace msh::terrain {
 
@@ -12,7 +13,7 @@ Heightmap::Heightmap(int cols, int rows, double resolution, Eigen::Vector2d orig
     : cols_(cols),
       rows_(rows),
       resolution_(resolution),
-      origin_(origin),
+      origin_(std::move(origin)),
       heights_(std::move(heights)) {
   if (cols < 2 || rows < 2) throw std::invalid_argument("Heightmap: need at least 2x2 cells");
   if (!(resolution > 0.0) || !std::isfinite(resolution)) {

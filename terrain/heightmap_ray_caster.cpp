@@ -381,7 +381,7 @@ HeightmapRayCaster::BlockStart HeightmapRayCaster::block_start(const Origin& org
 RayHit HeightmapRayCaster::traverse(const Origin& org, const Eigen::Vector3d& d, double ix,
                                     double iy, double iz, double t0, double t1,
                                     const BlockStart& start) const {
-  const RayHit none;
+  RayHit none;  // not const: returned by value, it can be moved
   const Eigen::Vector3d& origin = org.p;
   const Heightmap& hm = heightmap_;
   const double res = hm.resolution();

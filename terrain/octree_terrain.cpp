@@ -91,7 +91,7 @@ namespace {
 void surface_range(const Heightmap& hm, double x0, double x1, double y0, double y1, double* zmin,
                    double* zmax) {
   const double res = hm.resolution();
-  const Eigen::Vector2d o = hm.origin();
+  const Eigen::Vector2d& o = hm.origin();
   double xs[64];
   double ys[64];
   int nx = 0;

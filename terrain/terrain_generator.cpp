@@ -260,6 +260,7 @@ Terrain TerrainGenerator::generate(std::uint64_t seed) const {
     wl *= 0.5;
   }
   std::vector<LatticeTable> tables;
+  tables.reserve(octaves.size());
   const Eigen::Vector2d far = origin + Eigen::Vector2d(cols - 1, rows - 1) * p.resolution;
   for (const Octave& o : octaves) {
     tables.push_back(lattice_table(

@@ -10,9 +10,7 @@ namespace msh::vehicle {
 
 bool FaultTable::supported(FaultComponent c, FaultType t) {
   switch (c) {
-    case FaultComponent::kRotor:
-      return t == FaultType::kOff || t == FaultType::kStuck || t == FaultType::kDegraded ||
-             t == FaultType::kNoisy;
+    case FaultComponent::kRotor:  // the rotor and the battery support the same faults
     case FaultComponent::kBattery:
       return t == FaultType::kOff || t == FaultType::kStuck || t == FaultType::kDegraded ||
              t == FaultType::kNoisy;

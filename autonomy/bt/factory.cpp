@@ -499,17 +499,19 @@ void Factory::register_builder(NodeManifest manifest, NodeBuilder builder) {
 void Factory::register_simple_action(const std::string& id, SimpleTickFunctor tick,
                                      PortsList ports) {
   NodeManifest m{id, NodeCategory::kAction, std::move(ports), {}, {}};
-  register_builder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
-    return std::unique_ptr<TreeNode>(std::make_unique<SimpleActionNode>(name, config, tick));
-  });
+  register_builder(
+      std::move(m), [tick = std::move(tick)](const std::string& name, const NodeConfig& config) {
+        return std::unique_ptr<TreeNode>(std::make_unique<SimpleActionNode>(name, config, tick));
+      });
 }
 
 void Factory::register_simple_condition(const std::string& id, SimpleTickFunctor tick,
                                         PortsList ports) {
   NodeManifest m{id, NodeCategory::kCondition, std::move(ports), {}, {}};
-  register_builder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
-    return std::unique_ptr<TreeNode>(std::make_unique<SimpleConditionNode>(name, config, tick));
-  });
+  register_builder(
+      std::move(m), [tick = std::move(tick)](const std::string& name, const NodeConfig& config) {
+        return std::unique_ptr<TreeNode>(std::make_unique<SimpleConditionNode>(name, config, tick));
+      });
 }
 
 void Factory::set_leaf_outcomes(const std::string& id, LeafOutcomes outcomes) {

@@ -1,11 +1,13 @@
 #include "autonomy/fsm/bt_analyzer.hpp"
 
+#include <utility>
+
 #include "autonomy/bt/outcomes.hpp"
 
 namespace msh::autonomy::fsm {
 
 TreeAnalyzer make_bt_analyzer(std::function<void(bt::Factory&)> register_nodes) {
-  return [register_nodes](const StateSpec& spec) {
+  return [register_nodes = std::move(register_nodes)](const StateSpec& spec) {
     TreeAnalysis a;
     try {
       bt::Factory factory;

@@ -190,11 +190,10 @@ MissionStats MissionPlan::statistics(const StatsOptions& options,
       if (const auto* sci = std::get_if<ScienceTask>(&t.payload)) {
         hover += sci->duration_s;
       } else if (const auto* srch = std::get_if<LandingSiteSearchTask>(&t.payload)) {
-        const Eigen::Vector3d back = pos;
         std::vector<Eigen::Vector3d> path{pos};
         const auto pattern = search_pattern(*srch, pos);
         path.insert(path.end(), pattern.begin(), pattern.end());
-        path.push_back(back);
+        path.push_back(pos);  // and back
         for (std::size_t k = 1; k < path.size(); ++k) {
           const Eigen::Vector3d d = path[k] - path[k - 1];
           st.horizontal_m += std::hypot(d.x(), d.y());
