@@ -92,6 +92,8 @@ class FlightController {
   [[nodiscard]] const LandDetector& land_detector() const { return land_; }
   [[nodiscard]] const FcStatus& status() const { return status_; }
   [[nodiscard]] const std::string& last_rejection() const { return last_rejection_; }
+  /// The latest setpoint received (world frame), whatever the mode.
+  [[nodiscard]] const Setpoint& offboard_setpoint() const { return offboard_sp_; }
   [[nodiscard]] engine::SimTime now() const { return now_; }
   [[nodiscard]] double hover_thrust() const { return hover_thrust_; }
   /// Events since the last call (the owner moves them into the trace).
