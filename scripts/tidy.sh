@@ -20,4 +20,10 @@ print("\n".join(files))
 PY
 n=$(wc -l < "$build/tidy-files.txt")
 echo "tidy.sh: $n sources"
-xargs -P "$(nproc)" -n 4 clang-tidy-14 -p "$build" --quiet < "$build/tidy-files.txt" 2>/dev/null
+# clang-tidy's own "N warnings generated" chatter goes to stderr: kept in a log, not printed.
+if ! xargs -P "$(nproc)" -n 4 clang-tidy-14 -p "$build" --quiet < "$build/tidy-files.txt" \
+    2> "$build/tidy-stderr.log"; then
+  echo "tidy.sh: clang-tidy found the diagnostics above (or failed: see $build/tidy-stderr.log)" >&2
+  exit 1
+fi
+echo "tidy.sh: clean"
