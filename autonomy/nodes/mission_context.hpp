@@ -43,9 +43,11 @@ struct MissionNodeConfig {
   // PreChecks' RotorSpinUpTest: after arming, PX4 holds the rotors at idle for
   // COM_SPOOLUP_TIME (default 1.0 s) before any motion; the test then compares each rotor's
   // measured speed with its command for spinup_check_s.
-  double spinup_time_s = 1.0;     // [s]
-  double spinup_check_s = 1.0;    // [s]
-  double spinup_tolerance = 0.1;  // |measured - commanded| / commanded at most [-]
+  double spinup_time_s = 1.0;   // [s]
+  double spinup_check_s = 1.0;  // [s]
+  // |measured - commanded| / commanded at most: half the Healthguard's in-flight 20 %
+  // speed-error trip, as a rotor at idle on the ground has no load to excuse (our choice) [-].
+  double spinup_tolerance = 0.1;
 
   /// Declares every `autonomy.nodes.*` parameter with its default and range.
   static void declare_parameters(ParameterServer* params);

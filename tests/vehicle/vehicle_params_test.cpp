@@ -53,6 +53,23 @@ TEST(VehicleParams, BadValuesAreErrorsWithPlace) {
                ParamError);
 }
 
+TEST(VehicleParams, WarmUpTimesMustNotBeNegative) {
+  auto p = load_vehicle_params(preset_path(MSH_SOURCE_DIR, "msh_hexacopter"));
+  EXPECT_DOUBLE_EQ(p.estimator.init_time, 2.0);
+  EXPECT_DOUBLE_EQ(p.lrf.startup_time, 0.5);
+  for (const char* bad : {"estimator:\n  init_time: -1\n", "lrf:\n  startup_time: -0.5\n"}) {
+    try {
+      apply_vehicle_overrides(&p, YAML::Load(bad), "s.yaml");
+      FAIL() << bad;
+    } catch (const ParamError& e) {
+      const std::string key =
+          std::string(bad).substr(0, 3) == "est" ? "estimator.init_time" : "lrf.startup_time";
+      EXPECT_NE(std::string(e.what()).find("s.yaml:2:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(VehicleParams, OverridesMergeAndValidate) {
   auto p = load_vehicle_params(preset_path(MSH_SOURCE_DIR, "msh_hexacopter"));
   const double radius = p.rotor.radius;
