@@ -38,7 +38,8 @@ endif()
 #                                without depth frames; --max-time ends it, then AUTO.LAND)
 #   hil.arroyo_aarch64           the aarch64 msh-voxl2 under qemu-aarch64, 4x real time, to
 #                                Terminate and a safe landing
-#   hil.arroyo_battery_critical  three battery cells lost mid-mission: BatteryCritical ->
+#   hil.arroyo_battery_critical  two battery cells lost at 38 s (Mission runs ~31-57 s at
+#                                4x; the 2 s debounce is 8 s of it): BatteryCritical ->
 #                                EmergencyLand -> Terminate, landed safe
 #   hil.arroyo_link_loss         the link dead for 30 s mid-mission: the FC's offboard-loss
 #                                failsafe lands the vehicle, the companion's Healthguard raises
@@ -81,7 +82,7 @@ if(TARGET msh AND TARGET msh-voxl2)
   set_tests_properties(hil.arroyo_aarch64 PROPERTIES LABELS hil TIMEOUT 300 SKIP_RETURN_CODE 77)
 
   add_test(NAME hil.arroyo_battery_critical
-    COMMAND ${_hil_run} --speed 4 --duration 400 --fault battery:off:3:20
+    COMMAND ${_hil_run} --speed 4 --duration 400 --fault battery:off:2:38
             --expect landed_safe --companion-rc 0 --out ${_hil_dir}/hil_arroyo_battery_critical
             --expect-log "Takeoff -> Mission on Success"
             --expect-log "event BatteryCritical monitor=battery.voltage"
