@@ -3,12 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "autonomy/coordinator.hpp"
 #include "engine/rng.hpp"
@@ -16,6 +13,7 @@
 #include "scenarios/plan_generator.hpp"
 #include "scenarios/sim_connector.hpp"
 #include "scenarios/transition_oracle.hpp"
+#include "scenarios/trial_builder.hpp"
 #include "vehicle/vehicle_sim.hpp"
 
 namespace msh::scenarios {
@@ -76,7 +74,9 @@ class Simulation final : public autonomy::CoordinatorObserver {
         trace_(trace),
         oracle_(model.expected_fsm(),
                 // An event must cause its transition within two autonomy periods.
-                2 * (1000000000LL / spec_.rates.autonomy_hz) + 1) {
+                2 * (1000000000LL / spec_.rates.autonomy_hz) + 1),
+        physics_clock_(spec_.rates.physics_hz),
+        truth_(terrain_->terrain.heightmap) {
     build_vehicle();
     build_autonomy();
     schedule();
@@ -165,60 +165,23 @@ class Simulation final : public autonomy::CoordinatorObserver {
 
  private:
   void build_vehicle() {
-    vehicle::VehicleSimConfig cfg;
-    cfg.params = model_.vehicle_params();
     const auto& o = req_.overrides;
-    engine::Rng wind_rng(
-        engine::derive_seed(req_.seed, 0, static_cast<std::uint64_t>(engine::Stream::kWind)));
-    const double wind = o.wind_mps.value_or(spec_.wind_mps);
-    const double dir = wind_rng.uniform(0.0, 2.0 * std::numbers::pi);
-    cfg.params.wind.mean_W = {wind * std::cos(dir), wind * std::sin(dir), 0.0};
-    cfg.params.wind.gust_sigma = spec_.gust_mps;
-    if (o.battery_capacity_scale) {
-      cfg.params.battery.capacity_ah *= *o.battery_capacity_scale;
-      cfg.params.battery.exp_capacity_ah *= *o.battery_capacity_scale;
-      cfg.params.battery.nominal_capacity_ah *= *o.battery_capacity_scale;
-    }
-    cfg.params.battery.initial_soc = o.initial_soc.value_or(spec_.initial_soc);
-    if (o.sensor_noise_scale) {
-      const double s = *o.sensor_noise_scale;
-      cfg.params.lrf.noise_sigma *= s;
-      cfg.params.lrf.noise_per_m *= s;
-      cfg.params.camera.range_sigma_per_m *= s;
-      cfg.params.estimator.velocity_noise *= s;
-    }
-    cfg.campaign_seed = req_.seed;
-    cfg.trial_index = 0;
-    cfg.start_p_W = terrain_->home_W;
-    cfg.start_on_ground = true;
-    cfg.terrain = terrain_->ode.get();
     const auto& faults = o.faults.empty() ? spec_.faults : o.faults;
-    for (const auto& f : faults) {
-      if (f.component == "link") {
-        link_loss_at_ = SimTime::from_seconds(f.onset_s);
-      } else {
-        vehicle::Fault vf;
-        vf.component = vehicle::FaultTable::parse_component(f.component);
-        vf.type = vehicle::FaultTable::parse_type(f.type);
-        vf.index = vf.component == vehicle::FaultComponent::kRotor ? f.index : -1;
-        vf.onset = SimTime::from_seconds(f.onset_s);
-        vf.magnitude = f.magnitude;
-        cfg.faults.add(vf);
-      }
-      if (rec_.fault_kind.empty()) {
-        rec_.fault_kind = f.component + "." + f.type;
-        rec_.fault_onset_s = f.onset_s;
-        rec_.fault_magnitude = f.magnitude;
-        fault_component_ = f.component;
-        fault_onset_ = SimTime::from_seconds(f.onset_s);
-        rec_.detected = expected_events(f.component).empty() ? -1 : 0;
-      }
+    TrialVehicle tv = build_trial_vehicle(model_, *terrain_, req_.seed, o, faults);
+    for (const auto& f : faults) {  // the first listed fault is the one the trial records
+      rec_.fault_kind = f.component + "." + f.type;
+      rec_.fault_onset_s = f.onset_s;
+      rec_.fault_magnitude = f.magnitude;
+      fault_component_ = f.component;
+      fault_onset_ = SimTime::from_seconds(f.onset_s);
+      rec_.detected = expected_events(f.component).empty() ? -1 : 0;
+      break;
     }
-    vehicle_ = std::make_unique<vehicle::VehicleSim>(cfg);
+    vehicle_ = std::make_unique<vehicle::VehicleSim>(tv.config);
     if (req_.truth_report_offset) vehicle_->set_truth_report_offset(*req_.truth_report_offset);
     vehicle_->set_trace(trace_);
     conn_ = std::make_unique<SimConnector>(vehicle_.get(), terrain_->home_W);
-    conn_->set_link_loss(link_loss_at_);
+    conn_->set_link_loss(tv.link_loss_at);
   }
 
   void build_autonomy() {
@@ -254,11 +217,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
   void schedule() {
     const auto& r = spec_.rates;
     sched_.add_periodic("physics", Period::hz(r.physics_hz), kPhasePhysics, [this](SimTime now) {
-      const SimTime dt =
-          now - last_physics_ +
-          (first_physics_ ? SimTime::from_ns(1000000000 / spec_.rates.physics_hz) : SimTime());
-      first_physics_ = false;
-      last_physics_ = now;
+      const SimTime dt = physics_clock_.step_at(now);
       if (dt.ns() > 0) vehicle_->step_physics(dt);
       track_truth();
     });
@@ -339,12 +298,10 @@ class Simulation final : public autonomy::CoordinatorObserver {
         rec_.intended_state.empty() || rec_.intended_state == rec_.injected_state ? 1 : 0;
   }
 
-  // Ground-truth bookkeeping at physics rate: distance, waypoints reached, airborne.
+  // Ground-truth bookkeeping at physics rate: distance, airborne (TruthTracker), waypoints.
   void track_truth() {
     const vehicle::TruthState& t = vehicle_->truth();
-    if (have_last_p_) distance_ += (t.p_W - last_p_).head<2>().norm();
-    last_p_ = t.p_W;
-    have_last_p_ = true;
+    truth_.update(t);
     const Eigen::Vector3d p_home = t.p_W - terrain_->home_W;
     if (reached_at_.size() != plan_.waypoints.size())
       reached_at_.assign(plan_.waypoints.size(), std::nullopt);
@@ -366,8 +323,6 @@ class Simulation final : public autonomy::CoordinatorObserver {
       }
       if (reached) reached_at_[next_wp_++] = vehicle_->now();
     }
-    const double agl = t.p_W.z() - terrain_->terrain.heightmap.height_at(t.p_W.x(), t.p_W.y());
-    if (agl > 1.0) airborne_ = true;
   }
 
   void judge_health_event(const autonomy::Event& e, SimTime t) {
@@ -396,7 +351,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
     if (coordinator_->finished()) {
       // The autonomy is done; let the flight controller finish (auto-disarm) for a few seconds.
       if (!finished_at_) finished_at_ = now;
-      const bool settled = !vehicle_->fc().armed() || !airborne_;
+      const bool settled = !vehicle_->fc().armed() || !truth_.airborne();
       if (settled || now - *finished_at_ > SimTime::from_whole_seconds(60)) done_ = true;
     }
   }
@@ -413,7 +368,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
     s.est_x = e.p_W.x();
     s.est_y = e.p_W.y();
     s.est_z = e.p_W.z();
-    s.agl = t.p_W.z() - terrain_->terrain.heightmap.height_at(t.p_W.x(), t.p_W.y());
+    s.agl = truth_.agl(t.p_W);
     const vehicle::BatteryTruth bat = vehicle_->battery_truth();
     s.soc = bat.state_of_charge;
     s.voltage = bat.voltage;
@@ -431,43 +386,38 @@ class Simulation final : public autonomy::CoordinatorObserver {
     for (const auto& f : oracle_.findings()) {
       rec_.events.push_back({rec_.sim_time_s, "oracle", "IncorrectTransition", state_, f});
     }
-    rec_.distance_flown_m = distance_;
+    rec_.distance_flown_m = truth_.distance_m();
     rec_.energy_used_wh = vehicle_->battery_truth().energy_drawn_j / 3600.0;
     std::size_t reached = 0;
     for (const auto& r : reached_at_)
       reached += r ? 1 : 0;
     rec_.mission_completion =
         plan_.waypoints.empty() ? 0.0 : static_cast<double>(reached) / plan_.waypoints.size();
-    const bool on_ground = !airborne_ || contact.touchdowns > 0;
-    bool safe_site = true;
-    if (airborne_ && contact.touchdowns > 0) {
+    const bool airborne = truth_.airborne();
+    if (airborne && contact.touchdowns > 0) {
       rec_.landing_x = contact.touchdown_p_W.x();
       rec_.landing_y = contact.touchdown_p_W.y();
-      safe_site = terrain_->hazard->is_safe(rec_.landing_x, rec_.landing_y);
-      rec_.landing_verdict = safe_site ? "safe" : "unsafe";
     }
-    // Physical harm first (it happened, whatever the trial was for), then whether the trial
-    // tested what it was meant to, then how it ended.
-    if (contact.crashed) {
-      rec_.outcome = Outcome::kCrash;
-      rec_.error = "crash: " + contact.crash_reason;
-    } else if (!safe_site) {
-      rec_.outcome = Outcome::kUnsafeLanding;
+    AutonomyEnd end;
+    end.injection_delivered = rec_.delivered != 0;
+    end.finished = coordinator_->finished();
+    end.timed_out = timed_out;
+    end.emergency = emergency_;
+    end.plan_done = reached == plan_.waypoints.size() && reached > 0;
+    const OutcomeVerdict v = classify_outcome(contact, airborne, *terrain_->hazard, &end);
+    rec_.outcome = v.outcome;
+    if (airborne && contact.touchdowns > 0) {
+      rec_.landing_verdict = v.outcome == Outcome::kUnsafeLanding ? "unsafe" : "safe";
+    }
+    if (v.outcome == Outcome::kCrash) {
+      rec_.error = "crash: " + v.detail;
+    } else if (v.outcome == Outcome::kUnsafeLanding) {
       rec_.error = "gentle touchdown on ground the truth hazard map marks unsafe";
-    } else if (rec_.delivered == 0) {
-      rec_.outcome = Outcome::kInvalid;
+    } else if (v.outcome == Outcome::kInvalid) {
       rec_.error = "injected " + rec_.injected_event + " was not delivered in " +
                    (rec_.intended_state.empty() ? std::string("time") : rec_.intended_state) +
                    (rec_.injected_state.empty() ? std::string(" (never applied)")
                                                 : " (applied in " + rec_.injected_state + ")");
-    } else if (timed_out || !coordinator_->finished() || (airborne_ && !on_ground)) {
-      rec_.outcome = Outcome::kHung;  // no final state in time, or one reached in the air
-    } else if (emergency_) {
-      rec_.outcome = Outcome::kEmergencyLanded;
-    } else if (reached == plan_.waypoints.size() && reached > 0) {
-      rec_.outcome = Outcome::kCompleted;
-    } else {
-      rec_.outcome = Outcome::kLandedEarly;
     }
     trace_->event(sched_.now(), "trial", "outcome", outcome_name(rec_.outcome));
     rec_.digest = engine::digest_hex(trace_->digest());
@@ -481,6 +431,8 @@ class Simulation final : public autonomy::CoordinatorObserver {
   engine::Trace* trace_;
   TransitionOracle oracle_;
   engine::Scheduler sched_;
+  PhysicsClock physics_clock_;
+  TruthTracker truth_;
   std::unique_ptr<vehicle::VehicleSim> vehicle_;
   std::unique_ptr<SimConnector> conn_;
   std::unique_ptr<autonomy::Coordinator> coordinator_;
@@ -494,18 +446,11 @@ class Simulation final : public autonomy::CoordinatorObserver {
   bool nav_dead_reckoning_ = false;
   bool nav_trusted_ = false;
   SimTime state_entered_;
-  SimTime last_physics_;
-  bool first_physics_ = true;
   SimTime next_series_;
-  SimTime link_loss_at_ = SimTime::max();
   std::string fault_component_;
   SimTime fault_onset_ = SimTime::max();
   std::vector<std::optional<SimTime>> reached_at_;
   std::size_t next_wp_ = 0;
-  Eigen::Vector3d last_p_ = Eigen::Vector3d::Zero();
-  bool have_last_p_ = false;
-  double distance_ = 0.0;
-  bool airborne_ = false;
   bool emergency_ = false;
   bool done_ = false;
   std::optional<SimTime> finished_at_;

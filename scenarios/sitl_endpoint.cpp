@@ -19,6 +19,7 @@
 #include "hardware/mavlink/px4_modes.hpp"
 #include "hardware/mavlink/transport.hpp"
 #include "hardware/mavlink/udp_transport.hpp"
+#include "scenarios/trial_builder.hpp"
 #include "vehicle/vehicle_sim.hpp"
 
 namespace msh::scenarios {
@@ -57,8 +58,6 @@ constexpr std::uint8_t kBatteryFunctionAll = 1;
 constexpr std::uint8_t kBatteryTypeLion = 3;
 // MAV_DISTANCE_SENSOR_LASER (common.xml).
 constexpr std::uint8_t kDistanceSensorLaser = 0;
-// Height above ground above which the vehicle counts as having flown (as the Simulation).
-constexpr double kTookOffAgl = 1.0;  // [m]
 
 std::uint32_t boot_ms(SimTime t) {
   return static_cast<std::uint32_t>(static_cast<std::uint64_t>(t.ns() / 1000000) & 0xFFFFFFFFULL);
@@ -218,20 +217,6 @@ std::string json_escape(const std::string& s) {
   return out;
 }
 
-std::string hazard_flags(std::uint8_t flags) {
-  std::string s;
-  auto add = [&](std::uint8_t bit, const char* name) {
-    if ((flags & bit) == 0) return;
-    if (!s.empty()) s += "+";
-    s += name;
-  };
-  add(terrain::kHazardSlope, "slope");
-  add(terrain::kHazardRoughness, "roughness");
-  add(terrain::kHazardRock, "rock");
-  add(terrain::kHazardOutside, "outside_map");
-  return s;
-}
-
 void check_rate(int hz, const char* what) {
   if (hz <= 0 || hz > 100000) {
     throw std::invalid_argument(std::string("sitl: ") + what + " rate " + std::to_string(hz) +
@@ -299,7 +284,7 @@ std::string SitlVerdict::to_json() const {
     std::snprintf(num, sizeof num, "[%.3f,%.3f,%.3f]", v.x(), v.y(), v.z());
     j += num;
   };
-  str("outcome", outcome);
+  str("outcome", outcome_name(outcome));
   str("detail", detail);
   dbl("sim_time_s", sim_time_s);
   boolean("armed", armed);
@@ -318,6 +303,7 @@ std::string SitlVerdict::to_json() const {
   u64("bad_frames", bad_frames);
   u64("commands", commands);
   u64("setpoints", setpoints);
+  u64("setpoints_rejected", setpoints_rejected);
   str("digest", digest);
   j += "}";
   return j;
@@ -333,6 +319,8 @@ struct SitlEndpoint::Impl {
         spec(model->spec()),
         terrain(model->terrain()),
         trace(true),
+        physics_clock(spec.rates.physics_hz),
+        truth(terrain->terrain.heightmap),
         channel(std::move(transport), c.system_id, c.component_id) {
     const auto& r = spec.rates;
     if (config.state_hz == 0) config.state_hz = r.telemetry_hz;
@@ -356,39 +344,14 @@ struct SitlEndpoint::Impl {
   }
 
   void build_vehicle() {
-    vehicle::VehicleSimConfig cfg;
-    cfg.params = model->vehicle_params();
-    // Wind as `msh run` draws it for the same seed (direction from the wind stream).
-    const std::uint64_t seed = config.seed.value_or(spec.seed);
-    engine::Rng wind_rng(
-        engine::derive_seed(seed, 0, static_cast<std::uint64_t>(engine::Stream::kWind)));
-    const double dir = wind_rng.uniform(0.0, 2.0 * std::numbers::pi);
-    cfg.params.wind.mean_W = {spec.wind_mps * std::cos(dir), spec.wind_mps * std::sin(dir), 0.0};
-    cfg.params.wind.gust_sigma = spec.gust_mps;
-    cfg.params.battery.initial_soc = spec.initial_soc;
-    cfg.campaign_seed = seed;
-    cfg.trial_index = 0;
-    cfg.start_p_W = terrain->home_W;
-    cfg.start_on_ground = true;
-    cfg.terrain = terrain->ode.get();
+    // As `msh run` builds it for the same seed, with the session's faults added.
     std::vector<FaultInjection> faults = spec.faults;
     faults.insert(faults.end(), config.faults.begin(), config.faults.end());
-    for (const auto& f : faults) {
-      if (f.component == "link") {
-        if (!config.link_kill_at_s) link_kill_at = SimTime::from_seconds(f.onset_s);
-        continue;
-      }
-      vehicle::Fault vf;
-      vf.component = vehicle::FaultTable::parse_component(f.component);
-      vf.type = vehicle::FaultTable::parse_type(f.type);
-      vf.index = vf.component == vehicle::FaultComponent::kRotor ? f.index : -1;  // as Simulation
-      vf.onset = SimTime::from_seconds(f.onset_s);
-      vf.magnitude = f.magnitude;
-      cfg.faults.add(vf);
-    }
-    vehicle = std::make_unique<vehicle::VehicleSim>(cfg);
+    TrialVehicle tv =
+        build_trial_vehicle(*model, *terrain, config.seed.value_or(spec.seed), {}, faults);
+    if (!config.link_kill_at_s) link_kill_at = tv.link_loss_at;
+    vehicle = std::make_unique<vehicle::VehicleSim>(tv.config);
     vehicle->set_trace(&trace);
-    last_p = vehicle->truth().p_W;
   }
 
   void schedule() {
@@ -396,13 +359,9 @@ struct SitlEndpoint::Impl {
     sched.add_periodic("link_rx", Period::hz(config.link_rx_hz), kPhaseLinkRx,
                        [this](SimTime now) { receive(now); });
     sched.add_periodic("physics", Period::hz(r.physics_hz), kPhasePhysics, [this](SimTime now) {
-      const SimTime dt =
-          now - last_physics +
-          (first_physics ? SimTime::from_ns(1000000000 / spec.rates.physics_hz) : SimTime());
-      first_physics = false;
-      last_physics = now;
+      const SimTime dt = physics_clock.step_at(now);
       if (dt.ns() > 0) vehicle->step_physics(dt);
-      track_truth();
+      truth.update(vehicle->truth());
     });
     sched.add_periodic("controller", Period::hz(r.controller_hz), kPhaseController,
                        [this](SimTime now) {
@@ -455,22 +414,6 @@ struct SitlEndpoint::Impl {
   void send(SimTime now, const M& m) {
     if (!link_up(now)) return;
     channel.send(m);
-  }
-
-  // --- ground truth bookkeeping -----------------------------------------------------------
-
-  [[nodiscard]] double agl() const {
-    const auto& p = vehicle->truth().p_W;
-    return p.z() - terrain->terrain.heightmap.height_at(p.x(), p.y());
-  }
-
-  void track_truth() {
-    const Eigen::Vector3d& p = vehicle->truth().p_W;
-    distance += (p - last_p).head<2>().norm();
-    last_p = p;
-    const double h = agl();
-    max_agl = std::max(max_agl, h);
-    if (h > kTookOffAgl) took_off = true;
   }
 
   // FC events (moved into the trace by VehicleSim) become STATUSTEXT, as PX4 reports them.
@@ -822,13 +765,13 @@ struct SitlEndpoint::Impl {
     v.armed = fc.armed();
     v.mode = vehicle::mode_name(fc.mode());
     v.landed_state = vehicle::landed_name(fc.landed_state());
-    v.took_off = took_off;
+    v.took_off = truth.airborne();
     v.touchdowns = contact.touchdowns;
     v.touchdown_local = contact.touchdowns > 0 ? Eigen::Vector3d(contact.touchdown_p_W - home)
                                                : Eigen::Vector3d::Zero();
     v.final_local = vehicle->truth().p_W - home;
-    v.max_agl_m = max_agl;
-    v.distance_m = distance;
+    v.max_agl_m = truth.max_agl_m();
+    v.distance_m = truth.distance_m();
     v.link_killed = link_killed;
     v.link_restored = link_restored;
     v.frames_sent = channel.frames_sent();
@@ -837,19 +780,11 @@ struct SitlEndpoint::Impl {
     v.bad_frames = st.bad_crc + st.bad_length + st.bad_header + st.unknown_message;
     v.commands = commands;
     v.setpoints = setpoints;
+    v.setpoints_rejected = setpoints_rejected;
     v.digest = engine::digest_hex(trace.digest());
-    if (contact.crashed) {
-      v.outcome = "crashed";
-      v.detail = contact.crash_reason;
-    } else if (!took_off) {
-      v.outcome = "not_flown";
-    } else if (!contact.in_contact || contact.touchdowns == 0) {
-      v.outcome = "flying";
-    } else {
-      const auto a = terrain->hazard->assess(contact.touchdown_p_W.x(), contact.touchdown_p_W.y());
-      v.outcome = a.safe() ? "landed_safe" : "landed_unsafe";
-      v.detail = hazard_flags(a.flags);
-    }
+    const OutcomeVerdict o = classify_outcome(contact, truth.airborne(), *terrain->hazard, nullptr);
+    v.outcome = o.outcome;
+    v.detail = o.detail;
     return v;
   }
 
@@ -859,23 +794,19 @@ struct SitlEndpoint::Impl {
   std::shared_ptr<const TerrainAssets> terrain;
   engine::Trace trace;
   engine::Scheduler sched;
+  PhysicsClock physics_clock;
+  TruthTracker truth;
   ml::Channel channel;
   std::unique_ptr<vehicle::VehicleSim> vehicle;
   SimTime link_kill_at = SimTime::max();
   SimTime link_restore_at = SimTime::max();
   bool link_killed = false;
   bool link_restored = false;
-  SimTime last_physics;
-  bool first_physics = true;
   std::size_t forwarded = 0;
   bool peer_heard = false;
   FlightMode sent_mode = FlightMode::kUnknown;  // in the latest HEARTBEAT
   bool sent_armed = false;
   bool last_lrf_valid = false;
-  bool took_off = false;
-  double max_agl = 0.0;
-  double distance = 0.0;
-  Eigen::Vector3d last_p = Eigen::Vector3d::Zero();
   std::uint64_t frames_received = 0;
   std::uint64_t commands = 0;
   std::uint64_t setpoints = 0;
@@ -972,8 +903,9 @@ SitlVerdict SitlEndpoint::verdict() const {
 
 SitlVerdict SitlEndpoint::finish() {
   SitlVerdict v = impl_->verdict();
-  impl_->trace.event(now(), "sitl", "verdict",
-                     v.outcome + (v.detail.empty() ? "" : " " + v.detail));
+  impl_->trace.event(
+      now(), "sitl", "verdict",
+      std::string(outcome_name(v.outcome)) + (v.detail.empty() ? "" : " " + v.detail));
   v.digest = engine::digest_hex(impl_->trace.digest());
   return v;
 }

@@ -12,6 +12,7 @@
 #include "engine/trace.hpp"
 #include "scenarios/scenario_model.hpp"
 #include "scenarios/scenario_spec.hpp"
+#include "scenarios/trial_record.hpp"
 
 namespace msh::mavlink {
 class Transport;
@@ -37,22 +38,23 @@ struct SitlConfig {
   /// Physical faults injected in addition to the scenario's own `faults:` (onset in seconds
   /// of simulation time; `link` faults act as link_kill_at_s when that is unset).
   std::vector<FaultInjection> faults;
-  std::uint8_t system_id = 1;      // the vehicle (PX4 default MAV_SYS_ID)
-  std::uint8_t component_id = 1;   // MAV_COMP_ID_AUTOPILOT1
-  int heartbeat_hz = 1;            // MAVLink heartbeat: 1 Hz
-  int status_hz = 2;               // SYS_STATUS, BATTERY_STATUS, EXTENDED_SYS_STATE
-  int state_hz = 0;                // ATTITUDE, LOCAL_POSITION_NED, ODOMETRY; 0: telemetry_hz
-  int esc_hz = 10;                 // ESC_STATUS (MAVLink's recommended ~10 Hz)
-  int link_rx_hz = 0;              // how often received bytes are read; 0: controller_hz
-  bool keep_trace_records = true;  // keep the trace's events (print/write them); digest always
-  bool record_samples = false;     // also sample the vehicle state into the trace at trace_hz
+  std::uint8_t system_id = 1;     // the vehicle (PX4 default MAV_SYS_ID)
+  std::uint8_t component_id = 1;  // MAV_COMP_ID_AUTOPILOT1
+  int heartbeat_hz = 1;           // MAVLink heartbeat: 1 Hz
+  int status_hz = 2;              // SYS_STATUS, BATTERY_STATUS, EXTENDED_SYS_STATE
+  int state_hz = 0;               // ATTITUDE, LOCAL_POSITION_NED, ODOMETRY; 0: telemetry_hz
+  int esc_hz = 10;                // ESC_STATUS (MAVLink's recommended ~10 Hz)
+  int link_rx_hz = 0;             // how often received bytes are read; 0: controller_hz
+  bool record_samples = false;    // also sample the vehicle state into the trace at trace_hz
 };
 
 /// The ground-truth end of a SITL session (what the HIL test checks).
 struct SitlVerdict {
-  /// "landed_safe", "landed_unsafe" (touchdown where the HazardMap says unsafe), "crashed",
-  /// "flying" (still airborne), "not_flown" (never left the ground).
-  std::string outcome;
+  /// From ground truth by the one outcome classifier (classify_outcome, without the
+  /// autonomy's side): kCrash, kUnsafeLanding (touchdown where the HazardMap says unsafe),
+  /// kNotFlown (never above 1 m AGL), kHung (in the air now), else kLanded. JSON: its
+  /// outcome_name ("crash", "unsafe_landing", "not_flown", "hung", "landed").
+  Outcome outcome = Outcome::kError;
   std::string detail;  // crash reason, or the hazard flags of an unsafe touchdown
   double sim_time_s = 0.0;
   bool armed = false;
@@ -68,10 +70,11 @@ struct SitlVerdict {
   bool link_restored = false;  // a killed link came back (SitlConfig::link_kill_for_s)
   std::uint64_t frames_sent = 0;
   std::uint64_t frames_received = 0;
-  std::uint64_t bad_frames = 0;  // parser: bad CRC, length or header, unknown message ids
-  std::uint64_t commands = 0;    // COMMAND_LONG received (answered)
-  std::uint64_t setpoints = 0;   // SET_POSITION_TARGET_LOCAL_NED applied
-  std::string digest;            // the trace digest
+  std::uint64_t bad_frames = 0;          // parser: bad CRC, length or header, unknown message ids
+  std::uint64_t commands = 0;            // COMMAND_LONG received (answered)
+  std::uint64_t setpoints = 0;           // SET_POSITION_TARGET_LOCAL_NED applied
+  std::uint64_t setpoints_rejected = 0;  // ... refused: frame, type mask or non-finite values
+  std::string digest;                    // the trace digest
 
   /// One JSON object on one line.
   [[nodiscard]] std::string to_json() const;

@@ -20,6 +20,10 @@ const char* outcome_name(Outcome o) {
       return "invalid";
     case Outcome::kError:
       return "error";
+    case Outcome::kLanded:
+      return "landed";
+    case Outcome::kNotFlown:
+      return "not_flown";
   }
   return "error";
 }

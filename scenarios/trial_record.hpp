@@ -20,9 +20,14 @@ enum class Outcome : std::uint8_t {
   kHung,           // no final state by the time limit, or a final state in the air
   kInvalid,        // the injection the trial was for was not delivered in its intended state
   kError,          // exception; `error` holds the message
+  // Only where the autonomy runs elsewhere (SITL/HIL: the companion judges its own FSM), so
+  // ground truth alone decides:
+  kLanded,    // on the ground after a gentle touchdown on safe ground
+  kNotFlown,  // never left the ground
 };
 
-/// Every outcome, in the order above (CSV summaries and reports list them so).
+/// Every outcome of a campaign trial, in the order above (CSV summaries and reports list them
+/// so); kLanded and kNotFlown are SITL's.
 inline constexpr Outcome kAllOutcomes[] = {
     Outcome::kCompleted,     Outcome::kLandedEarly, Outcome::kEmergencyLanded, Outcome::kCrash,
     Outcome::kUnsafeLanding, Outcome::kHung,        Outcome::kInvalid,         Outcome::kError};

@@ -59,14 +59,14 @@ if(TARGET msh AND TARGET msh-voxl2)
   set(_hil_dir ${CMAKE_CURRENT_BINARY_DIR})
 
   add_test(NAME hil.arroyo_native
-    COMMAND ${_hil_run} --duration 290 --expect landed_safe --out ${_hil_dir}/hil_arroyo_native
+    COMMAND ${_hil_run} --duration 290 --expect landed --out ${_hil_dir}/hil_arroyo_native
             --expect-log "Takeoff -> Mission on Success" --expect-log "Mission -> Land on Success"
             -- $<TARGET_FILE:msh-voxl2> ${_hil_voxl2_args} --max-time 250)
   set_tests_properties(hil.arroyo_native PROPERTIES LABELS hil TIMEOUT 420)
 
   if(TARGET msh_voxl2_aarch64)
     add_test(NAME hil.arroyo_aarch64
-      COMMAND ${_hil_run} --speed 4 --duration 600 --expect landed_safe --companion-rc 0
+      COMMAND ${_hil_run} --speed 4 --duration 600 --expect landed --companion-rc 0
               --out ${_hil_dir}/hil_arroyo_aarch64
               --expect-log "Takeoff -> Mission on Success"
               --expect-log "Mission -> Land on Success"
@@ -83,7 +83,7 @@ if(TARGET msh AND TARGET msh-voxl2)
 
   add_test(NAME hil.arroyo_battery_critical
     COMMAND ${_hil_run} --speed 4 --duration 400 --fault battery:off:2:38
-            --expect landed_safe --companion-rc 0 --out ${_hil_dir}/hil_arroyo_battery_critical
+            --expect landed --companion-rc 0 --out ${_hil_dir}/hil_arroyo_battery_critical
             --expect-log "Takeoff -> Mission on Success"
             --expect-log "event BatteryCritical monitor=battery.voltage"
             --expect-log "Mission -> EmergencyLand on BatteryCritical"
@@ -97,7 +97,7 @@ if(TARGET msh AND TARGET msh-voxl2)
 
   add_test(NAME hil.arroyo_link_loss
     COMMAND ${_hil_run} --speed 4 --duration 400 --link-kill-at 45 --link-kill-for 30
-            --expect landed_safe --companion-rc 0 --out ${_hil_dir}/hil_arroyo_link_loss
+            --expect landed --companion-rc 0 --out ${_hil_dir}/hil_arroyo_link_loss
             --expect-log "Takeoff -> Mission on Success"
             --expect-log "event LinkLost monitor=link"
             --expect-log "Mission -> EmergencyLand on LinkLost"

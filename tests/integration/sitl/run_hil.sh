@@ -15,7 +15,7 @@
 # --link-kill-for and --fault are passed to `msh sitl` (docs/sitl.md).
 #
 # Checks, all of which must hold:
-#   --expect         the verdict's outcome (ground truth) is one of these (default landed_safe);
+#   --expect         the verdict's outcome (ground truth) is one of these (default landed);
 #   --companion-rc   the companion exited with N;
 #   --expect-log     lines of the companion's output match these extended regexes, in the
 #                    order given (each match after the previous one's line), e.g. its FSM
@@ -28,7 +28,7 @@
 # directory, kept on failure).
 set -u
 
-msh="" scenario="" speed=1 duration=600 kill_at="" kill_for="" expect="landed_safe"
+msh="" scenario="" speed=1 duration=600 kill_at="" kill_for="" expect="landed"
 companion_rc="" settle=5 out=""
 faults=() expect_log=() reject_log=() expect_trace=()
 usage() { echo "usage: $0 --msh BIN --scenario YAML [options] -- COMPANION [ARGS...]" >&2; exit 2; }

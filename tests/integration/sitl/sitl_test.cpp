@@ -163,7 +163,7 @@ TEST(Sitl, FliesOffboardClimbEastAndLandsThroughTheConnector) {
   })) << events_of(rig.sitl.trace());
 
   const SitlVerdict v = rig.sitl.finish();
-  EXPECT_EQ(v.outcome, "landed_safe") << v.to_json() << events_of(rig.sitl.trace());
+  EXPECT_EQ(v.outcome, Outcome::kLanded) << v.to_json() << events_of(rig.sitl.trace());
   EXPECT_FALSE(v.armed);
   EXPECT_GE(v.touchdowns, 1);  // a landing may bounce once (ODE contact); no crash above
   EXPECT_NEAR(v.touchdown_local.x(), 10.0, 1.0);
@@ -298,7 +298,7 @@ TEST(Sitl, OffboardLossFailsafeHoldsThenLandsWhenTheStreamStops) {
   EXPECT_TRUE(has_event(rig.sitl.trace(), "fc", "failsafe", "offboard_loss_land"));
   ASSERT_TRUE(rig.spin(60.0, [&] { return !rig.tm().armed; })) << events_of(rig.sitl.trace());
   const SitlVerdict v = rig.sitl.finish();
-  EXPECT_EQ(v.outcome, "landed_safe") << v.to_json();
+  EXPECT_EQ(v.outcome, Outcome::kLanded) << v.to_json();
   EXPECT_NEAR(v.touchdown_local.x(), 0.0, 1.0);  // landed where it held
   EXPECT_NEAR(v.touchdown_local.y(), 0.0, 1.0);
 }
@@ -324,7 +324,7 @@ TEST(Sitl, LinkKillSilencesBothDirectionsAndTheFcFailsafeLands) {
   const SitlVerdict v = rig.sitl.finish();
   EXPECT_EQ(v.frames_received, received_at_kill);  // and nothing was accepted
   EXPECT_TRUE(v.link_killed);
-  EXPECT_EQ(v.outcome, "landed_safe") << v.to_json();
+  EXPECT_EQ(v.outcome, Outcome::kLanded) << v.to_json();
   EXPECT_TRUE(has_event(rig.sitl.trace(), "sitl", "link_kill", ""));
   EXPECT_TRUE(has_event(rig.sitl.trace(), "fc", "failsafe", "offboard_loss"));
   EXPECT_TRUE(rig.tm().armed);  // the companion's last word: frozen telemetry
@@ -394,7 +394,7 @@ TEST(Sitl, VerdictJsonIsOneLineWithTheOutcome) {
   SitlEndpoint sitl(arroyo(), loopback_config());
   sitl.step(SimTime::from_seconds(1.0));
   const SitlVerdict v = sitl.finish();
-  EXPECT_EQ(v.outcome, "not_flown");
+  EXPECT_EQ(v.outcome, Outcome::kNotFlown);
   const std::string j = v.to_json();
   EXPECT_EQ(j.front(), '{');
   EXPECT_EQ(j.back(), '}');
