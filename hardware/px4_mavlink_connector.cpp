@@ -49,38 +49,6 @@ TimeNs Px4MavlinkConnector::now() const {
   return clock_();
 }
 
-std::optional<mavlink::Px4Mode> Px4MavlinkConnector::px4_mode_for(FlightMode mode) {
-  return mavlink::px4_mode_for(mode);
-}
-
-FlightMode Px4MavlinkConnector::flight_mode_of(mavlink::Px4Mode mode) {
-  switch (mode.main_mode) {
-    case ml::px4_main_mode::kManual:
-    case ml::px4_main_mode::kAltctl:
-    case ml::px4_main_mode::kAcro:
-    case ml::px4_main_mode::kStabilized:
-      return FlightMode::kManual;
-    case ml::px4_main_mode::kPosctl:
-      return FlightMode::kPosition;
-    case ml::px4_main_mode::kOffboard:
-      return FlightMode::kOffboard;
-    case ml::px4_main_mode::kAuto:
-      switch (mode.sub_mode) {
-        case ml::px4_auto_sub_mode::kTakeoff:
-          return FlightMode::kAutoTakeoff;
-        case ml::px4_auto_sub_mode::kLoiter:
-          return FlightMode::kAutoLoiter;
-        case ml::px4_auto_sub_mode::kLand:
-        case ml::px4_auto_sub_mode::kPrecland:
-          return FlightMode::kAutoLand;
-        default:
-          return FlightMode::kUnknown;
-      }
-    default:
-      return FlightMode::kUnknown;
-  }
-}
-
 mavlink::SetPositionTargetLocalNed Px4MavlinkConnector::to_mavlink(
     const autonomy::Setpoint& setpoint) {
   ml::SetPositionTargetLocalNed m;
@@ -111,7 +79,7 @@ mavlink::SetPositionTargetLocalNed Px4MavlinkConnector::to_mavlink(
 // --- commands -------------------------------------------------------------------------------
 
 bool Px4MavlinkConnector::request_mode(FlightMode mode) {
-  const auto px4 = px4_mode_for(mode);
+  const auto px4 = ml::px4_mode_for(mode);
   if (!px4) return false;
   ml::CommandLong cmd;
   cmd.command = ml::mav_cmd::kDoSetMode;
@@ -372,23 +340,8 @@ void Px4MavlinkConnector::handle(const mavlink::Frame& frame) {
       break;
     }
     case ml::ExtendedSysState::kId:
-      switch (frame.as<ml::ExtendedSysState>()->landed_state) {
-        case ml::mav_landed_state::kOnGround:
-          tm_.landed = autonomy::LandedState::kOnGround;
-          break;
-        case ml::mav_landed_state::kInAir:
-          tm_.landed = autonomy::LandedState::kInAir;
-          break;
-        case ml::mav_landed_state::kTakeoff:
-          tm_.landed = autonomy::LandedState::kTakingOff;
-          break;
-        case ml::mav_landed_state::kLanding:
-          tm_.landed = autonomy::LandedState::kLanding;
-          break;
-        default:
-          tm_.landed = autonomy::LandedState::kUnknown;
-          break;
-      }
+      tm_.landed = ml::landed_state_from<autonomy::LandedState>(
+          frame.as<ml::ExtendedSysState>()->landed_state);
       break;
     case ml::BatteryStatusMsg::kId:
       on_battery(*frame.as<ml::BatteryStatusMsg>());
@@ -424,7 +377,7 @@ void Px4MavlinkConnector::on_heartbeat(const mavlink::Heartbeat& hb, TimeNs t) {
   tm_.armed = (hb.base_mode & ml::mav_mode_flag::kSafetyArmed) != 0;
   if ((hb.base_mode & ml::mav_mode_flag::kCustomModeEnabled) != 0) {
     px4_mode_ = ml::Px4Mode::from_custom_mode(hb.custom_mode);
-    tm_.mode = flight_mode_of(px4_mode_);
+    tm_.mode = ml::flight_mode_from<FlightMode>(px4_mode_, ml::Px4Decode::kReported);
   } else {
     tm_.mode = FlightMode::kUnknown;
   }

@@ -122,10 +122,6 @@ class Px4MavlinkConnector final : public autonomy::Connector {
   /// Setpoints sent since the stream (re)started.
   [[nodiscard]] long setpoints_streamed() const { return streamed_; }
 
-  /// The PX4 mode that realises `mode`, if any.
-  [[nodiscard]] static std::optional<mavlink::Px4Mode> px4_mode_for(autonomy::FlightMode mode);
-  /// The FlightMode a PX4 custom mode shows as.
-  [[nodiscard]] static autonomy::FlightMode flight_mode_of(mavlink::Px4Mode mode);
   /// SET_POSITION_TARGET_LOCAL_NED (NED, MAV_FRAME_LOCAL_NED) for an ENU setpoint.
   [[nodiscard]] static mavlink::SetPositionTargetLocalNed to_mavlink(
       const autonomy::Setpoint& setpoint);

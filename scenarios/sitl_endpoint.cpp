@@ -92,31 +92,6 @@ T clamp_cast(double v) {
   return static_cast<T>(std::clamp(std::round(v), lo, hi));
 }
 
-// The FC mode a DO_SET_MODE's PX4 main/sub mode asks for (kUnknown: not one we simulate).
-FlightMode flight_mode_of(std::uint8_t main_mode, std::uint8_t sub_mode) {
-  switch (main_mode) {
-    case ml::px4_main_mode::kManual:
-      return FlightMode::kManual;
-    case ml::px4_main_mode::kPosctl:
-      return FlightMode::kPosition;
-    case ml::px4_main_mode::kOffboard:
-      return FlightMode::kOffboard;
-    case ml::px4_main_mode::kAuto:
-      switch (sub_mode) {
-        case ml::px4_auto_sub_mode::kTakeoff:
-          return FlightMode::kAutoTakeoff;
-        case ml::px4_auto_sub_mode::kLoiter:
-          return FlightMode::kAutoLoiter;
-        case ml::px4_auto_sub_mode::kLand:
-          return FlightMode::kAutoLand;
-        default:
-          return FlightMode::kUnknown;
-      }
-    default:
-      return FlightMode::kUnknown;
-  }
-}
-
 // PX4's base_mode flags for a mode (commander's get_mavlink_mode_state).
 std::uint8_t base_mode_flags(FlightMode m) {
   namespace f = ml::mav_mode_flag;
@@ -136,22 +111,6 @@ std::uint8_t base_mode_flags(FlightMode m) {
   return 0;
 }
 
-std::uint8_t mav_landed(vehicle::LandedState s) {
-  switch (s) {
-    case vehicle::LandedState::kOnGround:
-      return ml::mav_landed_state::kOnGround;
-    case vehicle::LandedState::kInAir:
-      return ml::mav_landed_state::kInAir;
-    case vehicle::LandedState::kTakingOff:
-      return ml::mav_landed_state::kTakeoff;
-    case vehicle::LandedState::kLanding:
-      return ml::mav_landed_state::kLanding;
-    case vehicle::LandedState::kUnknown:
-      break;
-  }
-  return ml::mav_landed_state::kUndefined;
-}
-
 std::uint8_t mav_type_of(const vehicle::VehicleParams& p) {
   if (p.configuration == vehicle::VehicleParams::Configuration::kCoaxial) {
     return ml::mav_type::kCoaxial;
@@ -168,12 +127,29 @@ std::uint8_t mav_type_of(const vehicle::VehicleParams& p) {
   }
 }
 
-// The FC refuses a command for a reason; transient ones (the estimate is still converging)
+// The COMMAND_ACK result of each refusal: transient ones (the estimate is still converging)
 // are "temporarily rejected" (the companion retries), the rest "denied".
-std::uint8_t rejection_result(const std::string& why) {
-  const bool transient =
-      why.find("no valid") != std::string::npos || why.find("confidence") != std::string::npos;
-  return transient ? ml::mav_result::kTemporarilyRejected : ml::mav_result::kDenied;
+struct RejectResult {
+  vehicle::RejectReason reason;
+  std::uint8_t result;
+};
+constexpr RejectResult kRejectResults[] = {
+    {vehicle::RejectReason::kCrashed, ml::mav_result::kDenied},
+    {vehicle::RejectReason::kNoSetpointStream, ml::mav_result::kDenied},
+    {vehicle::RejectReason::kNoValidEstimate, ml::mav_result::kTemporarilyRejected},
+    {vehicle::RejectReason::kLowConfidence, ml::mav_result::kTemporarilyRejected},
+    {vehicle::RejectReason::kBatteryLow, ml::mav_result::kDenied},
+    {vehicle::RejectReason::kNotLanded, ml::mav_result::kDenied},
+    {vehicle::RejectReason::kWrongMode, ml::mav_result::kDenied},
+    {vehicle::RejectReason::kModeNotAvailable, ml::mav_result::kDenied},
+    {vehicle::RejectReason::kInAir, ml::mav_result::kDenied},
+};
+
+std::uint8_t rejection_result(vehicle::RejectReason reason) {
+  for (const auto& r : kRejectResults) {
+    if (r.reason == reason) return r.result;
+  }
+  return ml::mav_result::kFailed;
 }
 
 const char* result_name(std::uint8_t r) {
@@ -477,14 +453,16 @@ struct SitlEndpoint::Impl {
     std::uint8_t result = ml::mav_result::kUnsupported;
     std::string what;
     auto decide = [&](bool ok) {
-      result = ok ? ml::mav_result::kAccepted : rejection_result(fc.last_rejection());
+      result = ok ? ml::mav_result::kAccepted : rejection_result(fc.last_reject_reason());
     };
     switch (cmd.command) {
       case ml::mav_cmd::kDoSetMode: {
         const bool custom =
             (static_cast<unsigned>(cmd.param1) & ml::mav_mode_flag::kCustomModeEnabled) != 0;
-        const FlightMode m = custom ? flight_mode_of(static_cast<std::uint8_t>(cmd.param2),
-                                                     static_cast<std::uint8_t>(cmd.param3))
+        const FlightMode m = custom ? ml::flight_mode_from<FlightMode>(
+                                          ml::Px4Mode{static_cast<std::uint8_t>(cmd.param2),
+                                                      static_cast<std::uint8_t>(cmd.param3)},
+                                          ml::Px4Decode::kCommanded)
                                     : FlightMode::kUnknown;
         what = std::string("DO_SET_MODE ") + vehicle::mode_name(m);
         if (m == FlightMode::kUnknown) {
@@ -647,7 +625,7 @@ struct SitlEndpoint::Impl {
     send(now, bs);
 
     ml::ExtendedSysState es;
-    es.landed_state = mav_landed(fc.landed_state());
+    es.landed_state = ml::mav_landed_state_of(fc.landed_state());
     send(now, es);
   }
 

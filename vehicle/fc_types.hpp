@@ -17,6 +17,21 @@ enum class FlightMode : std::uint8_t {
   kAutoLoiter,  // AUTO.LOITER / Hold
 };
 
+/// Why the flight controller refused a command (FlightController::last_reject_reason); the
+/// SITL endpoint maps each to a MAV_RESULT by a table.
+enum class RejectReason : std::uint8_t {
+  kNone,
+  kCrashed,           // the vehicle crashed: nothing is accepted any more
+  kNoSetpointStream,  // OFFBOARD without a setpoint stream above the minimum rate
+  kNoValidEstimate,   // the mode or arming needs a valid position estimate
+  kLowConfidence,     // arming: the estimate's confidence is below the limit
+  kBatteryLow,        // arming: battery invalid or below the arming charge
+  kNotLanded,         // arming in the air
+  kWrongMode,         // arming in a mode that cannot take off (AUTO.LAND, MANUAL)
+  kModeNotAvailable,  // a mode this flight controller does not fly
+  kInAir,             // disarming in the air
+};
+
 /// Landed state as PX4's land detector reports it (MAV_LANDED_STATE).
 enum class LandedState : std::uint8_t { kUnknown, kOnGround, kTakingOff, kInAir, kLanding };
 

@@ -96,7 +96,8 @@ std::vector<FcEvent> FlightController::take_events() {
   return out;
 }
 
-bool FlightController::reject(const std::string& why) {
+bool FlightController::reject(RejectReason reason, const std::string& why) {
+  last_reject_reason_ = reason;
   last_rejection_ = why;
   event("rejected", why);
   return false;
@@ -129,22 +130,27 @@ bool FlightController::offboard_stream_ok() const {
 }
 
 bool FlightController::request_mode(FlightMode mode) {
-  if (crashed_) return reject("crashed");
+  if (crashed_) return reject(RejectReason::kCrashed, "crashed");
   switch (mode) {
     case FlightMode::kOffboard:
       if (!offboard_stream_ok())
-        return reject("OFFBOARD: no setpoint stream above the minimum rate");
-      if (!in_.estimate.valid) return reject("OFFBOARD: no valid position estimate");
+        return reject(RejectReason::kNoSetpointStream,
+                      "OFFBOARD: no setpoint stream above the minimum rate");
+      if (!in_.estimate.valid)
+        return reject(RejectReason::kNoValidEstimate, "OFFBOARD: no valid position estimate");
       break;
     case FlightMode::kPosition:
     case FlightMode::kAutoLoiter:
     case FlightMode::kAutoTakeoff:
-      if (!in_.estimate.valid) return reject(std::string(mode_name(mode)) + ": no valid estimate");
+      if (!in_.estimate.valid)
+        return reject(RejectReason::kNoValidEstimate,
+                      std::string(mode_name(mode)) + ": no valid estimate");
       break;
     case FlightMode::kAutoLand:
       break;
     default:
-      return reject(std::string(mode_name(mode)) + ": mode not available");
+      return reject(RejectReason::kModeNotAvailable,
+                    std::string(mode_name(mode)) + ": mode not available");
   }
   status_.failsafe = false;
   status_.offboard_signal_lost = false;
@@ -153,21 +159,22 @@ bool FlightController::request_mode(FlightMode mode) {
 }
 
 bool FlightController::arm() {
-  if (crashed_) return reject("arm: crashed");
+  if (crashed_) return reject(RejectReason::kCrashed, "arm: crashed");
   if (armed_) return true;
   const StateEstimate& e = in_.estimate;
-  if (!e.valid) return reject("arm: no valid position estimate");
-  if (e.confidence < c_.arm_min_confidence) return reject("arm: estimate confidence too low");
+  if (!e.valid) return reject(RejectReason::kNoValidEstimate, "arm: no valid position estimate");
+  if (e.confidence < c_.arm_min_confidence)
+    return reject(RejectReason::kLowConfidence, "arm: estimate confidence too low");
   if (!in_.battery.valid || in_.battery.state_of_charge < c_.arm_min_soc) {
-    return reject("arm: battery too low");
+    return reject(RejectReason::kBatteryLow, "arm: battery too low");
   }
-  if (!land_.landed()) return reject("arm: not landed");
+  if (!land_.landed()) return reject(RejectReason::kNotLanded, "arm: not landed");
   if (mode_ == FlightMode::kAutoLand || mode_ == FlightMode::kManual ||
       mode_ == FlightMode::kUnknown) {
-    return reject(std::string("arm: not in mode ") + mode_name(mode_));
+    return reject(RejectReason::kWrongMode, std::string("arm: not in mode ") + mode_name(mode_));
   }
   if (mode_ == FlightMode::kOffboard && !offboard_stream_ok()) {
-    return reject("arm: OFFBOARD without setpoint stream");
+    return reject(RejectReason::kNoSetpointStream, "arm: OFFBOARD without setpoint stream");
   }
   armed_ = true;
   landed_since_ = now_;
@@ -185,7 +192,7 @@ bool FlightController::arm() {
 
 bool FlightController::disarm() {
   if (!armed_) return true;
-  if (!land_.landed()) return reject("disarm: in air");
+  if (!land_.landed()) return reject(RejectReason::kInAir, "disarm: in air");
   armed_ = false;
   event("disarmed", "requested");
   return true;

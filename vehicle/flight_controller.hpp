@@ -91,6 +91,8 @@ class FlightController {
   [[nodiscard]] LandedState landed_state() const;
   [[nodiscard]] const LandDetector& land_detector() const { return land_; }
   [[nodiscard]] const FcStatus& status() const { return status_; }
+  /// The latest refusal: its reason, and a message naming the command and the reason.
+  [[nodiscard]] RejectReason last_reject_reason() const { return last_reject_reason_; }
   [[nodiscard]] const std::string& last_rejection() const { return last_rejection_; }
   /// The latest setpoint received (world frame), whatever the mode.
   [[nodiscard]] const Setpoint& offboard_setpoint() const { return offboard_sp_; }
@@ -103,7 +105,7 @@ class FlightController {
   void set_mode(FlightMode mode, const std::string& why);
   void event(std::string name, std::string detail);
   [[nodiscard]] bool offboard_stream_ok() const;
-  [[nodiscard]] bool reject(const std::string& why);
+  [[nodiscard]] bool reject(RejectReason reason, const std::string& why);
   void mode_logic();
   void control(double dt);
   void idle(bool spinning);
@@ -156,6 +158,7 @@ class FlightController {
   std::array<double, 8> commands_ = {};
   Eigen::Vector3d cyclic_B_ = Eigen::Vector3d::Zero();
   FcStatus status_;
+  RejectReason last_reject_reason_ = RejectReason::kNone;
   std::string last_rejection_;
   std::vector<FcEvent> events_;
 };

@@ -2,6 +2,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "hardware/mavlink/enums.hpp"
+
 namespace msh::mavlink {
 
 /// PX4's custom flight modes (PX4-Autopilot src/modules/commander/px4_custom_mode.h):
@@ -82,6 +84,84 @@ template <class FlightModeEnum>
       break;
   }
   return std::nullopt;
+}
+
+/// How a PX4 mode is decoded: as a command (DO_SET_MODE: only the modes msh flies, the rest
+/// kUnknown, i.e. unsupported), or as a vehicle reports it (HEARTBEAT: PX4's other manual
+/// modes ALTCTL, ACRO and STABILIZED are a pilot flying, kManual; PRECLAND is a landing,
+/// kAutoLand).
+enum class Px4Decode : std::uint8_t { kCommanded, kReported };
+
+/// The flight-mode enum value of a PX4 mode: the inverse of px4_mode_for for the modes it
+/// produces (flight_mode_from(*px4_mode_for(m)) == m), kUnknown for the rest (see Px4Decode).
+template <class FlightModeEnum>
+[[nodiscard]] constexpr FlightModeEnum flight_mode_from(Px4Mode mode, Px4Decode decode) {
+  const bool reported = decode == Px4Decode::kReported;
+  switch (mode.main_mode) {
+    case px4_main_mode::kManual:
+      return FlightModeEnum::kManual;
+    case px4_main_mode::kAltctl:
+    case px4_main_mode::kAcro:
+    case px4_main_mode::kStabilized:
+      return reported ? FlightModeEnum::kManual : FlightModeEnum::kUnknown;
+    case px4_main_mode::kPosctl:
+      return FlightModeEnum::kPosition;
+    case px4_main_mode::kOffboard:
+      return FlightModeEnum::kOffboard;
+    case px4_main_mode::kAuto:
+      switch (mode.sub_mode) {
+        case px4_auto_sub_mode::kTakeoff:
+          return FlightModeEnum::kAutoTakeoff;
+        case px4_auto_sub_mode::kLoiter:
+          return FlightModeEnum::kAutoLoiter;
+        case px4_auto_sub_mode::kLand:
+          return FlightModeEnum::kAutoLand;
+        case px4_auto_sub_mode::kPrecland:
+          return reported ? FlightModeEnum::kAutoLand : FlightModeEnum::kUnknown;
+        default:
+          return FlightModeEnum::kUnknown;
+      }
+    default:
+      return FlightModeEnum::kUnknown;
+  }
+}
+
+/// EXTENDED_SYS_STATE.landed_state (MAV_LANDED_STATE) of a landed-state enum with the
+/// enumerators kUnknown, kOnGround, kTakingOff, kInAir, kLanding (the autonomy's and the
+/// simulated flight controller's LandedState).
+template <class LandedStateEnum>
+[[nodiscard]] constexpr std::uint8_t mav_landed_state_of(LandedStateEnum s) {
+  switch (s) {
+    case LandedStateEnum::kOnGround:
+      return mav_landed_state::kOnGround;
+    case LandedStateEnum::kInAir:
+      return mav_landed_state::kInAir;
+    case LandedStateEnum::kTakingOff:
+      return mav_landed_state::kTakeoff;
+    case LandedStateEnum::kLanding:
+      return mav_landed_state::kLanding;
+    case LandedStateEnum::kUnknown:
+      break;
+  }
+  return mav_landed_state::kUndefined;
+}
+
+/// The inverse of mav_landed_state_of; kUnknown for MAV_LANDED_STATE_UNDEFINED and values
+/// MAVLink does not define.
+template <class LandedStateEnum>
+[[nodiscard]] constexpr LandedStateEnum landed_state_from(std::uint8_t mav_landed) {
+  switch (mav_landed) {
+    case mav_landed_state::kOnGround:
+      return LandedStateEnum::kOnGround;
+    case mav_landed_state::kInAir:
+      return LandedStateEnum::kInAir;
+    case mav_landed_state::kTakeoff:
+      return LandedStateEnum::kTakingOff;
+    case mav_landed_state::kLanding:
+      return LandedStateEnum::kLanding;
+    default:
+      return LandedStateEnum::kUnknown;
+  }
 }
 
 }  // namespace msh::mavlink

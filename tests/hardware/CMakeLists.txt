@@ -11,7 +11,7 @@ msh_test(mavlink_transport_tests
 
 if(TARGET msh_hardware)
   msh_test(hardware_connector_tests
-    SOURCES px4_mavlink_connector_test.cpp
+    SOURCES px4_mavlink_connector_test.cpp px4_modes_test.cpp
     LIBS msh_hardware)
   msh_test(hardware_memory_tests
     SOURCES resident_memory_test.cpp

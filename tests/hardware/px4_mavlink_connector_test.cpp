@@ -381,22 +381,5 @@ TEST(Px4MavlinkConnectorStatic, SetpointsInNedWithTheRightTypeMask) {
   EXPECT_NEAR(std::abs(m.yaw), kPi, 1e-6);
 }
 
-TEST(Px4MavlinkConnectorStatic, ModeMappingRoundTrips) {
-  for (const FlightMode m :
-       {FlightMode::kManual, FlightMode::kPosition, FlightMode::kOffboard, FlightMode::kAutoTakeoff,
-        FlightMode::kAutoLand, FlightMode::kAutoLoiter}) {
-    EXPECT_EQ(Px4MavlinkConnector::flight_mode_of(*Px4MavlinkConnector::px4_mode_for(m)), m);
-  }
-  EXPECT_EQ(ml::px4_mode::kOffboard.custom_mode(), 0x00060000U);
-  EXPECT_EQ(ml::px4_mode::kPosctl.custom_mode(), 0x00030000U);
-  EXPECT_EQ(ml::px4_mode::kAutoLand.custom_mode(), 0x06040000U);
-  EXPECT_EQ(ml::px4_mode::kAutoLoiter.custom_mode(), 0x03040000U);
-  EXPECT_EQ(ml::px4_mode::kAutoTakeoff.custom_mode(), 0x02040000U);
-  EXPECT_EQ(Px4MavlinkConnector::flight_mode_of(ml::Px4Mode::from_custom_mode(0x09040000U)),
-            FlightMode::kAutoLand);  // PRECLAND
-  EXPECT_EQ(Px4MavlinkConnector::flight_mode_of(ml::Px4Mode::from_custom_mode(0x04040000U)),
-            FlightMode::kUnknown);  // MISSION
-}
-
 }  // namespace
 }  // namespace msh::hardware

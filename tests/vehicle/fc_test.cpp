@@ -16,6 +16,7 @@ TEST(FlightController, OffboardNeedsASetpointStream) {
   Flyer f(config(preset("ingenuity")));
   f.run(0.5);
   EXPECT_FALSE(f.sim->fc().request_mode(FlightMode::kOffboard));
+  EXPECT_EQ(f.sim->fc().last_reject_reason(), RejectReason::kNoSetpointStream);
   EXPECT_NE(f.sim->fc().last_rejection().find("setpoint stream"), std::string::npos);
   f.sim->fc().send_setpoint(f.sp);
   f.run(0.1);
@@ -39,12 +40,14 @@ TEST(FlightController, ArmingChecks) {
     Flyer f(c);
     f.run(0.5);
     EXPECT_FALSE(f.sim->fc().arm());
+    EXPECT_EQ(f.sim->fc().last_reject_reason(), RejectReason::kNoValidEstimate);
     EXPECT_NE(f.sim->fc().last_rejection().find("estimate"), std::string::npos);
   }
   {
     Flyer f(config(preset("ingenuity", "battery: {initial_soc: 0.1}")));
     f.run(0.5);
     EXPECT_FALSE(f.sim->fc().arm());
+    EXPECT_EQ(f.sim->fc().last_reject_reason(), RejectReason::kBatteryLow);
     EXPECT_NE(f.sim->fc().last_rejection().find("battery"), std::string::npos);
   }
   {

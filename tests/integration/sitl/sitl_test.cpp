@@ -211,7 +211,50 @@ struct RawPeer {
     c.target_component = 1;
     channel.send(c);
   }
+  void arm() {
+    ml::CommandLong c;
+    c.command = ml::mav_cmd::kComponentArmDisarm;
+    c.param1 = 1.0F;
+    c.target_system = 1;
+    c.target_component = 1;
+    channel.send(c);
+  }
 };
+
+// The FC's refusal reason decides the COMMAND_ACK result by a table: arming while the
+// estimator is still initialising (estimator.init_time, 2 s in the preset) is transient, so
+// TEMPORARILY_REJECTED; a mode the FC does not fly is DENIED; a mode PX4 has but msh does not
+// simulate (PRECLAND) is UNSUPPORTED.
+TEST(Sitl, RefusalsAreAckedByTheirReason) {
+  SitlEndpoint sitl(arroyo(), loopback_config());
+  RawPeer peer(sitl.local_port());
+  auto step = [&](double s) {
+    const SimTime end = sitl.now() + SimTime::from_seconds(s);
+    while (sitl.now() < end) {
+      sitl.step(SimTime::from_ms(10));
+      peer.poll();
+    }
+  };
+  ml::Heartbeat hb;
+  hb.type = ml::mav_type::kOnboardController;
+  peer.channel.send(hb);
+  step(0.5);
+  peer.arm();
+  step(0.1);
+  ASSERT_TRUE(peer.last_ack.has_value());
+  EXPECT_EQ(peer.last_ack->command, ml::mav_cmd::kComponentArmDisarm);
+  EXPECT_EQ(peer.last_ack->result, ml::mav_result::kTemporarilyRejected);
+  EXPECT_EQ(sitl.vehicle().fc().last_reject_reason(), vehicle::RejectReason::kNoValidEstimate);
+  peer.set_mode(ml::px4_mode::kManual);
+  step(0.1);
+  EXPECT_EQ(peer.last_ack->command, ml::mav_cmd::kDoSetMode);
+  EXPECT_EQ(peer.last_ack->result, ml::mav_result::kDenied);
+  EXPECT_EQ(sitl.vehicle().fc().last_reject_reason(), vehicle::RejectReason::kModeNotAvailable);
+  peer.set_mode(ml::Px4Mode::from_custom_mode(0x09040000U));  // AUTO.PRECLAND
+  step(0.1);
+  EXPECT_EQ(peer.last_ack->result, ml::mav_result::kUnsupported);
+  EXPECT_FALSE(sitl.vehicle().fc().armed());
+}
 
 TEST(Sitl, OffboardDeniedWithoutASetpointStreamThenAcceptedWithOne) {
   SitlEndpoint sitl(arroyo(), loopback_config());
