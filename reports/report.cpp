@@ -9,6 +9,7 @@
 
 #include "msh/version.hpp"
 #include "reports/base64.hpp"
+#include "reports/campaign_metrics.hpp"
 #include "reports/csv.hpp"
 #include "reports/html.hpp"
 #include "reports/report_assets.hpp"
@@ -147,24 +148,18 @@ std::string jopt(const std::optional<double>& v, int decimals) {
 
 // ------------------------------------------------------------------------------ sections
 
-std::string section_summary(const CampaignData& d) {
+std::string section_summary(const CampaignData& d, const CampaignMetrics& m) {
   const Summary& s = d.summary;
-  std::map<std::string, std::int64_t> counts;
-  for (const auto& t : d.trials)
-    ++counts[t.outcome];
   std::string h = "<section id=\"summary\"><h2>Campaign summary</h2><div class=\"cards\">";
   h += card("Trials", std::to_string(d.trials.size()), "card-trials");
   h += card("Campaign seed", s.seed.empty() ? "—" : s.seed, "card-seed");
   h += card("Threads", s.threads ? std::to_string(*s.threads) : "—", "card-threads");
   h += card("Wall time", s.wall_time_s ? fmt_fixed(*s.wall_time_s, 1) + " s" : "—", "card-wall");
-  double sim_total = 0;
-  for (const auto& t : d.trials)
-    sim_total += t.sim_time_s.value_or(0.0);
-  h += card("Simulated time", fmt_fixed(sim_total / 3600.0, 2) + " h", "card-sim");
+  h += card("Simulated time", fmt_fixed(m.sim_time_s / 3600.0, 2) + " h", "card-sim");
   h += card("msh version", s.msh_version.empty() ? "—" : s.msh_version, "card-version");
   h += "</div><div class=\"badges\" id=\"outcome-badges\">";
   for (const auto& st : kOutcomeStyles) {
-    const std::int64_t n = counts.count(st.key) ? counts[st.key] : 0;
+    const std::int64_t n = m.count(st.key);
     h += "<span class=\"badge big outcome-" + std::string(st.key) + (n == 0 ? " zero" : "") +
          "\" data-outcome=\"" + st.key + "\" data-count=\"" + std::to_string(n) + "\">" + st.label +
          " <b>" + std::to_string(n) + "</b></span>";
@@ -176,7 +171,7 @@ std::string section_summary(const CampaignData& d) {
          "preserveAspectRatio=\"none\" width=\"100%\" height=\"14\">";
     double x = 0;
     for (const auto& st : kOutcomeStyles) {
-      const double n = counts.count(st.key) ? static_cast<double>(counts[st.key]) : 0.0;
+      const auto n = static_cast<double>(m.count(st.key));
       if (n == 0) continue;
       const double w = 1000.0 * n / static_cast<double>(d.trials.size());
       h += "<rect x=\"" + svg_num(x) + "\" y=\"0\" width=\"" + svg_num(w) +
@@ -187,25 +182,8 @@ std::string section_summary(const CampaignData& d) {
     h += "</svg>";
   }
   // The paper's claims, checked on this campaign.
-  std::int64_t transitions = 0, incorrect = 0, faults = 0, detected = 0;
-  for (const auto& t : d.trials) {
-    transitions += t.transitions.value_or(0);
-    incorrect += t.incorrect_transitions.value_or(0);
-    if (!t.fault_kind.empty()) {
-      ++faults;
-      detected += t.detected.value_or(0) == 1 ? 1 : 0;
-    }
-  }
-  auto count_of = [&](const char* k) { return counts.count(k) ? counts[k] : std::int64_t{0}; };
-  const std::int64_t crashes = count_of("crash");
-  const std::int64_t unsafe_landings = count_of("unsafe_landing");
-  const std::int64_t failed = count_of("error") + count_of("hung");
-  std::int64_t intended = 0, delivered = 0;
-  for (const auto& t : d.trials) {
-    if (!t.delivered) continue;
-    ++intended;
-    delivered += *t.delivered == 1 ? 1 : 0;
-  }
+  const std::int64_t transitions = m.transitions;
+  const std::int64_t incorrect = m.incorrect_transitions;
   h += "<ul class=\"checks\">";
   h += check(
       incorrect == 0,
@@ -214,27 +192,29 @@ std::string section_summary(const CampaignData& d) {
           pct(static_cast<double>(transitions - incorrect), static_cast<double>(transitions), 2) +
           ")",
       "check-transitions");
-  h += check(crashes == 0, "Crashes (a physical limit crossed): " + std::to_string(crashes),
+  h += check(m.crashes() == 0, "Crashes (a physical limit crossed): " + std::to_string(m.crashes()),
              "check-crashes");
-  h += check(unsafe_landings == 0,
+  h += check(m.unsafe_landings() == 0,
              "Unsafe landings (gentle touchdown on ground the truth hazard map marks unsafe): " +
-                 std::to_string(unsafe_landings),
+                 std::to_string(m.unsafe_landings()),
              "check-unsafe-landings");
-  if (intended > 0) {
-    h += check(delivered == intended,
-               "Injections delivered in their intended state: " + std::to_string(delivered) +
-                   " of " + std::to_string(intended) +
-                   " (the others are outcome 'invalid' and prove nothing)",
-               "check-delivered");
+  if (m.injections_intended > 0) {
+    h += check(
+        m.injections_delivered == m.injections_intended,
+        "Injections delivered in their intended state: " + std::to_string(m.injections_delivered) +
+            " of " + std::to_string(m.injections_intended) +
+            " (the others are outcome 'invalid' and prove nothing)",
+        "check-delivered");
   }
-  if (faults > 0) {
-    h += check(detected * 1000 >= faults * 985,
+  if (m.faults > 0) {
+    h += check(m.detected * 1000 >= m.faults * 985,
                "Healthguard detection accuracy: " +
-                   pct(static_cast<double>(detected), static_cast<double>(faults)) +
+                   pct(static_cast<double>(m.detected), static_cast<double>(m.faults)) +
                    " (paper: > 98.5%)",
                "check-detection");
   }
-  h += check(failed == 0, "Trials that errored or hung: " + std::to_string(failed), "check-errors");
+  h += check(m.failed() == 0, "Trials that errored or hung: " + std::to_string(m.failed()),
+             "check-errors");
   h += "</ul>";
   // Consistency notes.
   if (s.trials && *s.trials != static_cast<std::int64_t>(d.trials.size())) {
@@ -243,7 +223,7 @@ std::string section_summary(const CampaignData& d) {
          " (an interrupted or partial campaign?).</p>";
   }
   for (const auto& [k, v] : s.outcomes) {
-    const std::int64_t have = counts.count(k) ? counts[k] : 0;
+    const std::int64_t have = m.count(k);
     if (have != v) {
       h += "<p class=\"warn\">summary.json counts " + std::to_string(v) + " '" + esc(k) +
            "', trials.csv has " + std::to_string(have) + ".</p>";
@@ -441,43 +421,21 @@ std::string section_distance(const CampaignData& d) {
   return h;
 }
 
-std::string section_healthguard(const CampaignData& d) {
+std::string section_healthguard(const CampaignMetrics& m) {
   std::string h = "<section id=\"healthguard\"><h2>Healthguard</h2>";
-  std::int64_t faults = 0, detected = 0, false_alarms = 0, fa_trials = 0;
-  std::vector<double> lat;
-  struct Kind {
-    int injected = 0, detected = 0;
-    std::vector<double> lat;
-  };
-  std::map<std::string, Kind> kinds;
-  std::vector<const TrialRow*> missed;
-  for (const auto& t : d.trials) {
-    const std::int64_t fa = t.false_alarms.value_or(0);
-    false_alarms += fa;
-    if (fa > 0) ++fa_trials;
-    if (t.fault_kind.empty()) continue;
-    ++faults;
-    Kind& k = kinds[t.fault_kind];
-    ++k.injected;
-    if (t.detected.value_or(0) == 1) {
-      ++detected;
-      ++k.detected;
-      if (t.detection_latency_s) {
-        lat.push_back(*t.detection_latency_s);
-        k.lat.push_back(*t.detection_latency_s);
-      }
-    } else {
-      missed.push_back(&t);
-    }
-  }
+  const std::int64_t faults = m.faults;
+  const std::int64_t detected = m.detected;
+  const std::vector<double>& lat = m.detection_latencies_s;
+  const std::vector<const TrialRow*>& missed = m.missed_faults;
   h += "<div class=\"cards\">";
   h += card("Faults injected", std::to_string(faults), "hg-faults");
   h += card("Detected", std::to_string(detected), "hg-detected");
   h += card("Detection accuracy", pct(static_cast<double>(detected), static_cast<double>(faults)),
             "hg-accuracy");
-  h += card("False alarms",
-            std::to_string(false_alarms) + " in " + std::to_string(fa_trials) + " trials",
-            "hg-false-alarms");
+  h += card(
+      "False alarms",
+      std::to_string(m.false_alarms) + " in " + std::to_string(m.false_alarm_trials) + " trials",
+      "hg-false-alarms");
   const Stats ls = stats_of(lat);
   h += card("Median latency", ls.n ? fmt_fixed(ls.median, 2) + " s" : "—", "hg-latency-median");
   h += card("95th pct latency", ls.n ? fmt_fixed(ls.p95, 2) + " s" : "—", "hg-latency-p95");
@@ -496,8 +454,8 @@ std::string section_healthguard(const CampaignData& d) {
          "</div><div><table class=\"data\" id=\"hg-by-kind\"><thead><tr>"
          "<th>Fault kind</th><th>Injected</th><th>Detected</th>"
          "<th>Accuracy</th><th>Median latency [s]</th></tr></thead><tbody>";
-    for (const auto& [name, k] : kinds) {
-      const Stats ks = stats_of(k.lat);
+    for (const auto& [name, k] : m.by_fault_kind) {
+      const Stats ks = stats_of(k.latencies_s);
       h += "<tr><td>" + esc(name) + "</td><td class=\"num\">" + std::to_string(k.injected) +
            "</td><td class=\"num\">" + std::to_string(k.detected) + "</td><td class=\"num\">" +
            pct(k.detected, k.injected) + "</td><td class=\"num\">" +
@@ -518,13 +476,10 @@ std::string section_healthguard(const CampaignData& d) {
   return h;
 }
 
-std::string section_transitions(const CampaignData& d) {
+std::string section_transitions(const CampaignData& d, const CampaignMetrics& m) {
   std::string h = "<section id=\"transitions\"><h2>Transition correctness</h2>";
-  std::int64_t total = 0, incorrect = 0;
-  for (const auto& t : d.trials) {
-    total += t.transitions.value_or(0);
-    incorrect += t.incorrect_transitions.value_or(0);
-  }
+  const std::int64_t total = m.transitions;
+  const std::int64_t incorrect = m.incorrect_transitions;
   h += "<div class=\"cards\">";
   h += card("Transitions", std::to_string(total), "tr-total");
   h += card("Incorrect", std::to_string(incorrect), "tr-incorrect");
@@ -901,10 +856,11 @@ std::string render_report(const CampaignData& d) {
        "<a href=\"#transitions\">Transitions</a><a href=\"#map\">Map</a>"
        "<a href=\"#trials\">Trials</a><a href=\"#performance\">Performance</a></nav></header>"
        "<main>";
-  h += section_summary(d);
+  const CampaignMetrics m = compute_metrics(d);
+  h += section_summary(d, m);
   h += "<div class=\"two-col\">" + section_table_i(d) + section_distance(d) + "</div>";
-  h += section_healthguard(d);
-  h += "<div class=\"two-col\">" + section_transitions(d) + section_map(d) + "</div>";
+  h += section_healthguard(m);
+  h += "<div class=\"two-col\">" + section_transitions(d, m) + section_map(d) + "</div>";
   h += section_trials(d);
   h += section_trial_view();
   h += section_performance(d);

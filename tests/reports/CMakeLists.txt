@@ -1,6 +1,6 @@
 find_package(nlohmann_json REQUIRED)
 msh_test(reports_tests
-  SOURCES csv_test.cpp report_test.cpp campaign_fixture.cpp
+  SOURCES csv_test.cpp report_test.cpp campaign_metrics_test.cpp campaign_fixture.cpp
   LIBS msh_reports nlohmann_json::nlohmann_json)
 
 # Renders the report in headless Chromium and runs `msh report`; keeps a screenshot in
