@@ -2,6 +2,7 @@
 #include <array>
 #include <cstdint>
 #include <vector>
+#include "config/limits.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -51,10 +52,9 @@ struct BatteryStatus {
 
 /// Rotor speeds commanded vs measured (ESC telemetry).
 struct ActuatorStatus {
-  static constexpr int kMaxRotors = 8;
   int rotor_count = 0;
-  std::array<double, kMaxRotors> commanded = {};  // [rad/s]
-  std::array<double, kMaxRotors> measured = {};   // [rad/s]
+  std::array<double, config::kMaxRotors> commanded = {};  // [rad/s]
+  std::array<double, config::kMaxRotors> measured = {};   // [rad/s]
 };
 
 /// Link to the flight controller (or the simulated one).

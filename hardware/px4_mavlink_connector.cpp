@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "config/limits.hpp"
 #include "hardware/mavlink/enums.hpp"
 #include "hardware/mavlink/ned_enu.hpp"
 
@@ -462,7 +463,7 @@ void Px4MavlinkConnector::on_distance(const mavlink::DistanceSensor& ds) {
 void Px4MavlinkConnector::on_esc_status(const mavlink::EscStatus& esc) {
   // ESC_STATUS gives measured speeds only: the commanded ones stay 0 (unknown) over MAVLink.
   constexpr double kRadPerSPerRpm = 2.0 * 3.141592653589793 / 60.0;
-  const int rotors = std::clamp(config_.rotor_count, 0, autonomy::ActuatorStatus::kMaxRotors);
+  const int rotors = std::clamp(config_.rotor_count, 0, config::kMaxRotors);
   tm_.actuators.rotor_count = rotors;
   for (int k = 0; k < 4; ++k) {
     const int i = esc.index + k;

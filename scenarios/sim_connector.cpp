@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "config/limits.hpp"
 #include "vehicle/vehicle_sim.hpp"
 
 namespace msh::scenarios {
@@ -141,7 +142,7 @@ void SimConnector::refresh(engine::SimTime now) {
   tm_.battery.state_of_charge = bat.state_of_charge;
   tm_.battery.valid = bat.valid;
   const vehicle::RotorTelemetry rotors = vehicle_->rotor_status();
-  tm_.actuators.rotor_count = std::min(rotors.count, autonomy::ActuatorStatus::kMaxRotors);
+  tm_.actuators.rotor_count = std::min(rotors.count, config::kMaxRotors);
   for (int i = 0; i < tm_.actuators.rotor_count; ++i) {
     tm_.actuators.commanded[static_cast<std::size_t>(i)] =
         rotors.commanded[static_cast<std::size_t>(i)];

@@ -32,6 +32,27 @@ enum Phase : int {
   kPhaseRecord = 5,
 };
 
+// Ground-truth judgement tolerances: the verdicts', not the autonomy's (the autonomy flies on
+// its own parameters). All are our choices; what each protects against is said beside it.
+// A waypoint counts as reached within twice its acceptance radius, never tighter than 3 m: the
+// true track may pass beside the estimate the autonomy steered by.
+constexpr double kReachMinToleranceM = 3.0;
+constexpr double kReachRadiusFactor = 2.0;
+// A Land / RTL waypoint is reached by a landing up to 10 m beyond that: LSD may put the site
+// beside the planned point; further away it is a landing elsewhere.
+constexpr double kLandSiteReachM = 10.0;
+// Generated plans stay this far inside the terrain's edges, so the sensors and the landing-site
+// search around every waypoint see mapped ground.
+constexpr double kPlanInsetM = 30.0;
+// A battery event is a true detection, not a false alarm, while the pack's true charge is below
+// this: BatteryLow trips at 30 % of the fuel gauge's SoC (the Healthguard's battery.soc_low),
+// with 10 points of margin for the gauge's error.
+constexpr double kBatteryEventTrueSoc = 0.40;
+// After the autonomy's final state the flight controller may still be landing or waiting to
+// auto-disarm (2 s after landing, PX4's COM_DISARM_LAND): the trial ends when it has, or after
+// this long.
+constexpr std::int64_t kSettleAfterFinishS = 60;
+
 // The Healthguard event a physical fault should cause (for detection accuracy / latency).
 std::vector<std::string> expected_events(const std::string& component) {
   if (component == "rotor") return {autonomy::events::kActuatorFailure};
@@ -191,10 +212,10 @@ class Simulation final : public autonomy::CoordinatorObserver {
       PlanDispersion d;
       d.waypoints = o.waypoints.value_or(static_cast<int>(plan_.waypoints.size()));
       d.length_m = o.mission_length_m.value_or(plan_.statistics().horizontal_m);
-      // Stay 30 m inside the terrain (relative to home).
+      // Stay kPlanInsetM inside the terrain (relative to home).
       const auto& hm = terrain_->terrain.heightmap;
-      d.min_xy = hm.min_xy() - terrain_->home_W.head<2>() + Eigen::Vector2d(30, 30);
-      d.max_xy = hm.max_xy() - terrain_->home_W.head<2>() - Eigen::Vector2d(30, 30);
+      d.min_xy = hm.min_xy() - terrain_->home_W.head<2>() + Eigen::Vector2d::Constant(kPlanInsetM);
+      d.max_xy = hm.max_xy() - terrain_->home_W.head<2>() - Eigen::Vector2d::Constant(kPlanInsetM);
       engine::Rng rng(engine::derive_seed(req_.seed, 0,
                                           static_cast<std::uint64_t>(engine::Stream::kDispersion)));
       plan_ = generate_plan(model_.plan(), d, rng);
@@ -307,7 +328,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
       reached_at_.assign(plan_.waypoints.size(), std::nullopt);
     if (next_wp_ < plan_.waypoints.size()) {
       const auto& w = plan_.waypoints[next_wp_];
-      const double tol = std::max(3.0, 2.0 * w.acceptance_radius_m);
+      const double tol = std::max(kReachMinToleranceM, kReachRadiusFactor * w.acceptance_radius_m);
       bool reached = false;
       switch (w.kind) {
         case autonomy::WaypointKind::kTakeoff:
@@ -318,7 +339,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
           break;
         case autonomy::WaypointKind::kLand:
         case autonomy::WaypointKind::kReturnToLaunch:
-          reached = (p_home - w.p_W).head<2>().norm() <= tol + 10.0;  // lands at a site nearby
+          reached = (p_home - w.p_W).head<2>().norm() <= tol + kLandSiteReachM;
           break;
       }
       if (reached) reached_at_[next_wp_++] = vehicle_->now();
@@ -339,7 +360,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
     const bool battery_event = e.name == autonomy::events::kBatteryLow ||
                                e.name == autonomy::events::kBatteryCritical ||
                                e.name == autonomy::events::kEmergencyBattery;
-    if (battery_event && vehicle_->battery_truth().state_of_charge < 0.40) return;
+    if (battery_event && vehicle_->battery_truth().state_of_charge < kBatteryEventTrueSoc) return;
     ++rec_.false_alarms;
   }
 
@@ -352,7 +373,8 @@ class Simulation final : public autonomy::CoordinatorObserver {
       // The autonomy is done; let the flight controller finish (auto-disarm) for a few seconds.
       if (!finished_at_) finished_at_ = now;
       const bool settled = !vehicle_->fc().armed() || !truth_.airborne();
-      if (settled || now - *finished_at_ > SimTime::from_whole_seconds(60)) done_ = true;
+      if (settled || now - *finished_at_ > SimTime::from_whole_seconds(kSettleAfterFinishS))
+        done_ = true;
     }
   }
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "config/limits.hpp"
 #include "vehicle/mars_atmosphere.hpp"
 
 namespace msh::vehicle {
@@ -481,7 +482,7 @@ void FlightController::control(double dt) {
 void FlightController::mix(double thrust, const Eigen::Vector3d& torque_B, double rho) {
   const double t_max = rotor_.thrust(params_.rotor.max_speed, rho);
   const double w_min = params_.rotor.min_speed;
-  std::array<double, 8> u = {};
+  std::array<double, config::kMaxRotors> u = {};
   if (params_.configuration == VehicleParams::Configuration::kCoaxial) {
     const Eigen::Vector2d tu = coax_inv_ * Eigen::Vector2d(thrust, torque_B.z());
     u[0] = std::clamp(tu[0], 0.0, t_max);
@@ -495,8 +496,8 @@ void FlightController::mix(double thrust, const Eigen::Vector3d& torque_B, doubl
     // Allocation with PX4's priorities: roll/pitch fit first (scaled if they need more than
     // the thrust range, then the collective is shifted), yaw gets what is left.
     const int n = rotor_count_;
-    std::array<double, 8> u_rp = {};
-    std::array<double, 8> u_y = {};
+    std::array<double, config::kMaxRotors> u_rp = {};
+    std::array<double, config::kMaxRotors> u_y = {};
     double lo = 1e300, hi = -1e300;
     for (int i = 0; i < n; ++i) {
       const auto k = static_cast<std::size_t>(i);

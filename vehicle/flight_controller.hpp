@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "config/limits.hpp"
 #include "engine/sim_time.hpp"
 #include "vehicle/battery.hpp"
 #include "vehicle/fc_types.hpp"
@@ -155,7 +156,7 @@ class FlightController {
   Eigen::Vector3d dv_filt_ = Eigen::Vector3d::Zero();  // low-passed velocity derivative [m/s^2]
   Eigen::Vector3d prev_omega_ = Eigen::Vector3d::Zero();
 
-  std::array<double, 8> commands_ = {};
+  std::array<double, config::kMaxRotors> commands_ = {};
   Eigen::Vector3d cyclic_B_ = Eigen::Vector3d::Zero();
   FcStatus status_;
   RejectReason last_reject_reason_ = RejectReason::kNone;

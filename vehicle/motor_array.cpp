@@ -1,4 +1,5 @@
 #include "vehicle/motor_array.hpp"
+#include "config/limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,7 @@ constexpr double kStopped = 1e-6;  // [rad/s]
 }  // namespace
 
 MotorArray::MotorArray(const RotorAeroParams& params, int count, std::uint64_t seed)
-    : model_(params), count_(std::clamp(count, 0, kMaxRotors)), rng_(seed) {}
+    : model_(params), count_(std::clamp(count, 0, config::kMaxRotors)), rng_(seed) {}
 
 void MotorArray::set_speeds(double omega) {
   for (int i = 0; i < count_; ++i)

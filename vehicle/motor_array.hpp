@@ -2,6 +2,7 @@
 #include <array>
 #include <span>
 
+#include "config/limits.hpp"
 #include "engine/rng.hpp"
 #include "engine/sim_time.hpp"
 #include "vehicle/fault_table.hpp"
@@ -13,14 +14,13 @@ namespace msh::vehicle {
 /// the resulting thrust, reaction torque and power of each rotor.
 class MotorArray {
  public:
-  static constexpr int kMaxRotors = 8;
   /// Per-rotor outputs of the latest step.
   struct Output {
-    std::array<double, kMaxRotors> speed = {};       // actual = ESC-measured [rad/s]
-    std::array<double, kMaxRotors> thrust = {};      // [N]
-    std::array<double, kMaxRotors> torque = {};      // shaft torque magnitude [N m]
-    std::array<double, kMaxRotors> aero_power = {};  // [W]
-    double electrical_power = 0.0;                   // all motors [W]
+    std::array<double, config::kMaxRotors> speed = {};       // actual = ESC-measured [rad/s]
+    std::array<double, config::kMaxRotors> thrust = {};      // [N]
+    std::array<double, config::kMaxRotors> torque = {};      // shaft torque magnitude [N m]
+    std::array<double, config::kMaxRotors> aero_power = {};  // [W]
+    double electrical_power = 0.0;                           // all motors [W]
   };
 
   MotorArray(const RotorAeroParams& params, int count, std::uint64_t seed);
@@ -38,9 +38,9 @@ class MotorArray {
   RotorModel model_;
   int count_ = 0;
   engine::Rng rng_;
-  std::array<double, kMaxRotors> speed_ = {};  // [rad/s]
-  std::array<double, kMaxRotors> stuck_speed_ = {};
-  std::array<bool, kMaxRotors> stuck_latched_ = {};
+  std::array<double, config::kMaxRotors> speed_ = {};  // [rad/s]
+  std::array<double, config::kMaxRotors> stuck_speed_ = {};
+  std::array<bool, config::kMaxRotors> stuck_latched_ = {};
   Output out_;
   double cached_dt_ = -1.0;
   double alpha_ = 0.0;  // 1 - exp(-dt / tau)

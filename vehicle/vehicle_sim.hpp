@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "config/limits.hpp"
 #include "engine/sim_time.hpp"
 #include "engine/trace.hpp"
 #include "terrain/ray_caster.hpp"
@@ -44,8 +45,8 @@ struct VehicleSimConfig {
 /// Rotor speeds commanded by the FC and measured by the ESCs.
 struct RotorTelemetry {
   int count = 0;
-  std::array<double, 8> commanded = {};  // [rad/s]
-  std::array<double, 8> measured = {};   // [rad/s]
+  std::array<double, config::kMaxRotors> commanded = {};  // [rad/s]
+  std::array<double, config::kMaxRotors> measured = {};   // [rad/s]
 };
 
 /// Ground contact and crash state (ground truth, for the outcome classifier).

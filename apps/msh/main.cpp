@@ -6,32 +6,11 @@
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <vector>
 
 #include "config/input_error.hpp"
 #include "msh/commands.hpp"
 #include "msh/version.hpp"
-
-namespace {
-
-struct Planned {
-  const char* name;
-  const char* description;
-};
-
-// Every subcommand of the product, with what it will do. Those that no cmd_*.cpp registers yet
-// are listed anyway and say so when called, with exit code 2.
-constexpr Planned kPlanned[] = {
-    {"run", "run one trial of a scenario"},
-    {"campaign", "run a Monte Carlo campaign"},
-    {"report", "regenerate a campaign's report from its CSV/JSON"},
-    {"merge", "merge shard directories of a campaign"},
-    {"verify", "statically verify an autonomy configuration (FSM table + behavior trees)"},
-    {"replay", "re-run a trial from its seed and check its digest"},
-    {"terrain", "import or generate terrain, print its stats, write .bt and PNGs"},
-    {"sitl", "expose a simulated vehicle as a PX4-like MAVLink endpoint"},
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using msh::app::command_registry;
@@ -43,26 +22,16 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbosity, "more log output (-vv for trace)");
   app.add_flag("-q,--quiet", quiet, "only warnings and errors");
 
+  // Every cmd_*.cpp registers its subcommand; listed by name (registration order is the
+  // static initialisation order, which C++ leaves unspecified).
+  std::vector<msh::app::CommandSpec> commands = command_registry();
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
   std::function<int()> action;
-  for (const Planned& p : kPlanned) {
-    auto& registry = command_registry();
-    auto it = std::find_if(registry.begin(), registry.end(),
-                           [&](const msh::app::CommandSpec& s) { return s.name == p.name; });
-    if (it != registry.end()) {
-      CLI::App* sub = app.add_subcommand(it->name, it->description);
-      auto run = it->setup(*sub);
-      sub->callback([&action, run] { action = run; });
-    } else {
-      CLI::App* sub = app.add_subcommand(p.name, std::string(p.description) + " (not built yet)");
-      sub->allow_extras();
-      std::string name = p.name;
-      sub->callback([&action, name] {
-        action = [name] {
-          std::cerr << "msh " << name << ": not built yet in this version\n";
-          return static_cast<int>(msh::app::kExitBadInput);
-        };
-      });
-    }
+  for (const msh::app::CommandSpec& c : commands) {
+    CLI::App* sub = app.add_subcommand(c.name, c.description);
+    auto run = c.setup(*sub);
+    sub->callback([&action, run] { action = run; });
   }
 
   try {

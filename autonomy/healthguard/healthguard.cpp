@@ -1,4 +1,5 @@
 #include "autonomy/healthguard/healthguard.hpp"
+#include "config/limits.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -390,7 +391,7 @@ double Healthguard::altimeter_residual(TimeNs now, const VehicleTelemetry& tm, b
 
 double Healthguard::rotor_asymmetry(const VehicleTelemetry& tm, double dt, bool* valid) {
   *valid = false;
-  const int n = std::clamp(tm.actuators.rotor_count, 0, ActuatorStatus::kMaxRotors);
+  const int n = std::clamp(tm.actuators.rotor_count, 0, config::kMaxRotors);
   if (n < 4 || tm.landed != LandedState::kInAir) {
     have_smoothed_ = false;
     airborne_s_ = 0.0;
@@ -449,7 +450,7 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
 
   // Actuators: worst relative speed error over the rotors, against the command passed through
   // the motor's first-order lag (exact discretisation, alpha = 1 - exp(-dt / tau)).
-  const int n = std::clamp(tm.actuators.rotor_count, 0, ActuatorStatus::kMaxRotors);
+  const int n = std::clamp(tm.actuators.rotor_count, 0, config::kMaxRotors);
   const double dt = have_actuator_ ? static_cast<double>(now - last_actuator_) * 1e-9 : 0.0;
   const double tau = config_.actuator_time_constant;
   const double alpha = (tau <= 0.0 || !have_actuator_) ? 1.0 : 1.0 - std::exp(-dt / tau);

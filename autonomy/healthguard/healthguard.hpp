@@ -80,6 +80,7 @@
 #include "autonomy/connector.hpp"
 #include "autonomy/event.hpp"
 #include "autonomy/params.hpp"
+#include "config/limits.hpp"
 
 namespace msh::autonomy {
 
@@ -218,10 +219,10 @@ class Healthguard {
   std::array<double, kMonitorCount> first_value_{};
   std::vector<Detection> detections_;
   std::array<AltSample, kAltimeterSlots> alt_ring_{};
-  std::size_t alt_count_ = 0;  // samples stored (<= kAltimeterSlots)
-  std::size_t alt_head_ = 0;   // index of the newest sample
-  std::array<double, ActuatorStatus::kMaxRotors> expected_speed_{};    // lagged commands [rad/s]
-  std::array<double, ActuatorStatus::kMaxRotors> smoothed_command_{};  // for asymmetry [rad/s]
+  std::size_t alt_count_ = 0;                                // samples stored (<= kAltimeterSlots)
+  std::size_t alt_head_ = 0;                                 // index of the newest sample
+  std::array<double, config::kMaxRotors> expected_speed_{};  // lagged commands [rad/s]
+  std::array<double, config::kMaxRotors> smoothed_command_{};  // for asymmetry [rad/s]
   bool have_smoothed_ = false;
   std::optional<double> map_ground_z_;
   double airborne_s_ = 0.0;  // time in the air since the last ground contact [s]

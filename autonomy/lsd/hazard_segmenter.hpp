@@ -93,9 +93,6 @@ class HazardSegmenter {
   int cells_ = 0;
   double resolution_ = 0.0;
   std::vector<float> bottom_;  // per-cell step below its own local plane [m]
-  std::vector<float> rock_;    // max-filtered steps [m]
-  std::vector<unsigned char> mask_;
-  std::vector<float> distance_;
   bool everywhere_ = false;
   std::vector<unsigned char> fit_;  // cells whose plane and steps are computed
   /// A window of cells [c0, c1) x [r0, r1).

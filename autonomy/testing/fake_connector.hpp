@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "autonomy/connector.hpp"
+#include "config/limits.hpp"
 
 namespace msh::autonomy::testing {
 
@@ -94,7 +95,7 @@ class FakeConnector final : public Connector {
   bool refuse_arm_ = false;
   bool range_valid_ = true;
   bool report_commands_ = true;
-  std::array<double, ActuatorStatus::kMaxRotors> rotor_factor_ = {1, 1, 1, 1, 1, 1, 1, 1};
+  std::array<double, config::kMaxRotors> rotor_factor_ = {1, 1, 1, 1, 1, 1, 1, 1};
   std::vector<FlightMode> refused_modes_;
   std::vector<DepthFrame> frames_;
   std::vector<Scripted> script_;

@@ -25,6 +25,7 @@
 
 #include "autonomy/coordinator.hpp"
 #include "autonomy/mission/mission_parser.hpp"
+#include "config/limits.hpp"
 #include "hardware/mavlink/transport.hpp"
 #include "hardware/monotonic_clock.hpp"
 #include "hardware/px4_mavlink_connector.hpp"
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--rotors", link_config.rotor_count,
                  "rotors (ESCs) of the airframe, in ESC_STATUS order (default 6)")
-      ->check(CLI::Range(1, msh::autonomy::ActuatorStatus::kMaxRotors));
+      ->check(CLI::Range(1, msh::config::kMaxRotors));
   app.add_flag("--keep-startup-pages", keep_startup_pages,
                "do not release start-up memory before the loop (for measurements)");
   try {
