@@ -37,7 +37,8 @@ autonomy::MissionPlan generate_plan(const autonomy::MissionPlan& base, const Pla
   takeoff.acceptance_radius_m = plan.default_acceptance_radius_m;
   plan.waypoints.push_back(takeoff);
 
-  // Random walk: equal legs, heading changes up to +-90 deg, reflected off the box.
+  // Random walk: equal legs (shorter where the box clips one), heading changes up to +-90 deg,
+  // reflected off the box.
   const double leg = d.length_m / d.waypoints;
   double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
@@ -53,6 +54,8 @@ autonomy::MissionPlan generate_plan(const autonomy::MissionPlan& base, const Pla
       }
       next[axis] = std::clamp(next[axis], d.min_xy[axis], d.max_xy[axis]);
     }
+    // A reflection on y recomputes x as well: clamp both again, so every waypoint is inside.
+    next = next.cwiseMax(d.min_xy).cwiseMin(d.max_xy);
     p = next;
     Waypoint w;
     w.id = "wp" + std::to_string(i + 1);
