@@ -1,2 +1,4 @@
-# msh_config: what every reader of outside input shares (std only): the InputError family.
-msh_library(msh_config config SOURCES input_error.cpp)
+# msh_config: what every reader of outside input shares: the InputError family, and the one YAML
+# reader (config/reader.hpp; std + yaml-cpp, which stays private: no public header includes it).
+find_package(yaml-cpp REQUIRED)
+msh_library(msh_config config SOURCES input_error.cpp reader.cpp PRIVATE_DEPS yaml-cpp)

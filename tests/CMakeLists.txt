@@ -17,10 +17,10 @@ function(msh_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-set(_msh_test_areas engine autonomy terrain vehicle scenarios montecarlo reports hardware integration apps fuzz)
+set(_msh_test_areas config engine autonomy terrain vehicle scenarios montecarlo reports hardware integration apps fuzz)
 if(MSH_HARDWARE_ONLY)
   # Cross builds (preset aarch64) have only what msh-voxl2 needs.
-  set(_msh_test_areas engine autonomy hardware)
+  set(_msh_test_areas config engine autonomy hardware)
 endif()
 foreach(area IN LISTS _msh_test_areas)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
