@@ -92,7 +92,7 @@ Coordinator::Coordinator(const std::string& config_path, Connector& connector,
   std::vector<std::unique_ptr<fsm::State>> states;
   for (const fsm::StateSpec& spec : table_.states()) {
     if (spec.tree_file.empty())
-      throw fsm::ConfigError(spec.where, "state '" + spec.name + "' names no tree");
+      throw config::InputError(spec.where.str() + ": state '" + spec.name + "' names no tree");
     factory_.register_behavior_tree_from_file(spec.tree_file);
     const std::string id = spec.tree_id.empty() ? factory_.main_tree_id() : spec.tree_id;
     bt::Tree tree = factory_.create_tree(id, blackboard_.scope());

@@ -80,7 +80,7 @@ class Coordinator {
   /// Declares every parameter the autonomy reads (autonomy.*, autonomy.nodes.*, healthguard.*).
   static void declare_parameters(ParameterServer* params);
   /// A ParameterServer with everything declared and the configuration's `parameters:` file
-  /// (if any) loaded. Throws fsm::ConfigError / ParamError.
+  /// (if any) loaded. Throws config::InputError (ParamError for the parameters).
   [[nodiscard]] static ParameterServer default_parameters(const std::string& config_path);
 
   /// Optional hooks.
@@ -91,7 +91,7 @@ class Coordinator {
   };
 
   /// Loads `config_path` (transition table + trees), builds everything. `params` must have
-  /// been declared (see default_parameters). Throws fsm::ConfigError, bt::LoadError,
+  /// been declared (see default_parameters). Throws config::InputError, bt::LoadError,
   /// ParamError or std::invalid_argument on bad input.
   Coordinator(const std::string& config_path, Connector& connector, const ParameterServer& params,
               MissionPlan plan, const Options& options = {});

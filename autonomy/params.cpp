@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <utility>
 
-#include <yaml-cpp/yaml.h>
+#include "config/reader.hpp"
 
 namespace msh::autonomy {
 
@@ -32,58 +31,6 @@ bool valid_name(std::string_view name) {
     prev = c;
   }
   return true;
-}
-
-/// `file:line:col` of a node (yaml-cpp marks are 0-based; we print 1-based).
-std::string where(std::string_view source, const YAML::Mark& mark) {
-  std::string s(source);
-  if (mark.line >= 0) {
-    s += ':' + std::to_string(mark.line + 1) + ':' + std::to_string(mark.column + 1);
-  }
-  return s;
-}
-
-const char* node_kind(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Null:
-      return "nothing (null)";
-    case YAML::NodeType::Scalar:
-      return node.Tag() == "!" ? "a quoted string" : "a scalar";
-    default:
-      return "an undefined node";
-  }
-}
-
-bool parse_bool(const std::string& s, bool* out) {
-  if (s == "true" || s == "True" || s == "TRUE") {
-    *out = true;
-    return true;
-  }
-  if (s == "false" || s == "False" || s == "FALSE") {
-    *out = false;
-    return true;
-  }
-  return false;
-}
-
-bool parse_int(const std::string& s, std::int64_t* out) {
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (b != e && *b == '+') ++b;
-  auto [ptr, ec] = std::from_chars(b, e, *out);
-  return ec == std::errc() && ptr == e && b != e;
-}
-
-bool parse_double(const std::string& s, double* out) {
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (b != e && *b == '+') ++b;
-  auto [ptr, ec] = std::from_chars(b, e, *out, std::chars_format::general);
-  return ec == std::errc() && ptr == e && b != e && std::isfinite(*out);
 }
 
 std::string format_double(double v) {
@@ -147,51 +94,55 @@ std::string range_text(const ParameterServer::Entry& e) {
   return "[" + format_double(e.min) + ", " + format_double(e.max) + "]";
 }
 
-/// Converts one YAML node to the entry's type. Returns false and sets *why on failure.
-bool convert(const ParameterServer::Entry& e, const YAML::Node& node, ParamValue* out,
-             std::string* why, YAML::Mark* bad_mark) {
-  const auto expected = [&](const YAML::Node& n) {
-    std::string got = node_kind(n);
-    if (n.IsScalar()) got += " '" + n.Scalar() + "'";
-    *why = std::string("expected ") + (e.type == ParamType::kInt ? "an " : "a ") +
-           param_type_name(e.type) + ", got " + got;
-    *bad_mark = n.Mark();
+/// "expected a double, got a scalar 'x'" for a node that is not a `type`.
+std::string expected_text(const char* article, const char* type, const config::Node& n) {
+  std::string got = n.kind();
+  if (n.is_scalar()) got += " '" + n.text() + "'";
+  return std::string("expected ") + article + type + ", got " + got;
+}
+
+/// Converts one node to the entry's type (scalars by the config reader's policy). Returns
+/// false, with *why and the offending node *bad, on failure.
+bool convert(const ParameterServer::Entry& e, const config::Node& node, ParamValue* out,
+             std::string* why, config::Node* bad) {
+  const auto expected = [&](const config::Node& n) {
+    *why = expected_text(e.type == ParamType::kInt ? "an " : "a ", param_type_name(e.type), n);
+    *bad = n;
     return false;
   };
-  const bool plain = node.IsScalar() && node.Tag() != "!";
+  const bool plain = node.is_scalar() && !node.is_quoted();
   switch (e.type) {
     case ParamType::kBool: {
       bool b = false;
-      if (!plain || !parse_bool(node.Scalar(), &b)) return expected(node);
+      if (!plain || !config::parse_bool(node.text(), &b)) return expected(node);
       *out = b;
       return true;
     }
     case ParamType::kInt: {
       std::int64_t i = 0;
-      if (!plain || !parse_int(node.Scalar(), &i)) return expected(node);
+      if (!plain || !config::parse_int(node.text(), &i)) return expected(node);
       *out = i;
       return true;
     }
     case ParamType::kDouble: {
       double d = 0.0;
-      if (!plain || !parse_double(node.Scalar(), &d)) return expected(node);
+      if (!plain || !config::parse_double(node.text(), &d)) return expected(node);
       *out = d;
       return true;
     }
     case ParamType::kString:
-      if (!node.IsScalar()) return expected(node);
-      *out = node.Scalar();
+      if (!node.is_scalar()) return expected(node);
+      *out = node.text();
       return true;
     case ParamType::kDoubleVector: {
-      if (!node.IsSequence()) return expected(node);
+      if (!node.is_list()) return expected(node);
       std::vector<double> vec;
-      for (const auto& item : node) {
+      for (const config::Node& item : node.items()) {
         double d = 0.0;
-        if (!item.IsScalar() || item.Tag() == "!" || !parse_double(item.Scalar(), &d)) {
-          std::string got = node_kind(item);
-          if (item.IsScalar()) got += " '" + item.Scalar() + "'";
-          *why = "list element " + std::to_string(vec.size()) + ": expected a number, got " + got;
-          *bad_mark = item.Mark();
+        if (!item.is_scalar() || item.is_quoted() || !config::parse_double(item.text(), &d)) {
+          *why = "list element " + std::to_string(vec.size()) + ": " +
+                 expected_text("a ", "number", item);
+          *bad = item;
           return false;
         }
         vec.push_back(d);
@@ -341,80 +292,89 @@ void ParameterServer::load_yaml_file(const std::string& path) {
   load_yaml_string(ss.str(), path);
 }
 
-void ParameterServer::load_yaml_string(std::string_view yaml, std::string_view source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml));
-  } catch (const YAML::ParserException& ex) {
-    throw ParamError({where(source_name, ex.mark) + ": YAML syntax error: " + ex.msg});
-  }
-  if (root.IsNull()) return;  // an empty file overrides nothing
-  if (!root.IsMap()) {
-    throw ParamError({where(source_name, root.Mark()) +
-                      ": a parameter file must be a map of names to values, got " +
-                      node_kind(root)});
-  }
-
+/// The state of one load: errors, and the assignments to apply if there are none.
+struct ParameterServer::Load {
   std::vector<std::string> errors;
   std::vector<Pending> pending;
-  std::map<std::string, std::string> seen;  // name -> where it was set in this file
+  std::map<std::string, std::string> seen;  // name -> where it was set in this document
+};
 
-  // Depth-first walk of nested maps in document order; each key is joined to its parent's
-  // name with '.'.
-  const auto walk = [&](auto&& self, const YAML::Node& map, const std::string& prefix) -> void {
-    for (const auto& kv : map) {
-      const YAML::Node& key = kv.first;
-      const YAML::Node& val = kv.second;
-      if (!key.IsScalar()) {
-        errors.push_back(where(source_name, key.Mark()) + ": parameter keys must be plain names");
-        continue;
-      }
-      const std::string name = prefix.empty() ? key.Scalar() : prefix + "." + key.Scalar();
-      const std::string at = where(source_name, key.Mark());
-      auto it = by_name_.find(name);
-      if (it != by_name_.end()) {
-        auto [s, inserted] = seen.emplace(name, at);
-        if (!inserted) {
-          errors.push_back(at + ": parameter '" + name + "': set twice (first at " + s->second +
-                           ")");
-          continue;
-        }
-        const Entry& e = entries_[it->second];
-        ParamValue v;
-        std::string why;
-        YAML::Mark bad = val.Mark();
-        if (val.IsNull() && e.type != ParamType::kString) {
-          errors.push_back(at + ": parameter '" + name + "': missing value (expected a " +
-                           param_type_name(e.type) + ")");
-        } else if (!convert(e, val, &v, &why, &bad)) {
-          errors.push_back(where(source_name, bad) + ": parameter '" + name + "': " + why);
-        } else if (!in_range(e, v)) {
-          errors.push_back(where(source_name, val.Mark()) + ": parameter '" + name +
-                           "': " + format_value(v) + " out of range " + range_text(e));
-        } else {
-          pending.push_back({it->second, std::move(v), where(source_name, val.Mark())});
-        }
-        continue;
-      }
-      const std::string group = name + ".";
-      auto g = by_name_.lower_bound(group);
-      const bool is_group = g != by_name_.end() && g->first.compare(0, group.size(), group) == 0;
-      if (!is_group) {
-        errors.push_back(at + ": parameter '" + name + "': unknown parameter");
-        continue;
-      }
-      if (!val.IsMap()) {
-        errors.push_back(where(source_name, val.Mark()) + ": parameter '" + name +
-                         "': is a group of parameters, expected a map, got " + node_kind(val));
-        continue;
-      }
-      self(self, val, name);
-    }
-  };
-  walk(walk, root, "");
-  if (!errors.empty()) throw ParamError(std::move(errors));
-  for (auto& p : pending)
+void ParameterServer::load_yaml_string(std::string_view yaml, std::string_view source_name) {
+  config::Node root;
+  try {
+    root = config::Node::parse(yaml, std::string(source_name));
+  } catch (const config::InputError& e) {
+    throw ParamError({e.what()});
+  }
+  load_yaml(root);
+}
+
+void ParameterServer::load_yaml(const config::Node& root) {
+  if (!root || root.is_null()) return;  // an empty document overrides nothing
+  if (!root.is_map()) {
+    throw ParamError(
+        {root.where() + ": a parameter file must be a map of names to values, got " + root.kind()});
+  }
+  Load load;
+  collect(root, "", &load);
+  if (!load.errors.empty()) throw ParamError(std::move(load.errors));
+  for (auto& p : load.pending)
     assign(p.index, std::move(p.value), std::move(p.origin));
+}
+
+// Depth-first walk of nested maps in document order; each key is joined to its parent's name
+// with '.'.
+void ParameterServer::collect(const config::Node& map, const std::string& prefix,
+                              Load* load) const {
+  for (const auto& [key, val] : map.entries()) {
+    if (!key.is_scalar()) {
+      load->errors.push_back(key.where() + ": parameter keys must be plain names");
+      continue;
+    }
+    const std::string name = prefix.empty() ? key.text() : prefix + "." + key.text();
+    const std::string at = key.where();
+    auto it = by_name_.find(name);
+    if (it != by_name_.end()) {
+      auto [s, inserted] = load->seen.emplace(name, at);
+      if (!inserted) {
+        load->errors.push_back(at + ": parameter '" + name + "': set twice (first at " + s->second +
+                               ")");
+      } else {
+        collect_value(it->second, key, val, load);
+      }
+      continue;
+    }
+    const std::string group = name + ".";
+    auto g = by_name_.lower_bound(group);
+    const bool is_group = g != by_name_.end() && g->first.compare(0, group.size(), group) == 0;
+    if (!is_group) {
+      load->errors.push_back(at + ": parameter '" + name + "': unknown parameter");
+    } else if (!val.is_map()) {
+      load->errors.push_back(val.where() + ": parameter '" + name +
+                             "': is a group of parameters, expected a map, got " + val.kind());
+    } else {
+      collect(val, name, load);
+    }
+  }
+}
+
+void ParameterServer::collect_value(std::size_t index, const config::Node& key,
+                                    const config::Node& val, Load* load) const {
+  const Entry& e = entries_[index];
+  ParamValue v;
+  std::string why;
+  config::Node bad = val;
+  if (val.is_null() && e.type != ParamType::kString) {
+    load->errors.push_back(key.where() + ": parameter '" + e.name +
+                           "': missing value (expected a " + param_type_name(e.type) + ")");
+  } else if (!convert(e, val, &v, &why, &bad)) {
+    load->errors.push_back(bad.where() + ": parameter '" + e.name + "': " + why);
+  } else if (!in_range(e, v)) {
+    load->errors.push_back(val.where() + ": parameter '" + e.name + "': " + format_value(v) +
+                           " out of range " + range_text(e));
+  } else {
+    load->pending.push_back({index, std::move(v), val.where()});
+  }
 }
 
 void ParameterServer::apply_override(std::string_view assignment) {
@@ -426,16 +386,16 @@ void ParameterServer::apply_override(std::string_view assignment) {
   const std::string name(assignment.substr(0, eq));
   const Entry* e = find(name);
   if (e == nullptr) throw ParamError({src + ": parameter '" + name + "': unknown parameter"});
-  YAML::Node node;
+  config::Node node;
   try {
-    node = YAML::Load(std::string(assignment.substr(eq + 1)));
-  } catch (const YAML::ParserException& ex) {
-    throw ParamError({src + ": parameter '" + name + "': YAML syntax error: " + ex.msg});
+    node = config::Node::parse(assignment.substr(eq + 1), src);
+  } catch (const config::InputError& ex) {
+    throw ParamError({src + ": parameter '" + name + "': " + ex.what()});
   }
   ParamValue v;
   std::string why;
-  YAML::Mark bad;
-  if (e->type == ParamType::kString && node.IsNull()) {
+  config::Node bad;
+  if (e->type == ParamType::kString && node.is_null()) {
     v = std::string();
   } else if (!convert(*e, node, &v, &why, &bad)) {
     throw ParamError({src + ": parameter '" + name + "': " + why});

@@ -1,5 +1,6 @@
 #pragma once
 #include "config/input_error.hpp"
+#include "config/reader.hpp"
 // ParameterServer: the autonomy's typed configuration (the paper's "ParameterServer").
 //
 // Modules declare their parameters with a default, a range and a one-line description
@@ -12,7 +13,9 @@
 //       soc_low: {trip: 0.25}     # -> healthguard.battery.soc_low.trip
 //   healthguard.link.heartbeat_age.trip: 2.0   # dotted keys work too
 //
-// Unknown keys, wrong types and out-of-range values are errors reported as
+// Values are read by the config reader's scalar policy (config/reader.hpp: YAML 1.2 booleans
+// true/false only, decimal numbers, quoted scalars are strings). Unknown keys, wrong types and
+// out-of-range values are errors reported as
 // `file:line:col: parameter 'x': what` (1-based line and column). A file with any error changes
 // nothing (all errors are collected and thrown together in one ParamError).
 //
@@ -127,6 +130,10 @@ class ParameterServer {
   /// Loads overrides from YAML text; `source_name` is used in messages in place of a path.
   void load_yaml_string(std::string_view yaml, std::string_view source_name);
 
+  /// Loads overrides from a map of a document read with the config reader (e.g. a scenario's
+  /// `autonomy.params`); messages name the document's file and places. Throws ParamError.
+  void load_yaml(const config::Node& root);
+
   /// Applies one `name=value` override (e.g. from a CLI flag), value in YAML syntax
   /// (`a.b=0.3`, `a.list=[1,2]`). Throws ParamError.
   void apply_override(std::string_view assignment);
@@ -150,6 +157,10 @@ class ParameterServer {
   [[nodiscard]] std::size_t index_of(std::string_view name, ParamType type) const;
   void assign(std::size_t index, ParamValue value, std::string origin);
   [[nodiscard]] bool in_range(const Entry& entry, const ParamValue& value) const;
+  struct Load;
+  void collect(const config::Node& map, const std::string& prefix, Load* load) const;
+  void collect_value(std::size_t index, const config::Node& key, const config::Node& val,
+                     Load* load) const;
 
   std::vector<Entry> entries_;
   std::map<std::string, std::size_t, std::less<>> by_name_;

@@ -16,12 +16,8 @@ namespace {
 using namespace msh::autonomy;
 
 int run_verify(const std::string& path, bool quiet) {
-  fsm::TransitionTable table;
-  try {
-    table = fsm::TransitionTable::load_file(path);
-  } catch (const fsm::ConfigError& e) {
-    throw msh::app::BadInput(e.what());
-  }
+  // Bad input (config::InputError) reaches main, which exits 2.
+  const fsm::TransitionTable table = fsm::TransitionTable::load_file(path);
   // Trees are built with the shipped node types (bound to a context that is never ticked).
   nodes::MissionContext context;
   const fsm::TreeAnalyzer analyzer = fsm::make_bt_analyzer(

@@ -1,5 +1,4 @@
-# autonomy/fsm: transition table (YAML), states, FSM, verifier.
-find_package(yaml-cpp REQUIRED)
+# autonomy/fsm: transition table (YAML, read with msh_config), states, FSM, verifier.
 list(APPEND MSH_AUTONOMY_SOURCES
      ${CMAKE_CURRENT_LIST_DIR}/transition_table.cpp
      ${CMAKE_CURRENT_LIST_DIR}/state.cpp
@@ -8,8 +7,3 @@ list(APPEND MSH_AUTONOMY_SOURCES
      ${CMAKE_CURRENT_LIST_DIR}/verifier.cpp
      ${CMAKE_CURRENT_LIST_DIR}/bt_state.cpp
      ${CMAKE_CURRENT_LIST_DIR}/bt_analyzer.cpp)
-if(TARGET yaml-cpp::yaml-cpp)
-  list(APPEND MSH_AUTONOMY_DEPS yaml-cpp::yaml-cpp)
-else()
-  list(APPEND MSH_AUTONOMY_DEPS yaml-cpp)
-endif()

@@ -1,14 +1,11 @@
 #include "autonomy/fsm/transition_table.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 #include "autonomy/event.hpp"
+#include "config/reader.hpp"
 
 namespace msh::autonomy::fsm {
 
@@ -16,9 +13,6 @@ std::string SourceLocation::str() const {
   if (line <= 0) return file;
   return file + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
-
-ConfigError::ConfigError(const SourceLocation& where, const std::string& message)
-    : msh::config::InputError(where.str() + ": " + message), where_(where) {}
 
 const std::vector<std::string>& TransitionTable::builtin_events() {
   static const std::vector<std::string> kBuiltin = {
@@ -40,49 +34,11 @@ const std::vector<std::string>& TransitionTable::builtin_events() {
 
 namespace {
 
-// Parsing context: the file name for error messages.
-struct Parser {
-  std::string file;
+using config::Node;
 
-  [[nodiscard]] SourceLocation at(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    if (mark.line < 0) return SourceLocation{file, 0, 0};
-    return SourceLocation{file, mark.line + 1, mark.column + 1};
-  }
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-    throw ConfigError(at(node), message);
-  }
-  void expect_map(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsMap()) fail(node, what + " must be a mapping");
-  }
-  [[nodiscard]] std::string scalar(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be a scalar");
-    return node.Scalar();
-  }
-  [[nodiscard]] bool boolean(const YAML::Node& node, const std::string& what) const {
-    const std::string s = scalar(node, what);
-    if (s == "true") return true;
-    if (s == "false") return false;
-    fail(node, what + " must be true or false, not '" + s + "'");
-  }
-  // Iterates a mapping checking keys against `allowed` and rejecting duplicates.
-  template <typename F>
-  void for_each_key(const YAML::Node& map, const std::vector<std::string>& allowed,
-                    const std::string& what, F&& f) const {
-    std::set<std::string> seen;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string key = scalar(it->first, "a key of " + what);
-      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string list;
-        for (const auto& a : allowed)
-          list += (list.empty() ? "" : ", ") + a;
-        fail(it->first, "unknown key '" + key + "' in " + what + " (allowed: " + list + ")");
-      }
-      if (!seen.insert(key).second) fail(it->first, "duplicate key '" + key + "' in " + what);
-      f(key, it->first, it->second);
-    }
-  }
-};
+SourceLocation at(const Node& node) {
+  return SourceLocation{node.file(), node.line(), node.column()};
+}
 
 std::string resolve(const std::string& base_dir, const std::string& rel) {
   std::filesystem::path p(rel);
@@ -94,140 +50,129 @@ std::string resolve(const std::string& base_dir, const std::string& rel) {
 
 TransitionTable TransitionTable::load_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(SourceLocation{path, 0, 0}, "cannot open the autonomy configuration");
+  if (!in) throw config::InputError(path + ": cannot open the autonomy configuration");
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string dir = std::filesystem::path(path).parent_path().string();
   return parse(ss.str(), path, dir);
 }
 
+void TransitionTable::read_events(const config::Node& list) {
+  if (!list.is_list()) list.fail("events must be a list of names");
+  for (const Node& e : list.items()) {
+    const std::string name = e.as<std::string>("an event name");
+    if (event_id(name) != kNone) e.fail("event '" + name + "' is already defined");
+    events_.push_back(name);
+  }
+}
+
+// Names first (so that transitions may name states declared later), then each state's keys;
+// returns each state's transitions map.
+std::vector<config::Node> TransitionTable::read_states(const config::Node& states,
+                                                       const std::string& base_dir) {
+  if (!states.is_map()) states.fail("states must be a mapping");
+  if (states.size() == 0) states.fail("no states");
+  for (const auto& [key, body] : states.entries()) {
+    (void)body;
+    StateSpec s;
+    s.name = key.as<std::string>("a state name");
+    s.where = at(key);
+    if (state_id(s.name) != kNone) key.fail("duplicate state '" + s.name + "'");
+    states_.push_back(std::move(s));
+  }
+  std::vector<Node> transitions(states_.size());
+  StateId index = 0;
+  for (const auto& [key, body] : states.entries()) {
+    StateSpec& s = states_[static_cast<size_t>(index)];
+    if (!body.is_null()) {
+      if (!body.is_map()) body.fail("state '" + s.name + "' must be a mapping");
+      body.require_map("state '" + s.name + "'",
+                       {"initial", "final", "tree", "tree_id", "type", "transitions"});
+      if (const Node v = body["initial"]) s.initial = v.as<bool>("initial");
+      if (const Node v = body["final"]) s.final = v.as<bool>("final");
+      if (const Node v = body["tree"]) s.tree_file = resolve(base_dir, v.as<std::string>("tree"));
+      if (const Node v = body["tree_id"]) s.tree_id = v.as<std::string>("tree_id");
+      if (const Node v = body["type"]) s.type = v.as<std::string>("type");
+      transitions[static_cast<size_t>(index)] = body["transitions"];
+    }
+    if (s.initial) {
+      if (initial_ != kNone)
+        key.fail("second initial state '" + s.name + "' (first: '" +
+                 states_[static_cast<size_t>(initial_)].name + "')");
+      initial_ = index;
+    }
+    ++index;
+  }
+  if (initial_ == kNone) states.fail("no state has 'initial: true'");
+  return transitions;
+}
+
+// Events may be unknown: recorded for the Verifier, not an error here.
+void TransitionTable::read_transitions(StateSpec* s, const config::Node& map) {
+  if (!map || map.is_null()) return;
+  const std::string what = "transitions of '" + s->name + "'";
+  if (!map.is_map()) map.fail(what + " must be a mapping");
+  map.require_unique_keys(what);
+  for (const auto& [key, value] : map.entries()) {
+    const std::string event = key.as<std::string>("an event name");
+    const std::string target = value.as<std::string>("a transition target");
+    const StateId to = state_id(target);
+    if (to == kNone) {
+      value.fail("transition '" + event + "' of '" + s->name + "' goes to unknown state '" +
+                 target + "'");
+    }
+    const EventId e = event_id(event);
+    if (e == kNone) {
+      unknown_events_.push_back({event, s->name, at(key)});
+      continue;
+    }
+    s->transitions.push_back({e, to, at(key)});
+  }
+}
+
+void TransitionTable::read_priorities(const config::Node& list) {
+  rank_.assign(events_.size(), kNone);
+  if (list) {
+    if (!list.is_list()) list.fail("priorities must be a list");
+    for (const Node& e : list.items()) {
+      const std::string name = e.as<std::string>("an event name");
+      const EventId id = event_id(name);
+      if (id == kNone) {
+        unknown_events_.push_back({name, "", at(e)});
+        continue;
+      }
+      if (rank_[static_cast<size_t>(id)] != kNone) {
+        e.fail("event '" + name + "' listed twice in priorities");
+      }
+      rank_[static_cast<size_t>(id)] = static_cast<int>(priority_order_.size());
+      priority_order_.push_back(id);
+    }
+  }
+  const int unlisted = static_cast<int>(priority_order_.size());
+  for (int& r : rank_)
+    if (r == kNone) r = unlisted;
+}
+
 TransitionTable TransitionTable::parse(const std::string& text, const std::string& file,
                                        const std::string& base_dir) {
-  Parser p{file};
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1}, e.msg);
-  }
-  if (!root || root.IsNull()) throw ConfigError(SourceLocation{file, 0, 0}, "empty configuration");
-  p.expect_map(root, "the autonomy configuration");
+  const Node root = Node::parse(text, file);
+  if (!root || root.is_null()) throw config::InputError(file + ": empty configuration");
+  if (!root.is_map()) root.fail("the autonomy configuration must be a mapping");
+  root.require_map("the configuration", {"parameters", "events", "priorities", "states"});
 
   TransitionTable t;
   t.file_ = file;
   t.events_ = builtin_events();
-
-  YAML::Node states_node;
-  YAML::Node priorities_node;
-  bool have_states = false;
-  bool have_priorities = false;
-  p.for_each_key(root, {"parameters", "events", "priorities", "states"}, "the configuration",
-                 [&](const std::string& key, const YAML::Node& /*k*/, const YAML::Node& v) {
-                   if (key == "parameters") {
-                     t.parameters_file_ = resolve(base_dir, p.scalar(v, "parameters"));
-                   } else if (key == "events") {
-                     if (!v.IsSequence()) p.fail(v, "events must be a list of names");
-                     for (const auto& e : v) {
-                       const std::string name = p.scalar(e, "an event name");
-                       if (t.event_id(name) != kNone)
-                         p.fail(e, "event '" + name + "' is already defined");
-                       t.events_.push_back(name);
-                     }
-                   } else if (key == "priorities") {
-                     priorities_node = v;
-                     have_priorities = true;
-                   } else {
-                     states_node = v;
-                     have_states = true;
-                   }
-                 });
-  if (!have_states) p.fail(root, "missing 'states'");
-  p.expect_map(states_node, "states");
-  if (states_node.size() == 0) p.fail(states_node, "no states");
-
-  // First pass: names, so that transitions may name states declared later.
-  for (auto it = states_node.begin(); it != states_node.end(); ++it) {
-    StateSpec s;
-    s.name = p.scalar(it->first, "a state name");
-    s.where = p.at(it->first);
-    if (t.state_id(s.name) != kNone) p.fail(it->first, "duplicate state '" + s.name + "'");
-    t.states_.push_back(std::move(s));
+  if (const Node p = root["parameters"]) {
+    t.parameters_file_ = resolve(base_dir, p.as<std::string>("parameters"));
   }
-  std::vector<YAML::Node> transition_nodes(t.states_.size());
-  StateId index = 0;
-  for (auto it = states_node.begin(); it != states_node.end(); ++it, ++index) {
-    StateSpec& s = t.states_[static_cast<size_t>(index)];
-    const YAML::Node body = it->second;
-    if (body.IsNull()) continue;
-    p.expect_map(body, "state '" + s.name + "'");
-    p.for_each_key(body, {"initial", "final", "tree", "tree_id", "type", "transitions"},
-                   "state '" + s.name + "'",
-                   [&](const std::string& key, const YAML::Node& /*k*/, const YAML::Node& v) {
-                     if (key == "initial") {
-                       s.initial = p.boolean(v, "initial");
-                     } else if (key == "final") {
-                       s.final = p.boolean(v, "final");
-                     } else if (key == "tree") {
-                       s.tree_file = resolve(base_dir, p.scalar(v, "tree"));
-                     } else if (key == "tree_id") {
-                       s.tree_id = p.scalar(v, "tree_id");
-                     } else if (key == "type") {
-                       s.type = p.scalar(v, "type");
-                     } else {
-                       transition_nodes[static_cast<size_t>(index)] = v;
-                     }
-                   });
-    if (s.initial) {
-      if (t.initial_ != kNone)
-        p.fail(it->first, "second initial state '" + s.name + "' (first: '" +
-                              t.states_[static_cast<size_t>(t.initial_)].name + "')");
-      t.initial_ = index;
-    }
-  }
-  if (t.initial_ == kNone) p.fail(states_node, "no state has 'initial: true'");
-
-  // Transitions (events may be unknown: recorded for the Verifier, not an error here).
-  for (size_t i = 0; i < t.states_.size(); ++i) {
-    const YAML::Node& tn = transition_nodes[i];
-    if (!tn || tn.IsNull()) continue;
-    StateSpec& s = t.states_[i];
-    p.expect_map(tn, "transitions of '" + s.name + "'");
-    p.for_each_key(tn, {}, "transitions of '" + s.name + "'",
-                   [&](const std::string& event, const YAML::Node& k, const YAML::Node& v) {
-                     const std::string target = p.scalar(v, "a transition target");
-                     const StateId to = t.state_id(target);
-                     if (to == kNone)
-                       p.fail(v, "transition '" + event + "' of '" + s.name +
-                                     "' goes to unknown state '" + target + "'");
-                     const EventId e = t.event_id(event);
-                     if (e == kNone) {
-                       t.unknown_events_.push_back({event, s.name, p.at(k)});
-                       return;
-                     }
-                     s.transitions.push_back({e, to, p.at(k)});
-                   });
-  }
-
-  // Priorities.
-  t.rank_.assign(t.events_.size(), kNone);
-  if (have_priorities) {
-    if (!priorities_node.IsSequence()) p.fail(priorities_node, "priorities must be a list");
-    for (const auto& e : priorities_node) {
-      const std::string name = p.scalar(e, "an event name");
-      const EventId id = t.event_id(name);
-      if (id == kNone) {
-        t.unknown_events_.push_back({name, "", p.at(e)});
-        continue;
-      }
-      if (t.rank_[static_cast<size_t>(id)] != kNone)
-        p.fail(e, "event '" + name + "' listed twice in priorities");
-      t.rank_[static_cast<size_t>(id)] = static_cast<int>(t.priority_order_.size());
-      t.priority_order_.push_back(id);
-    }
-  }
-  const int unlisted = static_cast<int>(t.priority_order_.size());
-  for (int& r : t.rank_)
-    if (r == kNone) r = unlisted;
+  if (const Node e = root["events"]) t.read_events(e);
+  const Node states = root["states"];
+  if (!states) root.fail("missing 'states'");
+  const std::vector<Node> transitions = t.read_states(states, base_dir);
+  for (size_t i = 0; i < t.states_.size(); ++i)
+    t.read_transitions(&t.states_[i], transitions[i]);
+  t.read_priorities(root["priorities"]);
 
   t.next_.assign(t.states_.size(), std::vector<StateId>(t.events_.size(), kNone));
   for (size_t i = 0; i < t.states_.size(); ++i)

@@ -6,6 +6,10 @@
 #include <vector>
 #include "config/input_error.hpp"
 
+namespace msh::config {
+class Node;
+}
+
 namespace msh::autonomy::fsm {
 
 /// A place in a configuration file, 1-based (0 = unknown).
@@ -15,17 +19,6 @@ struct SourceLocation {
   int column = 0;
   /// "file:line:col" (or just "file" when the position is unknown).
   [[nodiscard]] std::string str() const;
-};
-
-/// A configuration error; what() reads "file:line:col: message".
-class ConfigError : public msh::config::InputError {
- public:
-  ConfigError(const SourceLocation& where, const std::string& message);
-  /// Where the error is.
-  [[nodiscard]] const SourceLocation& where() const { return where_; }
-
- private:
-  SourceLocation where_;
 };
 
 /// Index of a state or an event inside a TransitionTable.
@@ -68,7 +61,7 @@ struct StateSpec {
 /// Verifier's job, so that a broken table can still be loaded and reported on.
 class TransitionTable {
  public:
-  /// Loads `path`; throws ConfigError naming file:line:col.
+  /// Loads `path`; bad input throws config::InputError naming file:line:col.
   static TransitionTable load_file(const std::string& path);
   /// Parses YAML text; `file` names it in errors, `base_dir` resolves relative paths.
   static TransitionTable parse(const std::string& text, const std::string& file,
@@ -110,6 +103,11 @@ class TransitionTable {
   static const std::vector<std::string>& builtin_events();
 
  private:
+  void read_events(const config::Node& list);
+  std::vector<config::Node> read_states(const config::Node& states, const std::string& base_dir);
+  void read_transitions(StateSpec* s, const config::Node& map);
+  void read_priorities(const config::Node& list);
+
   std::string file_;
   std::string parameters_file_;
   std::vector<StateSpec> states_;

@@ -10,10 +10,10 @@
 #include <sstream>
 #include <utility>
 
-#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
 #include "autonomy/mission/local_tangent_plane.hpp"
+#include "config/reader.hpp"
 
 namespace msh::autonomy {
 
@@ -91,68 +91,58 @@ std::string index(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
-// ---- YAML -> JSON with marks --------------------------------------------------------------
+// ---- YAML -> JSON with marks (the config reader's document and scalar policy) ------------
 
-json scalar_to_json(const YAML::Node& n) {
-  const std::string& s = n.Scalar();
-  if (n.Tag() == "!") return s;  // quoted: always a string
-  if (s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL") return nullptr;
-  if (s == "true" || s == "True" || s == "TRUE") return true;
-  if (s == "false" || s == "False" || s == "FALSE") return false;
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (*b == '+') ++b;
+json scalar_to_json(const config::Node& n) {
+  const std::string& s = n.text();
+  if (n.is_quoted()) return s;  // quoted: always a string
+  if (config::is_null_text(s)) return nullptr;
+  bool b = false;
+  if (config::parse_bool(s, &b)) return b;
   std::int64_t i = 0;
-  auto ri = std::from_chars(b, e, i);
-  if (ri.ec == std::errc() && ri.ptr == e) return i;
+  if (config::parse_int(s, &i)) return i;
   double d = 0.0;
-  auto rd = std::from_chars(b, e, d, std::chars_format::general);
-  if (rd.ec == std::errc() && rd.ptr == e && std::isfinite(d)) return d;
+  if (config::parse_double(s, &d)) return d;
   return s;
 }
 
-void record(const YAML::Node& n, const std::string& path, Doc* doc) {
-  const YAML::Mark m = n.Mark();
-  if (m.line >= 0) doc->marks[path] = {m.line + 1, m.column + 1};
+void record(const config::Node& n, const std::string& path, Doc* doc) {
+  if (n.line() > 0) doc->marks[path] = {n.line(), n.column()};
 }
 
-json yaml_to_json(const YAML::Node& n, const std::string& path, Doc* doc) {
+json yaml_to_json(const config::Node& n, const std::string& path, Doc* doc) {
   record(n, path, doc);
-  switch (n.Type()) {
-    case YAML::NodeType::Map: {
-      json obj = json::object();
-      for (const auto& kv : n) {
-        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-        const std::string p = child(path, key);
-        if (obj.contains(key)) {
-          record(kv.first, p, doc);
-          doc->error(p, "duplicate key");
-          continue;
-        }
-        obj[key] = yaml_to_json(kv.second, p, doc);
-        record(kv.first, p + "#key", doc);
+  if (n.is_map()) {
+    json obj = json::object();
+    for (const auto& [k, v] : n.entries()) {
+      const std::string key = k.is_scalar() ? k.text() : std::string("?");
+      const std::string p = child(path, key);
+      if (obj.contains(key)) {
+        record(k, p, doc);
+        doc->error(p, "duplicate key");
+        continue;
       }
-      return obj;
+      obj[key] = yaml_to_json(v, p, doc);
+      record(k, p + "#key", doc);
     }
-    case YAML::NodeType::Sequence: {
-      json arr = json::array();
-      std::size_t i = 0;
-      for (const auto& item : n)
-        arr.push_back(yaml_to_json(item, index(path, i++), doc));
-      return arr;
-    }
-    case YAML::NodeType::Scalar:
-      return scalar_to_json(n);
-    default:
-      return nullptr;
+    return obj;
   }
+  if (n.is_list()) {
+    json arr = json::array();
+    std::size_t i = 0;
+    for (const config::Node& item : n.items())
+      arr.push_back(yaml_to_json(item, index(path, i++), doc));
+    return arr;
+  }
+  if (n.is_scalar()) return scalar_to_json(n);
+  return nullptr;
 }
 
 /// Marks only (best effort) for a JSON text: JSON is YAML 1.2 flow syntax.
 void json_marks(std::string_view text, Doc* doc) {
   try {
     Doc scratch;
-    (void)yaml_to_json(YAML::Load(std::string(text)), "", &scratch);
+    (void)yaml_to_json(config::Node::parse(text, doc->source), "", &scratch);
     doc->marks = std::move(scratch.marks);
   } catch (const std::exception&) {
     doc->marks.clear();
@@ -189,12 +179,11 @@ void load_json(std::string_view text, Doc* doc) {
 }
 
 void load_yaml(std::string_view text, Doc* doc) {
-  YAML::Node n;
+  config::Node n;
   try {
-    n = YAML::Load(std::string(text));
-  } catch (const YAML::ParserException& e) {
-    throw MissionError({doc->source + ":" + std::to_string(e.mark.line + 1) + ":" +
-                        std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg});
+    n = config::Node::parse(text, doc->source);
+  } catch (const config::InputError& e) {
+    throw MissionError({e.what()});  // file:line:col: YAML syntax error: ...
   }
   doc->root = yaml_to_json(n, "", doc);
   if (!doc->errors.empty()) throw MissionError(doc->errors);

@@ -38,6 +38,7 @@ if(TARGET msh_autonomy)
   msh_fuzzer(fuzz_mission_plan SOURCE fuzz_mission_plan.cpp
              INSTRUMENT ${CMAKE_SOURCE_DIR}/autonomy/mission/mission_parser.cpp
                         ${CMAKE_SOURCE_DIR}/autonomy/mission/local_tangent_plane.cpp
+                        ${CMAKE_SOURCE_DIR}/config/reader.cpp
              LIBS msh_autonomy)
   file(GLOB _bt_sources ${CMAKE_SOURCE_DIR}/autonomy/bt/*.cpp)
   msh_fuzzer(fuzz_bt_xml SOURCE fuzz_bt_xml.cpp INSTRUMENT ${_bt_sources} LIBS msh_autonomy)
@@ -47,6 +48,7 @@ if(TARGET msh_autonomy)
   file(GLOB _fsm_sources ${CMAKE_SOURCE_DIR}/autonomy/fsm/*.cpp)
   msh_fuzzer(fuzz_config_yaml SOURCE fuzz_config_yaml.cpp
              INSTRUMENT ${CMAKE_SOURCE_DIR}/autonomy/params.cpp ${_fsm_sources}
+                        ${CMAKE_SOURCE_DIR}/config/reader.cpp
              LIBS msh_autonomy DEFINES MSH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "config/input_error.hpp"
+
 namespace msh::autonomy::fsm {
 namespace {
 
@@ -18,7 +20,7 @@ void expect_error(const std::string& text, int line, int col, const std::string&
   try {
     parse(text);
     FAIL() << "no error for:\n" << text;
-  } catch (const ConfigError& e) {
+  } catch (const config::InputError& e) {
     const std::string msg = e.what();
     const std::string where = "t.yaml:" + std::to_string(line) + ":" + std::to_string(col) + ": ";
     EXPECT_EQ(msg.rfind(where, 0), 0U) << msg;
@@ -81,7 +83,7 @@ TEST(TransitionTable, Errors) {
 }
 
 TEST(TransitionTable, MissingFileIsAnError) {
-  EXPECT_THROW(TransitionTable::load_file("/nonexistent/autonomy.yaml"), ConfigError);
+  EXPECT_THROW(TransitionTable::load_file("/nonexistent/autonomy.yaml"), config::InputError);
 }
 
 }  // namespace
