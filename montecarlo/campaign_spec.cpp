@@ -4,53 +4,51 @@
 #include <cmath>
 #include <cstdio>
 
+#include "config/reader.hpp"
 #include "engine/rng.hpp"
-#include "scenarios/yaml_checker.hpp"
 
 namespace msh::montecarlo {
 namespace {
 
-using scenarios::YamlChecker;
+using config::Node;
 
-InjectionStates parse_states(const YamlChecker& yc, const YAML::Node& n, const std::string& what,
-                             bool zero_ok = false) {
-  if (!n || !n.IsMap() || n.size() == 0) {
-    yc.fail(n, what + ": expected a map of state name -> max delay after entry [s]");
+InjectionStates parse_states(const Node& n, const std::string& what, bool zero_ok = false) {
+  if (!n.is_map() || n.size() == 0) {
+    n.fail(what + ": expected a map of state name -> max delay after entry [s]");
   }
   InjectionStates s;
-  for (const auto& kv : n) {
-    s.names.push_back(kv.first.Scalar());
-    const double d = yc.as<double>(kv.second, what + "." + kv.first.Scalar());
+  for (const auto& [key, value] : n.entries()) {
+    s.names.push_back(key.text());
+    const double d = value.as<double>(what + "." + key.text());
     const bool ok = (zero_ok ? d >= 0.0 : d > 0.0) && d <= 1e5;
-    if (!ok)
-      yc.fail(kv.second, what + ": max delay must be in " + (zero_ok ? "[" : "(") + "0, 1e5] s");
+    if (!ok) value.fail(what + ": max delay must be in " + (zero_ok ? "[" : "(") + "0, 1e5] s");
     s.max_delay_s.push_back(d);
   }
   return s;
 }
 
-Strata parse_strata(const YamlChecker& yc, const YAML::Node& n) {
-  yc.require_map(n, "strata", {"states", "counts"});
+Strata parse_strata(const Node& n) {
+  n.require_map("strata", {"states", "counts"});
   Strata st;
-  st.states = parse_states(yc, n["states"], "strata.states", true);
-  const YAML::Node counts = n["counts"];
-  if (!counts || !counts.IsMap() || counts.size() == 0) {
-    yc.fail(n, "strata.counts: expected a map of event name -> trials per state");
+  st.states = parse_states(n["states"], "strata.states", true);
+  const Node counts = n["counts"];
+  if (!counts.is_map() || counts.size() == 0) {
+    n.fail("strata.counts: expected a map of event name -> trials per state");
   }
-  for (const auto& kv : counts) {
-    const std::string ev = kv.first.Scalar();
+  for (const auto& [key, value] : counts.entries()) {
+    const std::string ev = key.text();
     if (std::find(st.events.begin(), st.events.end(), ev) != st.events.end()) {
-      yc.fail(kv.first, "strata.counts: event '" + ev + "' listed twice");
+      key.fail("strata.counts: event '" + ev + "' listed twice");
     }
-    if (!kv.second.IsSequence() || kv.second.size() != st.states.names.size()) {
-      yc.fail(kv.second, "strata.counts." + ev + ": expected a list of " +
-                             std::to_string(st.states.names.size()) +
-                             " trial counts, one per state of strata.states");
+    if (!value.is_list() || value.size() != st.states.names.size()) {
+      value.fail("strata.counts." + ev + ": expected a list of " +
+                 std::to_string(st.states.names.size()) +
+                 " trial counts, one per state of strata.states");
     }
     std::vector<std::uint64_t> row;
-    for (const auto& c : kv.second) {
-      const auto v = yc.as<std::int64_t>(c, "strata.counts." + ev);
-      if (v < 0 || v > 1000000) yc.fail(c, "strata.counts." + ev + ": expected 0..1000000");
+    for (const Node& c : value.items()) {
+      const auto v = c.as<std::int64_t>("strata.counts." + ev);
+      if (v < 0 || v > 1000000) c.fail("strata.counts." + ev + ": expected 0..1000000");
       row.push_back(static_cast<std::uint64_t>(v));
     }
     st.events.push_back(ev);
@@ -87,109 +85,115 @@ engine::Rng stream(const CampaignSpec& spec, std::uint64_t index, DispersionStre
 
 }  // namespace
 
+namespace {
+
+FaultDispersion parse_fault_dispersion(const Node& f) {
+  f.require_map("dispersions.fault", {"kinds", "onset_s", "probability"});
+  FaultDispersion fd;
+  if (!f["kinds"].is_list() || f["kinds"].size() == 0) {
+    f.fail("dispersions.fault.kinds: expected a non-empty list");
+  }
+  for (const Node& k : f["kinds"].items()) {
+    k.require_map("fault kind", {"component", "type", "index_count", "magnitude", "weight"});
+    FaultKind fk;
+    fk.component = k.need<std::string>("component");
+    fk.type = k.need<std::string>("type");
+    if (!scenarios::fault_supported(fk.component, fk.type)) {
+      k.fail("fault " + fk.component + "." + fk.type + " is not modelled");
+    }
+    fk.index_count = static_cast<int>(k.number_in("index_count", 1, 1, 64));
+    if (k["magnitude"]) fk.magnitude = Distribution::parse(k["magnitude"], "magnitude");
+    fk.weight = k.number_in("weight", 1.0, 0.0, 1e9);
+    fd.kinds.push_back(fk);
+  }
+  if (!f["onset_s"]) f.fail("dispersions.fault: missing required key 'onset_s'");
+  fd.onset_s = Distribution::parse(f["onset_s"], "dispersions.fault.onset_s");
+  fd.probability = f.number_in("probability", 1.0, 0.0, 1.0);
+  return fd;
+}
+
+void read_dispersions(const Node& d, CampaignSpec* c) {
+  d.require_map("dispersions",
+                {"event", "fault", "waypoints", "mission_length_m", "wind_mps",
+                 "battery_capacity_scale", "initial_soc", "sensor_noise_scale", "terrain_seed"});
+  auto dist = [&](const char* key, std::optional<Distribution>* out) {
+    if (d[key]) *out = Distribution::parse(d[key], std::string("dispersions.") + key);
+  };
+  dist("waypoints", &c->waypoints);
+  dist("mission_length_m", &c->mission_length_m);
+  dist("wind_mps", &c->wind_mps);
+  dist("battery_capacity_scale", &c->battery_capacity_scale);
+  dist("initial_soc", &c->initial_soc);
+  dist("sensor_noise_scale", &c->sensor_noise_scale);
+  dist("terrain_seed", &c->terrain_seed);
+  if (const Node e = d["event"]) {
+    e.require_map("dispersions.event", {"names", "weights", "states"});
+    EventDispersion ed;
+    ed.events = Choice::parse(e["names"], e["weights"], "dispersions.event.names");
+    ed.states = parse_states(e["states"], "dispersions.event.states", true);
+    c->event = ed;
+  }
+  if (const Node f = d["fault"]) c->fault = parse_fault_dispersion(f);
+}
+
+// `trials` given next to a form that fixes the count must agree with it.
+void fix_trials(const Node& root, CampaignSpec* c, std::uint64_t n, const std::string& form) {
+  if (c->trials != 0 && c->trials != n) {
+    root["trials"].fail("trials: " + std::to_string(c->trials) + " does not match " + form);
+  }
+  c->trials = n;
+}
+
+void read_enumerate(const Node& root, const Node& e, CampaignSpec* c) {
+  e.require_map("enumerate", {"events", "states", "repeats"});
+  Enumeration en;
+  const Choice names = Choice::parse(e["events"], Node(), "enumerate.events");
+  en.events = names.names;
+  en.states = parse_states(e["states"], "enumerate.states", true);
+  en.repeats = static_cast<int>(e.number_in("repeats", 1, 1, 10000));
+  const std::uint64_t n =
+      en.events.size() * en.states.names.size() * static_cast<std::uint64_t>(en.repeats);
+  fix_trials(root, c, n,
+             "enumerate (" + std::to_string(n) + " = events x states x repeats); omit it");
+  if (c->event) e.fail("enumerate and dispersions.event cannot both be given");
+  c->enumerate = en;
+}
+
+void read_strata(const Node& root, const Node& s, CampaignSpec* c) {
+  if (c->event || c->enumerate) {
+    s.fail("strata cannot be combined with dispersions.event or enumerate");
+  }
+  c->strata = parse_strata(s);
+  std::uint64_t n = 0;
+  for (const auto& row : c->strata->counts) {
+    for (const std::uint64_t k : row)
+      n += k;
+  }
+  if (n == 0) s.fail("strata.counts: no trials");
+  fix_trials(root, c, n, "the sum of strata.counts (" + std::to_string(n) + "); omit it");
+}
+
+}  // namespace
+
 CampaignSpec load_campaign_spec(const std::string& path) {
-  const YAML::Node root = YamlChecker::load_file(path);
-  const YamlChecker yc(path);
-  yc.require_map(
-      root, "campaign",
-      {"name", "description", "scenario", "seed", "trials", "dispersions", "enumerate", "strata"});
+  const Node root = Node::load_file(path);
+  root.require_map("campaign", {"name", "description", "scenario", "seed", "trials", "dispersions",
+                                "enumerate", "strata"});
   CampaignSpec c;
   c.file = path;
-  c.name = yc.need<std::string>(root, "name");
-  c.description = yc.get<std::string>(root, "description", "");
-  if (!root["scenario"]) yc.fail(root, "missing required key 'scenario'");
-  c.scenario = yc.existing_file(root["scenario"], "scenario");
-  c.seed = yc.get<std::uint64_t>(root, "seed", 1);
+  c.name = root.need<std::string>("name");
+  c.description = root.get<std::string>("description", "");
+  c.scenario = root.required("scenario").existing_file("scenario");
+  c.seed = root.get<std::uint64_t>("seed", 1);
   if (root["trials"]) {
-    const double t = yc.number_in(root, "trials", 0, 1, 1e7);
-    if (t != std::floor(t)) yc.fail(root["trials"], "trials: expected an integer");
+    const double t = root.number_in("trials", 0, 1, 1e7);
+    if (t != std::floor(t)) root["trials"].fail("trials: expected an integer");
     c.trials = static_cast<std::uint64_t>(t);
   }
-
-  if (const YAML::Node d = root["dispersions"]) {
-    yc.require_map(d, "dispersions",
-                   {"event", "fault", "waypoints", "mission_length_m", "wind_mps",
-                    "battery_capacity_scale", "initial_soc", "sensor_noise_scale", "terrain_seed"});
-    auto dist = [&](const char* key, std::optional<Distribution>* out) {
-      if (d[key]) *out = Distribution::parse(yc, d[key], std::string("dispersions.") + key);
-    };
-    dist("waypoints", &c.waypoints);
-    dist("mission_length_m", &c.mission_length_m);
-    dist("wind_mps", &c.wind_mps);
-    dist("battery_capacity_scale", &c.battery_capacity_scale);
-    dist("initial_soc", &c.initial_soc);
-    dist("sensor_noise_scale", &c.sensor_noise_scale);
-    dist("terrain_seed", &c.terrain_seed);
-    if (const YAML::Node e = d["event"]) {
-      yc.require_map(e, "dispersions.event", {"names", "weights", "states"});
-      EventDispersion ed;
-      ed.events = Choice::parse(yc, e["names"], e["weights"], "dispersions.event.names");
-      ed.states = parse_states(yc, e["states"], "dispersions.event.states", true);
-      c.event = ed;
-    }
-    if (const YAML::Node f = d["fault"]) {
-      yc.require_map(f, "dispersions.fault", {"kinds", "onset_s", "probability"});
-      FaultDispersion fd;
-      if (!f["kinds"] || !f["kinds"].IsSequence() || f["kinds"].size() == 0) {
-        yc.fail(f, "dispersions.fault.kinds: expected a non-empty list");
-      }
-      for (const auto& k : f["kinds"]) {
-        yc.require_map(k, "fault kind",
-                       {"component", "type", "index_count", "magnitude", "weight"});
-        FaultKind fk;
-        fk.component = yc.need<std::string>(k, "component");
-        fk.type = yc.need<std::string>(k, "type");
-        if (!scenarios::fault_supported(fk.component, fk.type)) {
-          yc.fail(k, "fault " + fk.component + "." + fk.type + " is not modelled");
-        }
-        fk.index_count = static_cast<int>(yc.number_in(k, "index_count", 1, 1, 64));
-        if (k["magnitude"]) fk.magnitude = Distribution::parse(yc, k["magnitude"], "magnitude");
-        fk.weight = yc.number_in(k, "weight", 1.0, 0.0, 1e9);
-        fd.kinds.push_back(fk);
-      }
-      if (!f["onset_s"]) yc.fail(f, "dispersions.fault: missing required key 'onset_s'");
-      fd.onset_s = Distribution::parse(yc, f["onset_s"], "dispersions.fault.onset_s");
-      fd.probability = yc.number_in(f, "probability", 1.0, 0.0, 1.0);
-      c.fault = fd;
-    }
-  }
-  if (const YAML::Node e = root["enumerate"]) {
-    yc.require_map(e, "enumerate", {"events", "states", "repeats"});
-    Enumeration en;
-    const Choice names = Choice::parse(yc, e["events"], YAML::Node(), "enumerate.events");
-    en.events = names.names;
-    en.states = parse_states(yc, e["states"], "enumerate.states", true);
-    en.repeats = static_cast<int>(yc.number_in(e, "repeats", 1, 1, 10000));
-    const std::uint64_t n =
-        en.events.size() * en.states.names.size() * static_cast<std::uint64_t>(en.repeats);
-    if (c.trials != 0 && c.trials != n) {
-      yc.fail(root["trials"], "trials: " + std::to_string(c.trials) +
-                                  " does not match enumerate (" + std::to_string(n) +
-                                  " = events x states x repeats); omit it");
-    }
-    c.trials = n;
-    if (c.event) yc.fail(e, "enumerate and dispersions.event cannot both be given");
-    c.enumerate = en;
-  }
-  if (const YAML::Node s = root["strata"]) {
-    if (c.event || c.enumerate) {
-      yc.fail(s, "strata cannot be combined with dispersions.event or enumerate");
-    }
-    c.strata = parse_strata(yc, s);
-    std::uint64_t n = 0;
-    for (const auto& row : c.strata->counts) {
-      for (const std::uint64_t k : row)
-        n += k;
-    }
-    if (n == 0) yc.fail(s, "strata.counts: no trials");
-    if (c.trials != 0 && c.trials != n) {
-      yc.fail(root["trials"], "trials: " + std::to_string(c.trials) +
-                                  " does not match the sum of strata.counts (" + std::to_string(n) +
-                                  "); omit it");
-    }
-    c.trials = n;
-  }
-  if (c.trials == 0) yc.fail(root, "missing required key 'trials'");
+  if (const Node d = root["dispersions"]) read_dispersions(d, &c);
+  if (const Node e = root["enumerate"]) read_enumerate(root, e, &c);
+  if (const Node s = root["strata"]) read_strata(root, s, &c);
+  if (c.trials == 0) root.fail("missing required key 'trials'");
   return c;
 }
 

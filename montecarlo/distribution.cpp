@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scenarios/yaml_checker.hpp"
+#include "config/reader.hpp"
 
 namespace msh::montecarlo {
 
@@ -13,61 +13,59 @@ Distribution Distribution::constant(double v) {
   return d;
 }
 
-Distribution Distribution::parse(const scenarios::YamlChecker& yc, const YAML::Node& node,
-                                 const std::string& what) {
+Distribution Distribution::parse(const config::Node& node, const std::string& what) {
   Distribution d;
-  if (node.IsScalar()) {
-    d.a_ = yc.as<double>(node, what);
+  if (node.is_scalar()) {
+    d.a_ = node.as<double>(what);
     return d;
   }
-  yc.require_map(node, what,
-                 {"constant", "uniform", "uniform_int", "normal", "exponential", "clamp"});
+  node.require_map(what, {"constant", "uniform", "uniform_int", "normal", "exponential", "clamp"});
   int forms = 0;
   auto pair = [&](const char* key) {
-    const YAML::Node p = node[key];
-    if (!p.IsSequence() || p.size() != 2) yc.fail(p, what + "." + key + ": expected [a, b]");
-    d.a_ = yc.as<double>(p[0], what + "." + key);
-    d.b_ = yc.as<double>(p[1], what + "." + key);
+    const config::Node p = node[key];
+    if (!p.is_list() || p.size() != 2) p.fail(what + "." + key + ": expected [a, b]");
+    d.a_ = p[std::size_t{0}].as<double>(what + "." + key);
+    d.b_ = p[std::size_t{1}].as<double>(what + "." + key);
     ++forms;
   };
   if (node["constant"]) {
     d.kind_ = Kind::kConstant;
-    d.a_ = yc.as<double>(node["constant"], what + ".constant");
+    d.a_ = node["constant"].as<double>(what + ".constant");
     ++forms;
   }
   if (node["uniform"]) {
     d.kind_ = Kind::kUniform;
     pair("uniform");
-    if (!(d.b_ >= d.a_)) yc.fail(node["uniform"], what + ".uniform: need lo <= hi");
+    if (!(d.b_ >= d.a_)) node["uniform"].fail(what + ".uniform: need lo <= hi");
   }
   if (node["uniform_int"]) {
     d.kind_ = Kind::kUniformInt;
     pair("uniform_int");
     if (d.a_ != std::floor(d.a_) || d.b_ != std::floor(d.b_) || d.b_ < d.a_) {
-      yc.fail(node["uniform_int"], what + ".uniform_int: need integers lo <= hi");
+      node["uniform_int"].fail(what + ".uniform_int: need integers lo <= hi");
     }
   }
   if (node["normal"]) {
     d.kind_ = Kind::kNormal;
     pair("normal");
-    if (!(d.b_ >= 0.0)) yc.fail(node["normal"], what + ".normal: sigma must be >= 0");
+    if (!(d.b_ >= 0.0)) node["normal"].fail(what + ".normal: sigma must be >= 0");
   }
   if (node["exponential"]) {
     d.kind_ = Kind::kExponential;
-    d.a_ = yc.as<double>(node["exponential"], what + ".exponential");
-    if (!(d.a_ > 0.0)) yc.fail(node["exponential"], what + ".exponential: rate must be > 0");
+    d.a_ = node["exponential"].as<double>(what + ".exponential");
+    if (!(d.a_ > 0.0)) node["exponential"].fail(what + ".exponential: rate must be > 0");
     ++forms;
   }
   if (forms != 1) {
-    yc.fail(node, what +
-                      ": give exactly one of constant, uniform, uniform_int, normal, "
-                      "exponential");
+    node.fail(what +
+              ": give exactly one of constant, uniform, uniform_int, normal, "
+              "exponential");
   }
-  if (const YAML::Node c = node["clamp"]) {
-    if (!c.IsSequence() || c.size() != 2) yc.fail(c, what + ".clamp: expected [lo, hi]");
-    d.clamp_lo_ = yc.as<double>(c[0], what + ".clamp");
-    d.clamp_hi_ = yc.as<double>(c[1], what + ".clamp");
-    if (d.clamp_hi_ < d.clamp_lo_) yc.fail(c, what + ".clamp: need lo <= hi");
+  if (const config::Node c = node["clamp"]) {
+    if (!c.is_list() || c.size() != 2) c.fail(what + ".clamp: expected [lo, hi]");
+    d.clamp_lo_ = c[std::size_t{0}].as<double>(what + ".clamp");
+    d.clamp_hi_ = c[std::size_t{1}].as<double>(what + ".clamp");
+    if (d.clamp_hi_ < d.clamp_lo_) c.fail(what + ".clamp: need lo <= hi");
   }
   return d;
 }
@@ -95,21 +93,19 @@ double Distribution::draw(engine::Rng& rng) const {
   return std::clamp(v, clamp_lo_, clamp_hi_);
 }
 
-Choice Choice::parse(const scenarios::YamlChecker& yc, const YAML::Node& names,
-                     const YAML::Node& weights, const std::string& what) {
+Choice Choice::parse(const config::Node& names, const config::Node& weights,
+                     const std::string& what) {
   Choice c;
-  if (!names || !names.IsSequence() || names.size() == 0) {
-    yc.fail(names ? names : YAML::Node(), what + ": expected a non-empty list");
-  }
-  for (const auto& n : names)
-    c.names.push_back(yc.as<std::string>(n, what));
-  if (weights.IsDefined() && !weights.IsNull()) {
-    if (!weights.IsSequence() || weights.size() != names.size()) {
-      yc.fail(weights, what + " weights: expected one weight per name");
+  if (!names.is_list() || names.size() == 0) names.fail(what + ": expected a non-empty list");
+  for (const config::Node& n : names.items())
+    c.names.push_back(n.as<std::string>(what));
+  if (weights && !weights.is_null()) {
+    if (!weights.is_list() || weights.size() != names.size()) {
+      weights.fail(what + " weights: expected one weight per name");
     }
-    for (const auto& w : weights) {
-      const double x = yc.as<double>(w, what + " weights");
-      if (!(x >= 0.0)) yc.fail(w, what + " weights: must be >= 0");
+    for (const config::Node& w : weights.items()) {
+      const double x = w.as<double>(what + " weights");
+      if (!(x >= 0.0)) w.fail(what + " weights: must be >= 0");
       c.weights.push_back(x);
     }
   } else {

@@ -2,12 +2,10 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "engine/rng.hpp"
 
-namespace msh::scenarios {
-class YamlChecker;
+namespace msh::config {
+class Node;
 }
 
 namespace msh::montecarlo {
@@ -24,8 +22,7 @@ class Distribution {
   Distribution() = default;
   static Distribution constant(double v);
   /// Parses one of the YAML forms, with file:line:col errors.
-  static Distribution parse(const scenarios::YamlChecker& yc, const YAML::Node& node,
-                            const std::string& what);
+  static Distribution parse(const config::Node& node, const std::string& what);
 
   /// One draw (uses the RNG even for constants? no: a constant draws nothing).
   [[nodiscard]] double draw(engine::Rng& rng) const;
@@ -47,8 +44,9 @@ struct Choice {
   [[nodiscard]] const std::string& draw(engine::Rng& rng) const {
     return names[rng.choose_weighted(weights)];
   }
-  static Choice parse(const scenarios::YamlChecker& yc, const YAML::Node& names,
-                      const YAML::Node& weights, const std::string& what);
+  /// Parses a list of names and optional weights (an undefined or null `weights`: all 1).
+  static Choice parse(const config::Node& names, const config::Node& weights,
+                      const std::string& what);
 };
 
 }  // namespace msh::montecarlo

@@ -1,8 +1,7 @@
 # msh_scenarios: scenario schema + loader, the Simulation assembly, SimConnector, injection,
 # outcome classification, transition oracle, SITL endpoint.
-find_package(yaml-cpp REQUIRED)
 file(GLOB MSH_SCENARIOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(MSH_SCENARIOS_DEPS msh_config msh_engine yaml-cpp)
+set(MSH_SCENARIOS_DEPS msh_config msh_engine)
 foreach(lib msh_autonomy msh_terrain msh_vehicle msh_mavlink)
   if(TARGET ${lib})
     list(APPEND MSH_SCENARIOS_DEPS ${lib})

@@ -12,7 +12,7 @@ namespace msh::scenarios {
 /// inversion there shows up against it. An event no rule names is a self-transition.
 class ExpectedFsm {
  public:
-  /// Reads a specification file; bad input throws YamlError (file:line:col).
+  /// Reads a specification file; bad input throws config::InputError (file:line:col).
   static ExpectedFsm load_file(const std::string& path);
   /// The shipped specification (scenarios/data/expected-fsm.yaml, embedded at build time).
   static const ExpectedFsm& shipped();

@@ -5,11 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "autonomy/coordinator.hpp"
 #include "autonomy/mission/mission_parser.hpp"
 #include "engine/rng.hpp"
-#include "scenarios/terrain_config.hpp"
-#include "scenarios/yaml_checker.hpp"
 #include "terrain/dem_importer.hpp"
 #include "vehicle/ode_terrain.hpp"
 
@@ -73,34 +70,9 @@ Eigen::Vector3d safe_home(const terrain::Heightmap& hm, const terrain::HazardMap
 std::shared_ptr<const ScenarioModel> ScenarioModel::load(const std::string& scenario_path) {
   std::shared_ptr<ScenarioModel> m(new ScenarioModel());
   m->spec_ = load_scenario_spec(scenario_path);
-  const YamlChecker yc(scenario_path);
-  m->vehicle_ = vehicle::load_vehicle_params(m->spec_.vehicle_preset);
-  if (m->spec_.vehicle_overrides.IsMap()) {
-    vehicle::apply_vehicle_overrides(&m->vehicle_, m->spec_.vehicle_overrides, scenario_path);
-  }
   m->plan_ = autonomy::MissionParser::load_file(m->spec_.mission_plan);
   if (!m->spec_.expected_fsm.empty()) m->expected_ = ExpectedFsm::load_file(m->spec_.expected_fsm);
-  m->limits_ = limits_for(m->vehicle_);
-  m->params_ = std::make_unique<autonomy::ParameterServer>(
-      autonomy::Coordinator::default_parameters(m->spec_.autonomy_config));
-  if (m->spec_.autonomy_params.IsDefined() && !m->spec_.autonomy_params.IsNull()) {
-    if (!m->spec_.autonomy_params.IsMap())
-      yc.fail(m->spec_.autonomy_params, "params: expected a map");
-    YAML::Emitter out;
-    out << m->spec_.autonomy_params;
-    m->params_->load_yaml_string(out.c_str(), scenario_path + " (autonomy.params)");
-  }
-  if (m->spec_.terrain_generate.IsMap()) {
-    m->generator_ =
-        parse_generator_params(yc, m->spec_.terrain_generate, m->spec_.terrain_resolution_m);
-    // Validate now (the generator names the bad parameter), not in the first trial.
-    try {
-      const terrain::TerrainGenerator check(*m->generator_);
-      (void)check;
-    } catch (const std::invalid_argument& e) {
-      yc.fail(m->spec_.terrain_generate, std::string("terrain.generate: ") + e.what());
-    }
-  }
+  m->limits_ = limits_for(m->spec_.vehicle);
   m->terrain_seed_ =
       engine::derive_seed(m->spec_.seed, 0, static_cast<std::uint64_t>(engine::Stream::kTerrain));
   // Build the scenario's own terrain eagerly: bad DEMs fail at load, and campaigns share it.
@@ -110,8 +82,8 @@ std::shared_ptr<const ScenarioModel> ScenarioModel::load(const std::string& scen
 
 TerrainAssets ScenarioModel::build_terrain(std::uint64_t seed) const {
   TerrainAssets a;
-  if (generator_) {
-    a.terrain = terrain::TerrainGenerator(*generator_).generate(seed);
+  if (spec_.terrain_generate) {
+    a.terrain = terrain::TerrainGenerator(*spec_.terrain_generate).generate(seed);
   } else {
     terrain::DemImportOptions o;
     o.resolution = spec_.terrain_resolution_m;
@@ -127,7 +99,7 @@ TerrainAssets ScenarioModel::build_terrain(std::uint64_t seed) const {
 std::shared_ptr<const TerrainAssets> ScenarioModel::terrain(
     std::optional<std::uint64_t> seed) const {
   // A DEM has no seed: every trial shares it.
-  const std::uint64_t key = (seed && generator_) ? *seed : terrain_seed_;
+  const std::uint64_t key = (seed && spec_.terrain_generate) ? *seed : terrain_seed_;
   std::lock_guard lock(mu_);
   auto it = cache_.find(key);
   if (it != cache_.end()) return it->second;

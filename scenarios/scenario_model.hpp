@@ -48,12 +48,14 @@ class ScenarioModel {
   static std::shared_ptr<const ScenarioModel> load(const std::string& scenario_path);
 
   [[nodiscard]] const ScenarioSpec& spec() const { return spec_; }
-  [[nodiscard]] const vehicle::VehicleParams& vehicle_params() const { return vehicle_; }
+  [[nodiscard]] const vehicle::VehicleParams& vehicle_params() const { return spec_.vehicle; }
   [[nodiscard]] const autonomy::MissionPlan& plan() const { return plan_; }
   [[nodiscard]] const terrain::HazardLimits& hazard_limits() const { return limits_; }
   /// The autonomy's parameters: declared defaults, the config's parameter file, then the
   /// scenario's `autonomy.params` overrides.
-  [[nodiscard]] const autonomy::ParameterServer& parameters() const { return *params_; }
+  [[nodiscard]] const autonomy::ParameterServer& parameters() const {
+    return spec_.autonomy_parameters;
+  }
   /// What the transition oracle judges against: `autonomy.expected`, or the shipped spec.
   [[nodiscard]] const ExpectedFsm& expected_fsm() const {
     return expected_ ? *expected_ : ExpectedFsm::shipped();
@@ -67,12 +69,9 @@ class ScenarioModel {
   [[nodiscard]] TerrainAssets build_terrain(std::uint64_t seed) const;
 
   ScenarioSpec spec_;
-  vehicle::VehicleParams vehicle_;
   autonomy::MissionPlan plan_;
   terrain::HazardLimits limits_;
-  std::unique_ptr<autonomy::ParameterServer> params_;
   std::optional<ExpectedFsm> expected_;
-  std::optional<terrain::GeneratorParams> generator_;
   std::uint64_t terrain_seed_ = 0;
   mutable std::mutex mu_;
   mutable std::map<std::uint64_t, std::shared_ptr<const TerrainAssets>> cache_;

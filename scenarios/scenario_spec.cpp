@@ -1,71 +1,143 @@
 #include "scenarios/scenario_spec.hpp"
 
-#include <filesystem>
-
-#include "scenarios/yaml_checker.hpp"
+#include "autonomy/coordinator.hpp"
+#include "config/reader.hpp"
+#include "scenarios/terrain_config.hpp"
 #include "vehicle/fault_table.hpp"
 
 namespace msh::scenarios {
 namespace {
 
-namespace fs = std::filesystem;
+using config::Node;
 
-std::string resolve(const YamlChecker& yc, const YAML::Node& node, const char* what) {
-  return yc.existing_file(node, what);
+int rate(const Node& map, const char* key, int fallback, int lo, int hi) {
+  return static_cast<int>(map.number_in(key, fallback, lo, hi));
 }
 
-int rate(const YamlChecker& yc, const YAML::Node& map, const char* key, int fallback, int lo,
-         int hi) {
-  return static_cast<int>(yc.number_in(map, key, fallback, lo, hi));
-}
-
-EventInjection parse_event(const YamlChecker& yc, const YAML::Node& n) {
-  yc.require_map(n, "event", {"event", "at_time_s", "on_state", "at_waypoint", "delay_s"});
+EventInjection parse_event(const Node& n) {
+  n.require_map("event", {"event", "at_time_s", "on_state", "at_waypoint", "delay_s"});
   EventInjection e;
-  e.event = yc.need<std::string>(n, "event");
+  e.event = n.need<std::string>("event");
   int triggers = 0;
   if (n["at_time_s"]) {
     e.trigger = EventInjection::Trigger::kAtTime;
-    e.time_s = yc.number_in(n, "at_time_s", 0.0, 0.0, 1e6);
+    e.time_s = n.number_in("at_time_s", 0.0, 0.0, 1e6);
     ++triggers;
   }
   if (n["on_state"]) {
     e.trigger = EventInjection::Trigger::kOnState;
-    e.state = yc.need<std::string>(n, "on_state");
+    e.state = n.need<std::string>("on_state");
     ++triggers;
   }
   if (n["at_waypoint"]) {
     e.trigger = EventInjection::Trigger::kAtWaypoint;
-    e.waypoint = static_cast<int>(yc.number_in(n, "at_waypoint", 0, 0, 10000));
+    e.waypoint = static_cast<int>(n.number_in("at_waypoint", 0, 0, 10000));
     ++triggers;
   }
   if (triggers != 1) {
-    yc.fail(n, "event '" + e.event + "': give exactly one of at_time_s, on_state, at_waypoint");
+    n.fail("event '" + e.event + "': give exactly one of at_time_s, on_state, at_waypoint");
   }
-  e.delay_s = yc.number_in(n, "delay_s", 0.0, 0.0, 1e6);
+  e.delay_s = n.number_in("delay_s", 0.0, 0.0, 1e6);
   return e;
 }
 
-FaultInjection parse_fault(const YamlChecker& yc, const YAML::Node& n) {
-  yc.require_map(n, "fault", {"component", "index", "type", "onset_s", "magnitude"});
+FaultInjection parse_fault(const Node& n) {
+  n.require_map("fault", {"component", "index", "type", "onset_s", "magnitude"});
   FaultInjection f;
-  f.component = yc.need<std::string>(n, "component");
+  f.component = n.need<std::string>("component");
   const char* components[] = {"rotor", "battery", "estimator", "lrf", "camera", "link"};
   bool known = false;
   for (const char* c : components)
     known = known || f.component == c;
   if (!known) {
-    yc.fail(n["component"], "fault component '" + f.component +
-                                "' is not one of rotor, battery, estimator, lrf, camera, link");
+    n["component"].fail("fault component '" + f.component +
+                        "' is not one of rotor, battery, estimator, lrf, camera, link");
   }
-  f.index = static_cast<int>(yc.number_in(n, "index", 0, 0, 64));
-  f.type = yc.need<std::string>(n, "type");
+  f.index = static_cast<int>(n.number_in("index", 0, 0, 64));
+  f.type = n.need<std::string>("type");
   if (!fault_supported(f.component, f.type)) {
-    yc.fail(n["type"], "fault " + f.component + "." + f.type + " is not modelled");
+    n["type"].fail("fault " + f.component + "." + f.type + " is not modelled");
   }
-  f.onset_s = yc.number_in(n, "onset_s", 0.0, 0.0, 1e6);
-  f.magnitude = yc.number_in(n, "magnitude", 1.0, -1e6, 1e6);
+  f.onset_s = n.number_in("onset_s", 0.0, 0.0, 1e6);
+  f.magnitude = n.number_in("magnitude", 1.0, -1e6, 1e6);
   return f;
+}
+
+void read_terrain(const Node& root, ScenarioSpec* s) {
+  const Node terrain = root.required("terrain");
+  terrain.require_map("terrain", {"dem", "generate", "resolution_m"});
+  if (terrain["dem"] && terrain["generate"]) {
+    terrain.fail("terrain: give either 'dem' or 'generate', not both");
+  }
+  s->terrain_resolution_m = terrain.number_in("resolution_m", 0.5, 0.01, 100.0);
+  if (terrain["dem"]) {
+    s->dem_file = terrain["dem"].existing_file("dem");
+  } else if (terrain["generate"]) {
+    s->terrain_generate = parse_generator_params(terrain["generate"], s->terrain_resolution_m);
+  } else {
+    terrain.fail("terrain: give 'dem' (a file) or 'generate' (parameters)");
+  }
+}
+
+void read_vehicle(const Node& root, ScenarioSpec* s) {
+  const Node vehicle = root.required("vehicle");
+  vehicle.require_map("vehicle", {"preset", "overrides"});
+  if (!vehicle["preset"]) vehicle.fail("vehicle: missing required key 'preset'");
+  s->vehicle_preset = vehicle["preset"].existing_file("preset");
+  s->vehicle = vehicle::load_vehicle_params(s->vehicle_preset);
+  if (const Node o = vehicle["overrides"]) vehicle::apply_vehicle_overrides(&s->vehicle, o);
+}
+
+void read_autonomy(const Node& root, ScenarioSpec* s) {
+  const Node autonomy = root.required("autonomy");
+  autonomy.require_map("autonomy", {"config", "params", "expected"});
+  if (!autonomy["config"]) autonomy.fail("autonomy: missing required key 'config'");
+  s->autonomy_config = autonomy["config"].existing_file("config");
+  if (autonomy["expected"]) s->expected_fsm = autonomy["expected"].existing_file("expected");
+  s->autonomy_parameters = autonomy::Coordinator::default_parameters(s->autonomy_config);
+  if (const Node p = autonomy["params"]; p && !p.is_null()) {
+    if (!p.is_map()) p.fail("params: expected a map");
+    s->autonomy_parameters.load_yaml(p);
+  }
+}
+
+void read_rates(const Node& r, Rates* rates) {
+  r.require_map("rates", {"physics_hz", "controller_hz", "lrf_hz", "camera_hz", "autonomy_hz",
+                          "telemetry_hz", "trace_hz"});
+  rates->physics_hz = rate(r, "physics_hz", rates->physics_hz, 50, 10000);
+  rates->controller_hz = rate(r, "controller_hz", rates->controller_hz, 10, 10000);
+  rates->lrf_hz = rate(r, "lrf_hz", rates->lrf_hz, 1, 1000);
+  rates->camera_hz = rate(r, "camera_hz", rates->camera_hz, 1, 100);
+  rates->autonomy_hz = rate(r, "autonomy_hz", rates->autonomy_hz, 1, 1000);
+  rates->telemetry_hz = rate(r, "telemetry_hz", rates->telemetry_hz, 1, 1000);
+  rates->trace_hz = rate(r, "trace_hz", rates->trace_hz, 1, 1000);
+}
+
+// environment, battery, events, faults and limits.
+void read_conditions(const Node& root, ScenarioSpec* s) {
+  if (const Node env = root["environment"]) {
+    env.require_map("environment", {"wind_mps", "gust_mps"});
+    s->wind_mps = env.number_in("wind_mps", 0.0, 0.0, 50.0);
+    s->gust_mps = env.number_in("gust_mps", 0.0, 0.0, 50.0);
+  }
+  if (const Node bat = root["battery"]) {
+    bat.require_map("battery", {"initial_soc"});
+    s->initial_soc = bat.number_in("initial_soc", 1.0, 0.0, 1.0);
+  }
+  if (const Node ev = root["events"]) {
+    ev.require_list("events");
+    for (const Node& e : ev.items())
+      s->events.push_back(parse_event(e));
+  }
+  if (const Node fa = root["faults"]) {
+    fa.require_list("faults");
+    for (const Node& f : fa.items())
+      s->faults.push_back(parse_fault(f));
+  }
+  if (const Node lim = root["limits"]) {
+    lim.require_map("limits", {"max_sim_time_s"});
+    s->max_sim_time_s = lim.number_in("max_sim_time_s", s->max_sim_time_s, 1.0, 1e6);
+  }
 }
 
 }  // namespace
@@ -81,85 +153,20 @@ bool fault_supported(const std::string& component, const std::string& type) {
 }
 
 ScenarioSpec load_scenario_spec(const std::string& path) {
-  const YAML::Node root = YamlChecker::load_file(path);
-  const YamlChecker yc(path);
-  yc.require_map(root, "scenario",
-                 {"name", "description", "seed", "terrain", "vehicle", "mission", "autonomy",
-                  "rates", "environment", "battery", "events", "faults", "limits"});
+  const Node root = Node::load_file(path);
+  root.require_map("scenario",
+                   {"name", "description", "seed", "terrain", "vehicle", "mission", "autonomy",
+                    "rates", "environment", "battery", "events", "faults", "limits"});
   ScenarioSpec s;
   s.file = path;
-  s.name = yc.need<std::string>(root, "name");
-  s.seed = yc.get<std::uint64_t>(root, "seed", 1);
-
-  const YAML::Node terrain = root["terrain"];
-  if (!terrain) yc.fail(root, "missing required key 'terrain'");
-  yc.require_map(terrain, "terrain", {"dem", "generate", "resolution_m"});
-  if (terrain["dem"] && terrain["generate"]) {
-    yc.fail(terrain, "terrain: give either 'dem' or 'generate', not both");
-  }
-  if (terrain["dem"]) {
-    s.dem_file = resolve(yc, terrain["dem"], "dem");
-  } else if (terrain["generate"]) {
-    s.terrain_generate = terrain["generate"];
-    if (!s.terrain_generate.IsMap()) yc.fail(s.terrain_generate, "generate: expected a map");
-  } else {
-    yc.fail(terrain, "terrain: give 'dem' (a file) or 'generate' (parameters)");
-  }
-  s.terrain_resolution_m = yc.number_in(terrain, "resolution_m", 0.5, 0.01, 100.0);
-
-  const YAML::Node vehicle = root["vehicle"];
-  if (!vehicle) yc.fail(root, "missing required key 'vehicle'");
-  yc.require_map(vehicle, "vehicle", {"preset", "overrides"});
-  if (!vehicle["preset"]) yc.fail(vehicle, "vehicle: missing required key 'preset'");
-  s.vehicle_preset = resolve(yc, vehicle["preset"], "preset");
-  if (vehicle["overrides"]) s.vehicle_overrides = vehicle["overrides"];
-
-  if (!root["mission"]) yc.fail(root, "missing required key 'mission'");
-  s.mission_plan = resolve(yc, root["mission"], "mission");
-
-  const YAML::Node autonomy = root["autonomy"];
-  if (!autonomy) yc.fail(root, "missing required key 'autonomy'");
-  yc.require_map(autonomy, "autonomy", {"config", "params", "expected"});
-  if (!autonomy["config"]) yc.fail(autonomy, "autonomy: missing required key 'config'");
-  s.autonomy_config = resolve(yc, autonomy["config"], "config");
-  if (autonomy["expected"]) s.expected_fsm = resolve(yc, autonomy["expected"], "expected");
-  if (autonomy["params"]) s.autonomy_params = autonomy["params"];
-
-  if (const YAML::Node r = root["rates"]) {
-    yc.require_map(r, "rates",
-                   {"physics_hz", "controller_hz", "lrf_hz", "camera_hz", "autonomy_hz",
-                    "telemetry_hz", "trace_hz"});
-    s.rates.physics_hz = rate(yc, r, "physics_hz", s.rates.physics_hz, 50, 10000);
-    s.rates.controller_hz = rate(yc, r, "controller_hz", s.rates.controller_hz, 10, 10000);
-    s.rates.lrf_hz = rate(yc, r, "lrf_hz", s.rates.lrf_hz, 1, 1000);
-    s.rates.camera_hz = rate(yc, r, "camera_hz", s.rates.camera_hz, 1, 100);
-    s.rates.autonomy_hz = rate(yc, r, "autonomy_hz", s.rates.autonomy_hz, 1, 1000);
-    s.rates.telemetry_hz = rate(yc, r, "telemetry_hz", s.rates.telemetry_hz, 1, 1000);
-    s.rates.trace_hz = rate(yc, r, "trace_hz", s.rates.trace_hz, 1, 1000);
-  }
-  if (const YAML::Node env = root["environment"]) {
-    yc.require_map(env, "environment", {"wind_mps", "gust_mps"});
-    s.wind_mps = yc.number_in(env, "wind_mps", 0.0, 0.0, 50.0);
-    s.gust_mps = yc.number_in(env, "gust_mps", 0.0, 0.0, 50.0);
-  }
-  if (const YAML::Node bat = root["battery"]) {
-    yc.require_map(bat, "battery", {"initial_soc"});
-    s.initial_soc = yc.number_in(bat, "initial_soc", 1.0, 0.0, 1.0);
-  }
-  if (const YAML::Node ev = root["events"]) {
-    if (!ev.IsSequence()) yc.fail(ev, "events: expected a list");
-    for (const auto& e : ev)
-      s.events.push_back(parse_event(yc, e));
-  }
-  if (const YAML::Node fa = root["faults"]) {
-    if (!fa.IsSequence()) yc.fail(fa, "faults: expected a list");
-    for (const auto& f : fa)
-      s.faults.push_back(parse_fault(yc, f));
-  }
-  if (const YAML::Node lim = root["limits"]) {
-    yc.require_map(lim, "limits", {"max_sim_time_s"});
-    s.max_sim_time_s = yc.number_in(lim, "max_sim_time_s", s.max_sim_time_s, 1.0, 1e6);
-  }
+  s.name = root.need<std::string>("name");
+  s.seed = root.get<std::uint64_t>("seed", 1);
+  read_terrain(root, &s);
+  read_vehicle(root, &s);
+  s.mission_plan = root.required("mission").existing_file("mission");
+  read_autonomy(root, &s);
+  if (const Node r = root["rates"]) read_rates(r, &s.rates);
+  read_conditions(root, &s);
   return s;
 }
 

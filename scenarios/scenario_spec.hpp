@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
+#include "autonomy/params.hpp"
+#include "terrain/terrain_generator.hpp"
+#include "vehicle/vehicle_params.hpp"
 
 namespace msh::scenarios {
 
@@ -41,25 +43,27 @@ struct Rates {
   int trace_hz = 10;  // sampled state into the trace / series
 };
 
-/// A scenario as written by its author: validated, with paths resolved relative to the file.
-/// Sub-sections owned by other modules (terrain generator, vehicle overrides, autonomy params)
-/// are kept as YAML nodes and validated by those modules' loaders when the model is built.
+/// A scenario as written by its author: validated, with paths resolved relative to the file,
+/// and the sub-sections other modules own read into their typed structs (the terrain
+/// generator's parameters, the vehicle preset with its overrides, the autonomy's parameters).
 struct ScenarioSpec {
   std::string file;  // the scenario file (for error messages)
   std::string name;
   std::uint64_t seed = 1;
   // terrain
-  std::string dem_file;         // set: import this DEM
-  YAML::Node terrain_generate;  // set: procedural terrain parameters
+  std::string dem_file;                                      // set: import this DEM
+  std::optional<terrain::GeneratorParams> terrain_generate;  // set: procedural terrain
   double terrain_resolution_m = 0.5;
   // vehicle
-  std::string vehicle_preset;  // path to a preset YAML
-  YAML::Node vehicle_overrides;
+  std::string vehicle_preset;      // path to a preset YAML
+  vehicle::VehicleParams vehicle;  // the preset with the scenario's `overrides` applied
   // mission and autonomy
   std::string mission_plan;     // our YAML/JSON plan or a QGC .plan
   std::string autonomy_config;  // transition table + BT files
   std::string expected_fsm;     // the oracle's specification ("" = the shipped one)
-  YAML::Node autonomy_params;   // parameter overrides
+  /// The autonomy's parameters: declared defaults, the config's parameter file, then the
+  /// scenario's `autonomy.params` overrides.
+  autonomy::ParameterServer autonomy_parameters;
   Rates rates;
   double wind_mps = 0.0;
   double gust_mps = 0.0;
@@ -85,7 +89,8 @@ struct TrialOverrides {
 /// Whether a fault (component, type) is modelled: the vehicle's FaultTable, or `link.off`.
 bool fault_supported(const std::string& component, const std::string& type);
 
-/// Loads and validates a scenario file; throws YamlError with file:line:col.
+/// Loads and validates a scenario file, the vehicle preset and autonomy configuration it
+/// names included; bad input throws a config::InputError with file:line:col.
 ScenarioSpec load_scenario_spec(const std::string& path);
 
 }  // namespace msh::scenarios

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "autonomy/coordinator.hpp"
 #include "engine/rng.hpp"
 #include "engine/scheduler.hpp"

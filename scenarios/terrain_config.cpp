@@ -1,75 +1,81 @@
 #include "scenarios/terrain_config.hpp"
 
-#include "scenarios/yaml_checker.hpp"
+#include <stdexcept>
+
+#include "config/reader.hpp"
+
+namespace msh::config {
+/// `[x, y]`.
+template <>
+struct Codec<Eigen::Vector2d> {
+  static void read(const Node& n, Eigen::Vector2d* out, const std::string& what) {
+    if (!n.is_list() || n.size() != 2) n.fail(what + ": expected [x, y]");
+    *out = {n[std::size_t{0}].as<double>(what), n[std::size_t{1}].as<double>(what)};
+  }
+};
+}  // namespace msh::config
 
 namespace msh::scenarios {
+namespace {
 
-terrain::GeneratorParams parse_generator_params(const YamlChecker& yc, const YAML::Node& n,
-                                                double resolution_m) {
-  yc.require_map(n, "terrain.generate",
-                 {"size_m",
-                  "size_x",
-                  "size_y",
-                  "center",
-                  "base_elevation",
-                  "fbm_amplitude",
-                  "fbm_wavelength",
-                  "fbm_octaves",
-                  "fbm_roughness",
-                  "slope_deg",
-                  "slope_azimuth_deg",
-                  "dune_amplitude",
-                  "dune_wavelength",
-                  "dune_azimuth_deg",
-                  "crater_density",
-                  "crater_sfd_slope",
-                  "crater_min_diameter",
-                  "crater_max_diameter",
-                  "crater_depth_ratio",
-                  "crater_rim_ratio",
-                  "crater_degradation",
-                  "crater_ejecta_extent",
-                  "rock_abundance",
-                  "rock_min_diameter",
-                  "rock_max_diameter",
-                  "rock_height_ratio"});
+using config::Range;
+
+// The generator's parameters, each with the range a scenario may give it.
+template <class A>
+void visit_generator(A& a, terrain::GeneratorParams& p) {
+  a("size_x", &p.size_x, Range{4.0, 20000.0});
+  a("size_y", &p.size_y, Range{4.0, 20000.0});
+  a("center", &p.center);
+  a("base_elevation", &p.base_elevation, Range{-1e4, 1e4});
+  a("fbm_amplitude", &p.fbm_amplitude, Range{0.0, 1000.0});
+  a("fbm_wavelength", &p.fbm_wavelength, Range{0.1, 1e5});
+  a("fbm_octaves", &p.fbm_octaves, Range{0, 16});
+  a("fbm_roughness", &p.fbm_roughness, Range{0.0, 1.0});
+  a("slope_deg", &p.slope_deg, Range{0.0, 60.0});
+  a("slope_azimuth_deg", &p.slope_azimuth_deg, Range{-360, 360});
+  a("dune_amplitude", &p.dune_amplitude, Range{0.0, 100.0});
+  a("dune_wavelength", &p.dune_wavelength, Range{0.1, 1e4});
+  a("dune_azimuth_deg", &p.dune_azimuth_deg, Range{-360, 360});
+  a("crater_density", &p.crater_density, Range{0.0, 1e6});
+  a("crater_sfd_slope", &p.crater_sfd_slope, Range{0.1, 10.0});
+  a("crater_min_diameter", &p.crater_min_diameter, Range{0.1, 1e4});
+  a("crater_max_diameter", &p.crater_max_diameter, Range{0.1, 1e4});
+  a("crater_depth_ratio", &p.crater_depth_ratio, Range{0.0, 1.0});
+  a("crater_rim_ratio", &p.crater_rim_ratio, Range{0.0, 1.0});
+  a("crater_degradation", &p.crater_degradation, Range{0.0, 1.0});
+  a("crater_ejecta_extent", &p.crater_ejecta_extent, Range{1.0, 10.0});
+  a("rock_abundance", &p.rock_abundance, Range{0.0, 0.5});
+  a("rock_min_diameter", &p.rock_min_diameter, Range{0.01, 100.0});
+  a("rock_max_diameter", &p.rock_max_diameter, Range{0.01, 100.0});
+  a("rock_height_ratio", &p.rock_height_ratio, Range{0.0, 2.0});
+}
+
+}  // namespace
+
+terrain::GeneratorParams parse_generator_params(const config::Node& n, double resolution_m) {
+  const std::string what = "terrain.generate";
+  if (!n.is_map()) n.fail("generate: expected a map");
   terrain::GeneratorParams p;
   p.resolution = resolution_m;
-  const double size = yc.number_in(n, "size_m", p.size_x, 4.0, 20000.0);
-  p.size_x = yc.number_in(n, "size_x", size, 4.0, 20000.0);
-  p.size_y = yc.number_in(n, "size_y", size, 4.0, 20000.0);
-  if (const YAML::Node c = n["center"]) {
-    if (!c.IsSequence() || c.size() != 2) yc.fail(c, "center: expected [x, y]");
-    p.center = {yc.as<double>(c[0], "center"), yc.as<double>(c[1], "center")};
-  }
-  p.base_elevation = yc.number_in(n, "base_elevation", p.base_elevation, -1e4, 1e4);
-  p.fbm_amplitude = yc.number_in(n, "fbm_amplitude", p.fbm_amplitude, 0.0, 1000.0);
-  p.fbm_wavelength = yc.number_in(n, "fbm_wavelength", p.fbm_wavelength, 0.1, 1e5);
-  p.fbm_octaves = static_cast<int>(yc.number_in(n, "fbm_octaves", p.fbm_octaves, 0, 16));
-  p.fbm_roughness = yc.number_in(n, "fbm_roughness", p.fbm_roughness, 0.0, 1.0);
-  p.slope_deg = yc.number_in(n, "slope_deg", p.slope_deg, 0.0, 60.0);
-  p.slope_azimuth_deg = yc.number_in(n, "slope_azimuth_deg", p.slope_azimuth_deg, -360, 360);
-  p.dune_amplitude = yc.number_in(n, "dune_amplitude", p.dune_amplitude, 0.0, 100.0);
-  p.dune_wavelength = yc.number_in(n, "dune_wavelength", p.dune_wavelength, 0.1, 1e4);
-  p.dune_azimuth_deg = yc.number_in(n, "dune_azimuth_deg", p.dune_azimuth_deg, -360, 360);
-  p.crater_density = yc.number_in(n, "crater_density", p.crater_density, 0.0, 1e6);
-  p.crater_sfd_slope = yc.number_in(n, "crater_sfd_slope", p.crater_sfd_slope, 0.1, 10.0);
-  p.crater_min_diameter = yc.number_in(n, "crater_min_diameter", p.crater_min_diameter, 0.1, 1e4);
-  p.crater_max_diameter = yc.number_in(n, "crater_max_diameter", p.crater_max_diameter, 0.1, 1e4);
-  p.crater_depth_ratio = yc.number_in(n, "crater_depth_ratio", p.crater_depth_ratio, 0.0, 1.0);
-  p.crater_rim_ratio = yc.number_in(n, "crater_rim_ratio", p.crater_rim_ratio, 0.0, 1.0);
-  p.crater_degradation = yc.number_in(n, "crater_degradation", p.crater_degradation, 0.0, 1.0);
-  p.crater_ejecta_extent =
-      yc.number_in(n, "crater_ejecta_extent", p.crater_ejecta_extent, 1.0, 10.0);
-  p.rock_abundance = yc.number_in(n, "rock_abundance", p.rock_abundance, 0.0, 0.5);
-  p.rock_min_diameter = yc.number_in(n, "rock_min_diameter", p.rock_min_diameter, 0.01, 100.0);
-  p.rock_max_diameter = yc.number_in(n, "rock_max_diameter", p.rock_max_diameter, 0.01, 100.0);
-  p.rock_height_ratio = yc.number_in(n, "rock_height_ratio", p.rock_height_ratio, 0.0, 2.0);
+  config::StructReader r(n, what);
+  double size = p.size_x;
+  r("size_m", &size, Range{4.0, 20000.0});
+  p.size_x = size;
+  p.size_y = size;
+  visit_generator(r, p);
+  r.finish();
   if (p.crater_max_diameter < p.crater_min_diameter) {
-    yc.fail(n, "crater_max_diameter must be >= crater_min_diameter");
+    n.fail("crater_max_diameter must be >= crater_min_diameter");
   }
   if (p.rock_max_diameter < p.rock_min_diameter) {
-    yc.fail(n, "rock_max_diameter must be >= rock_min_diameter");
+    n.fail("rock_max_diameter must be >= rock_min_diameter");
+  }
+  // The generator names a bad combination now, not in the first trial.
+  try {
+    const terrain::TerrainGenerator check(p);
+    (void)check;
+  } catch (const std::invalid_argument& e) {
+    n.fail(what + ": " + e.what());
   }
   return p;
 }

@@ -1,10 +1,9 @@
 #include "vehicle/fault_table.hpp"
 
 #include <cmath>
-#include <set>
 #include <stdexcept>
 
-#include <yaml-cpp/yaml.h>
+#include "config/reader.hpp"
 
 namespace msh::vehicle {
 
@@ -123,74 +122,41 @@ const char* FaultTable::name(FaultType t) {
 }
 
 namespace {
-[[noreturn]] void fault_error(const std::string& source, const YAML::Node& n,
-                              const std::string& what) {
-  const YAML::Mark m = n.Mark();
-  throw std::invalid_argument(source + ":" + std::to_string(m.line + 1) + ":" +
-                              std::to_string(m.column + 1) + ": " + what);
+// Runs `f`; a std::invalid_argument it throws becomes an InputError at `at`.
+template <typename F>
+void located(const config::Node& at, F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    at.fail(e.what());
+  }
 }
 }  // namespace
 
-FaultTable FaultTable::parse(const YAML::Node& list, const std::string& source) {
+FaultTable FaultTable::parse(const config::Node& list) {
   FaultTable table;
-  if (!list || list.IsNull()) return table;
-  if (!list.IsSequence()) fault_error(source, list, "faults must be a list");
-  static const std::set<std::string> kKeys = {"component", "type", "index",
-                                              "onset",     "end",  "magnitude"};
-  for (const auto& item : list) {
-    if (!item.IsMap()) fault_error(source, item, "a fault must be a map");
-    for (const auto& kv : item) {
-      if (!kKeys.contains(kv.first.as<std::string>())) {
-        fault_error(source, kv.first, "unknown fault key '" + kv.first.as<std::string>() + "'");
-      }
-    }
-    auto text = [&](const char* key) {
-      const YAML::Node v = item[key];
-      if (!v || !v.IsScalar()) fault_error(source, item, std::string("fault needs '") + key + "'");
-      return v;
-    };
-    auto number = [&](const YAML::Node& v, const char* key) {
-      try {
-        const double d = v.as<double>();
-        if (!std::isfinite(d)) throw YAML::Exception(v.Mark(), "");
-        return d;
-      } catch (const YAML::Exception&) {
-        fault_error(source, v, std::string("'") + key + "' must be a finite number");
-      }
-    };
+  if (!list || list.is_null()) return table;
+  list.require_list("faults");
+  for (const config::Node& item : list.items()) {
+    item.require_map("fault", {"component", "type", "index", "onset", "end", "magnitude"});
     Fault f;
-    const YAML::Node comp = text("component");
-    const YAML::Node type = text("type");
-    try {
-      f.component = parse_component(comp.as<std::string>());
-    } catch (const std::invalid_argument& e) {
-      fault_error(source, comp, e.what());
+    const config::Node comp = item.required("component");
+    const config::Node type = item.required("type");
+    located(comp, [&] { f.component = parse_component(comp.as<std::string>("component")); });
+    located(type, [&] { f.type = parse_type(type.as<std::string>("type")); });
+    if (const config::Node idx = item["index"]) {
+      f.index = idx.as<int>("index");
+      if (f.index < 0) idx.fail("index must be >= 0");
     }
-    try {
-      f.type = parse_type(type.as<std::string>());
-    } catch (const std::invalid_argument& e) {
-      fault_error(source, type, e.what());
+    const config::Node onset = item.required("onset");
+    const double onset_s = onset.as<double>("onset");
+    if (onset_s < 0.0) onset.fail("onset must be >= 0");
+    f.onset = engine::SimTime::from_seconds(onset_s);
+    if (const config::Node end = item["end"]) {
+      f.end = engine::SimTime::from_seconds(end.as<double>("end"));
     }
-    if (const YAML::Node idx = item["index"]) {
-      try {
-        f.index = idx.as<int>();
-      } catch (const YAML::Exception&) {
-        fault_error(source, idx, "'index' must be an integer");
-      }
-      if (f.index < 0) fault_error(source, idx, "'index' must be >= 0");
-    }
-    const double onset = number(text("onset"), "onset");
-    if (onset < 0.0) fault_error(source, item["onset"], "'onset' must be >= 0");
-    f.onset = engine::SimTime::from_seconds(onset);
-    if (const YAML::Node end = item["end"]) {
-      f.end = engine::SimTime::from_seconds(number(end, "end"));
-    }
-    if (const YAML::Node mag = item["magnitude"]) f.magnitude = number(mag, "magnitude");
-    try {
-      table.add(f);
-    } catch (const std::invalid_argument& e) {
-      fault_error(source, item, e.what());
-    }
+    if (const config::Node mag = item["magnitude"]) f.magnitude = mag.as<double>("magnitude");
+    located(item, [&] { table.add(f); });
   }
   return table;
 }

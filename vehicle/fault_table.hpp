@@ -4,7 +4,7 @@
 
 #include "engine/sim_time.hpp"
 
-namespace YAML {
+namespace msh::config {
 class Node;
 }
 
@@ -66,8 +66,8 @@ class FaultTable {
   ///   - {component: rotor, type: off, index: 2, onset: 30.0, magnitude: 0.0}
   ///   - {component: lrf, type: offset, onset: 12.5, end: 20.0, magnitude: 0.4}
   /// (onset / end in seconds of simulation time; index only for rotors; end optional).
-  /// Errors throw std::invalid_argument as "source:line:col: what"; unknown keys are errors.
-  static FaultTable parse(const YAML::Node& list, const std::string& source);
+  /// Bad input throws config::InputError "file:line:col: what"; unknown keys are errors.
+  static FaultTable parse(const config::Node& list);
 
  private:
   std::vector<Fault> faults_;

@@ -1,27 +1,27 @@
 #pragma once
-#include <stdexcept>
 #include <string>
 #include <vector>
-#include "config/input_error.hpp"
 
 #include <Eigen/Core>
 
-namespace YAML {
+namespace msh::config {
 class Node;
 }
 
+// Each struct declares its fields once, in `visit` (config/reader.hpp): the preset reader, the
+// scenario overrides and anything else that walks the parameters use that one list of keys.
 namespace msh::vehicle {
-
-/// A bad vehicle parameter file or override: the message starts with "file:line:col: ".
-class ParamError : public msh::config::InputError {
- public:
-  using msh::config::InputError::InputError;
-};
 
 /// Where one rotor sits and which way it spins (body frame FLU, origin at the centre of mass).
 struct RotorPlacement {
   Eigen::Vector3d position_B = Eigen::Vector3d::Zero();  // hub position [m]
   int spin = 1;  // +1: spins counter-clockwise about body +z (reaction torque on body is -z)
+
+  template <class A>
+  void visit(A& a) {
+    a("position", &position_B);
+    a("spin", &spin);
+  }
 };
 
 /// Aerodynamics and motor of one rotor (all rotors of a vehicle share it).
@@ -40,6 +40,20 @@ struct RotorAeroParams {
   double idle_speed = 50.0;                // armed on the ground [rad/s]
   double max_speed = 300.0;                // [rad/s]
   double motor_esc_efficiency = 0.8;       // electrical -> shaft power [-]
+
+  template <class A>
+  void visit(A& a) {
+    a("radius", &radius);
+    a("solidity", &solidity);
+    a("thrust_coefficient", &thrust_coefficient);
+    a("profile_drag_coefficient", &profile_drag_coefficient);
+    a("induced_power_factor", &induced_power_factor);
+    a("motor_time_constant", &motor_time_constant);
+    a("min_speed", &min_speed);
+    a("idle_speed", &idle_speed);
+    a("max_speed", &max_speed);
+    a("motor_esc_efficiency", &motor_esc_efficiency);
+  }
 };
 
 /// Tremblay-Dessaint Li-ion cell parameters (Tremblay & Dessaint 2009) and pack layout.
@@ -62,6 +76,23 @@ struct BatteryParams {
   int cells_series = 6;
   int cells_parallel = 1;
   double initial_soc = 1.0;  // [0..1]
+
+  template <class A>
+  void visit(A& a) {
+    a("capacity_ah", &capacity_ah);
+    a("full_voltage", &full_voltage);
+    a("exp_voltage", &exp_voltage);
+    a("exp_capacity_ah", &exp_capacity_ah);
+    a("nominal_voltage", &nominal_voltage);
+    a("nominal_capacity_ah", &nominal_capacity_ah);
+    a("nominal_current", &nominal_current);
+    a("resistance", &resistance);
+    a("filter_time_constant", &filter_time_constant);
+    a("cutoff_voltage", &cutoff_voltage);
+    a("cells_series", &cells_series);
+    a("cells_parallel", &cells_parallel);
+    a("initial_soc", &initial_soc);
+  }
 };
 
 /// Gains and limits of the PX4-like cascade and its mode logic (PX4 parameter names in comments).
@@ -101,6 +132,45 @@ struct ControllerParams {
   double land_vxy_max = 1.5;              // LNDMC_XY_VEL_MAX [m/s]
   double land_low_thrust = 0.3;           // low thrust: below this fraction of hover thrust [-]
   double land_trigger_time = 1.0;         // LNDMC_TRIG_TIME [s]
+
+  template <class A>
+  void visit(A& a) {
+    a("pos_p_xy", &pos_p_xy);
+    a("pos_p_z", &pos_p_z);
+    a("vel_p_xy", &vel_p_xy);
+    a("vel_i_xy", &vel_i_xy);
+    a("vel_d_xy", &vel_d_xy);
+    a("vel_p_z", &vel_p_z);
+    a("vel_i_z", &vel_i_z);
+    a("vel_d_z", &vel_d_z);
+    a("max_vel_xy", &max_vel_xy);
+    a("max_vel_up", &max_vel_up);
+    a("max_vel_down", &max_vel_down);
+    a("max_tilt", &max_tilt);
+    a("att_p", &att_p);
+    a("att_p_yaw", &att_p_yaw);
+    a("max_rate_xy", &max_rate_xy);
+    a("max_rate_yaw", &max_rate_yaw);
+    a("rate_p", &rate_p);
+    a("rate_i", &rate_i);
+    a("rate_d", &rate_d);
+    a("rate_p_yaw", &rate_p_yaw);
+    a("rate_i_yaw", &rate_i_yaw);
+    a("land_speed", &land_speed);
+    a("takeoff_altitude", &takeoff_altitude);
+    a("takeoff_speed", &takeoff_speed);
+    a("offboard_loss_timeout", &offboard_loss_timeout);
+    a("offboard_min_rate", &offboard_min_rate);
+    a("offboard_loss_land_delay", &offboard_loss_land_delay);
+    a("disarm_land_delay", &disarm_land_delay);
+    a("arm_min_soc", &arm_min_soc);
+    a("arm_min_confidence", &arm_min_confidence);
+    a("battery_critical_soc", &battery_critical_soc);
+    a("land_vz_max", &land_vz_max);
+    a("land_vxy_max", &land_vxy_max);
+    a("land_low_thrust", &land_low_thrust);
+    a("land_trigger_time", &land_trigger_time);
+  }
 };
 
 /// xVIO-like estimator error model.
@@ -118,6 +188,19 @@ struct EstimatorParams {
   // state (PX4's EKF2 likewise publishes no local position before its tilt alignment). Not a
   // published xVIO figure: a configuration of the model [s].
   double init_time = 2.0;
+
+  template <class A>
+  void visit(A& a) {
+    a("update_rate", &update_rate);
+    a("drift_per_sqrt_m", &drift_per_sqrt_m);
+    a("vertical_drift_ratio", &vertical_drift_ratio);
+    a("velocity_noise", &velocity_noise);
+    a("fix_interval", &fix_interval);
+    a("fix_sigma", &fix_sigma);
+    a("initial_sigma", &initial_sigma);
+    a("confidence_sigma", &confidence_sigma);
+    a("init_time", &init_time);
+  }
 };
 
 /// Laser range finder (Lightware SF11/C-class: 0.2-100 m, accuracy +-0.1 m per its datasheet).
@@ -132,6 +215,18 @@ struct LrfParams {
   // Power-on to the first valid reading (the sensor boots and its filter fills); a
   // configuration of the model, not a datasheet figure [s].
   double startup_time = 0.5;
+
+  template <class A>
+  void visit(A& a) {
+    a("min_range", &min_range);
+    a("max_range", &max_range);
+    a("noise_sigma", &noise_sigma);
+    a("noise_per_m", &noise_per_m);
+    a("dropout_probability", &dropout_probability);
+    a("position", &position_B);
+    a("tilt", &tilt);
+    a("startup_time", &startup_time);
+  }
 };
 
 /// Pinhole camera producing SfM depth points (OpenCV convention: x right, y down, z forward).
@@ -147,6 +242,21 @@ struct CameraParams {
   double max_range = 60.0;                               // SfM depth limit [m]
   double range_sigma_per_m = 0.002;                      // depth sigma = k * range^2 [1/m]
   double hole_probability = 0.05;                        // pixel without depth [-]
+
+  template <class A>
+  void visit(A& a) {
+    a("width", &width);
+    a("height", &height);
+    a("fx", &fx);
+    a("fy", &fy);
+    a("cx", &cx);
+    a("cy", &cy);
+    a("tilt", &tilt);
+    a("position", &position_B);
+    a("max_range", &max_range);
+    a("range_sigma_per_m", &range_sigma_per_m);
+    a("hole_probability", &hole_probability);
+  }
 };
 
 /// Landing gear, body collision shape and crash limits.
@@ -159,6 +269,18 @@ struct GearParams {
   double max_horizontal_speed = 1.0;  // at touchdown [m/s]
   double max_touchdown_tilt = 0.35;   // [rad]
   double tipover_tilt = 0.8;          // tilt in contact counted as tipped over [rad]
+
+  template <class A>
+  void visit(A& a) {
+    a("feet", &feet_B);
+    a("foot_radius", &foot_radius);
+    a("body_size", &body_size);
+    a("friction", &friction);
+    a("max_impact_speed", &max_impact_speed);
+    a("max_horizontal_speed", &max_horizontal_speed);
+    a("max_touchdown_tilt", &max_touchdown_tilt);
+    a("tipover_tilt", &tipover_tilt);
+  }
 };
 
 /// Wind at the site: mean plus first-order Gauss-Markov gusts per axis.
@@ -166,6 +288,13 @@ struct WindParams {
   Eigen::Vector3d mean_W = Eigen::Vector3d::Zero();  // [m/s]
   double gust_sigma = 0.0;                           // [m/s]
   double gust_time_constant = 2.0;                   // [s]
+
+  template <class A>
+  void visit(A& a) {
+    a("mean", &mean_W);
+    a("gust_sigma", &gust_sigma);
+    a("gust_time_constant", &gust_time_constant);
+  }
 };
 
 /// Everything about one vehicle type (a preset, possibly with scenario overrides merged in).
@@ -190,17 +319,39 @@ struct VehicleParams {
   GearParams gear;
   WindParams wind;
 
-  /// Throws ParamError (naming `source`) when a value is out of range.
+  /// Throws config::InputError (naming `source`) when a value is out of range.
   void validate(const std::string& source) const;
+
+  template <class A>
+  void visit(A& a) {
+    a("name", &name);
+    a("configuration", &configuration);  // multirotor | coaxial
+    a("mass", &mass);
+    a("inertia", &inertia);
+    a("drag_area", &drag_area);
+    a("avionics_power", &avionics_power);
+    a("max_cyclic_moment_per_thrust", &max_cyclic_moment_per_thrust);
+    a("cyclic_time_constant", &cyclic_time_constant);
+    a("site_elevation", &site_elevation);
+    a("rotors", &rotors);
+    a("rotor", &rotor);
+    a("battery", &battery);
+    a("controller", &controller);
+    a("estimator", &estimator);
+    a("lrf", &lrf);
+    a("camera", &camera);
+    a("gear", &gear);
+    a("wind", &wind);
+  }
 };
 
-/// Loads a preset file (e.g. vehicle/data/ingenuity.yaml). Unknown keys are errors.
+/// Loads a preset file (e.g. vehicle/data/ingenuity.yaml). Unknown keys are errors; bad input
+/// throws config::InputError naming file:line:col.
 VehicleParams load_vehicle_params(const std::string& path);
-/// Applies a YAML map of overrides (same schema, any subset) on top of params; `source` names
-/// the file the node came from in error messages. Lists (rotors, feet) are replaced whole.
-/// All or nothing: on error (ParamError) *params is left unchanged.
-void apply_vehicle_overrides(VehicleParams* params, const YAML::Node& overrides,
-                             const std::string& source);
+/// Applies a map of overrides (same schema, any subset) on top of params; errors name the
+/// node's file and place. Lists (rotors, feet) are replaced whole. All or nothing: on error
+/// (config::InputError) *params is left unchanged.
+void apply_vehicle_overrides(VehicleParams* params, const config::Node& overrides);
 /// Path of a preset shipped in vehicle/data ("ingenuity", "msh_hexacopter").
 std::string preset_path(const std::string& source_dir, const std::string& preset);
 

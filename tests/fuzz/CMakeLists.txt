@@ -61,8 +61,10 @@ endif()
 if(TARGET msh_montecarlo AND TARGET msh_scenarios)
   msh_fuzzer(fuzz_scenario_yaml SOURCE fuzz_scenario_yaml.cpp
              INSTRUMENT ${CMAKE_SOURCE_DIR}/scenarios/scenario_spec.cpp
-                        ${CMAKE_SOURCE_DIR}/scenarios/yaml_checker.cpp
+                        ${CMAKE_SOURCE_DIR}/config/reader.cpp
                         ${CMAKE_SOURCE_DIR}/scenarios/terrain_config.cpp
+                        ${CMAKE_SOURCE_DIR}/vehicle/vehicle_params.cpp
                         ${CMAKE_SOURCE_DIR}/montecarlo/campaign_spec.cpp
+                        ${CMAKE_SOURCE_DIR}/montecarlo/distribution.cpp
              LIBS msh_montecarlo msh_scenarios)
 endif()

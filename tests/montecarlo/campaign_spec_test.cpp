@@ -6,9 +6,9 @@
 #include <fstream>
 #include <map>
 
+#include "config/input_error.hpp"
 #include "reports/campaign_columns.hpp"
 #include "scenarios/trial_record.hpp"
-#include "scenarios/yaml_checker.hpp"
 
 namespace msh::montecarlo {
 namespace {
@@ -164,7 +164,7 @@ TEST_P(BadCampaign, GivesAClearError) {
   try {
     load_campaign_spec(file.string());
     FAIL() << "expected an error for:\n" << GetParam().yaml;
-  } catch (const scenarios::YamlError& e) {
+  } catch (const config::InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(file.string()), std::string::npos) << what;
     EXPECT_NE(what.find(GetParam().expected), std::string::npos) << what;

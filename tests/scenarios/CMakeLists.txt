@@ -1,4 +1,4 @@
 msh_test(scenarios_tests
   SOURCES transition_oracle_test.cpp expected_fsm_test.cpp scenario_spec_test.cpp
           sim_connector_test.cpp
-  LIBS msh_scenarios)
+  LIBS msh_scenarios yaml-cpp)  # expected_fsm_test reads the paper table with yaml-cpp

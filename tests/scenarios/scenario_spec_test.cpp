@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scenarios/yaml_checker.hpp"
+#include "config/input_error.hpp"
 
 namespace msh::scenarios {
 namespace {
@@ -19,8 +19,12 @@ fs::path scratch() {
     c = (c == '/') ? '_' : c;
   const fs::path d = fs::temp_directory_path() / ("msh_scenario_spec_" + name);
   fs::create_directories(d);
-  for (const char* f : {"v.yaml", "plan.yaml", "autonomy.yaml", "dem.tif"})
+  for (const char* f : {"plan.yaml", "dem.tif"})
     std::ofstream(d / f) << "x: 1\n";
+  // The spec reads the vehicle preset and the autonomy configuration it names.
+  fs::copy_file(fs::path(MSH_SOURCE_DIR) / "vehicle/data/msh_hexacopter.yaml", d / "v.yaml",
+                fs::copy_options::overwrite_existing);
+  std::ofstream(d / "autonomy.yaml") << "states: {Idle: {initial: true}}\n";
   return d;
 }
 
@@ -28,9 +32,9 @@ const char* kGood =
     "name: good\n"
     "seed: 9\n"
     "terrain:\n  generate: {size_m: 100}\n  resolution_m: 0.5\n"
-    "vehicle:\n  preset: v.yaml\n  overrides: {mass_kg: 20}\n"
+    "vehicle:\n  preset: v.yaml\n  overrides: {mass: 20}\n"
     "mission: plan.yaml\n"
-    "autonomy:\n  config: autonomy.yaml\n  params: {healthguard.battery.low_soc: 0.3}\n"
+    "autonomy:\n  config: autonomy.yaml\n  params: {autonomy.lsd.enabled: false}\n"
     "rates: {physics_hz: 500, autonomy_hz: 25}\n"
     "environment: {wind_mps: 3}\n"
     "battery: {initial_soc: 0.9}\n"
@@ -47,7 +51,10 @@ TEST(ScenarioSpec, LoadsAllSections) {
   const ScenarioSpec s = load_scenario_spec((d / "good.yaml").string());
   EXPECT_EQ(s.name, "good");
   EXPECT_EQ(s.seed, 9U);
-  EXPECT_TRUE(s.terrain_generate.IsMap());
+  ASSERT_TRUE(s.terrain_generate.has_value());
+  EXPECT_DOUBLE_EQ(s.terrain_generate->size_x, 100.0);
+  EXPECT_DOUBLE_EQ(s.vehicle.mass, 20.0);  // the preset with the override applied
+  EXPECT_FALSE(s.autonomy_parameters.get<bool>("autonomy.lsd.enabled"));
   EXPECT_TRUE(s.dem_file.empty());
   EXPECT_EQ(s.vehicle_preset, fs::weakly_canonical(d / "v.yaml").string());
   EXPECT_EQ(s.rates.physics_hz, 500);
@@ -85,7 +92,7 @@ TEST_P(BadScenario, GivesFileLineColumnAndReason) {
   try {
     load_scenario_spec(f.string());
     FAIL() << "no error for " << GetParam().to;
-  } catch (const YamlError& e) {
+  } catch (const config::InputError& e) {
     const std::string what = e.what();
     EXPECT_EQ(what.rfind(f.string() + ":", 0), 0U) << what;
     EXPECT_NE(what.find(GetParam().expected), std::string::npos) << what;
@@ -96,7 +103,7 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, BadScenario,
     ::testing::Values(
         Bad{"seed: 9\n", "seed: 9\ncolour: red\n", ":3:1: scenario: unknown key 'colour'"},
-        Bad{"seed: 9\n", "seed: nine\n", "seed: cannot read 'nine' as an integer"},
+        Bad{"seed: 9\n", "seed: nine\n", "seed: cannot read 'nine' as a non-negative integer"},
         Bad{"  generate: {size_m: 100}\n", "  generate: {size_m: 100}\n  dem: dem.tif\n",
             "either 'dem' or 'generate'"},
         Bad{"  generate: {size_m: 100}\n", "  dem: nowhere.tif\n", "dem: file"},
@@ -115,13 +122,18 @@ INSTANTIATE_TEST_SUITE_P(
             "  - {event: BatteryCritical, on_state: Mission, delay_s: 4}\n"
             "  - {event: StateEstimatorFailure, at_waypoint: 2}\n",
             "events: 3\n", ":16:9: events: expected a list"},
+        Bad{"overrides: {mass: 20}", "overrides: {mas: 20}", ":8:15: unknown key 'mas'"},
+        Bad{"size_m: 100}", "size_m: 100, fbm_octaves: 40}",
+            ":4:40: terrain.generate.fbm_octaves: 40 is outside"},
+        Bad{"{autonomy.lsd.enabled: false}", "{autonomy.lsd.enabled: no}",
+            ":12:34: parameter 'autonomy.lsd.enabled': expected a bool, got a scalar 'no'"},
         Bad{"name: good\n", "name: [good\n", "bad.yaml:"}));
 
 TEST(ScenarioSpec, MissingFileIsAClearError) {
   try {
     load_scenario_spec("/nonexistent/s.yaml");
     FAIL();
-  } catch (const YamlError& e) {
+  } catch (const config::InputError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/s.yaml: no such file");
   }
 }

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scenarios/yaml_checker.hpp"
+#include "config/input_error.hpp"
 
 namespace msh::scenarios {
 namespace {
@@ -136,7 +136,7 @@ TEST(ExpectedFsm, BadSpecificationsNameTheirPlace) {
   auto error_of = [](const char* text) {
     try {
       (void)ExpectedFsm::parse(text, "spec.yaml");
-    } catch (const YamlError& e) {
+    } catch (const config::InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");

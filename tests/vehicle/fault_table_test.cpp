@@ -2,7 +2,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
+
+#include "config/reader.hpp"
 
 #include "sim_helpers.hpp"
 #include "vehicle/battery.hpp"
@@ -147,9 +148,9 @@ namespace {
 
 TEST(FaultTable, ParsesYamlWithLocatedErrors) {
   const auto t = FaultTable::parse(
-      YAML::Load("- {component: rotor, type: off, index: 2, onset: 30.0}\n"
-                 "- {component: lrf, type: offset, onset: 1.5, end: 4, magnitude: 0.4}\n"),
-      "s.yaml");
+      config::Node::parse("- {component: rotor, type: off, index: 2, onset: 30.0}\n"
+                          "- {component: lrf, type: offset, onset: 1.5, end: 4, magnitude: 0.4}\n",
+                          "s.yaml"));
   ASSERT_EQ(t.faults().size(), 2U);
   EXPECT_EQ(t.faults()[0].index, 2);
   EXPECT_EQ(t.faults()[0].onset, engine::SimTime::from_whole_seconds(30));
@@ -157,8 +158,8 @@ TEST(FaultTable, ParsesYamlWithLocatedErrors) {
   EXPECT_DOUBLE_EQ(t.faults()[1].magnitude, 0.4);
   auto error_of = [](const std::string& text) {
     try {
-      (void)FaultTable::parse(YAML::Load(text), "s.yaml");
-    } catch (const std::invalid_argument& e) {
+      (void)FaultTable::parse(config::Node::parse(text, "s.yaml"));
+    } catch (const config::InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -167,15 +168,18 @@ TEST(FaultTable, ParsesYamlWithLocatedErrors) {
                 .find("s.yaml:1:15: unknown fault component"),
             std::string::npos);
   EXPECT_NE(error_of("- {component: lrf, type: off, onset: 1, when: 3}")
-                .find("s.yaml:1:41: unknown fault key"),
+                .find("s.yaml:1:41: fault: unknown key 'when' (allowed: component, type, index,"),
             std::string::npos);
   EXPECT_NE(error_of("- {component: camera, type: offset, onset: 1}").find("not modelled"),
             std::string::npos);
-  EXPECT_NE(error_of("- {component: lrf, type: off}").find("needs 'onset'"), std::string::npos);
+  EXPECT_NE(
+      error_of("- {component: lrf, type: off}").find("s.yaml:1:3: missing required key 'onset'"),
+      std::string::npos);
   EXPECT_NE(error_of("- {component: lrf, type: off, onset: soon}")
-                .find("'onset' must be a finite number"),
+                .find("s.yaml:1:38: onset: cannot read 'soon' as a number"),
             std::string::npos);
-  EXPECT_NE(error_of("{component: lrf}").find("must be a list"), std::string::npos);
+  EXPECT_NE(error_of("{component: lrf}").find("s.yaml:1:1: faults: expected a list"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include <yaml-cpp/yaml.h>
+#include "config/reader.hpp"
 
 #include "terrain/ray_caster.hpp"
 #include "vehicle/vehicle_sim.hpp"
@@ -12,7 +12,7 @@ namespace msh::vehicle::testing {
 
 inline VehicleParams preset(const std::string& name, const std::string& overrides = "") {
   auto p = load_vehicle_params(preset_path(MSH_SOURCE_DIR, name));
-  if (!overrides.empty()) apply_vehicle_overrides(&p, YAML::Load(overrides), "test");
+  if (!overrides.empty()) apply_vehicle_overrides(&p, config::Node::parse(overrides, "test"));
   return p;
 }
 

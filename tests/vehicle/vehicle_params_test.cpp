@@ -1,8 +1,8 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
+#include "config/reader.hpp"
 #include "vehicle/vehicle_params.hpp"
 
 namespace msh::vehicle {
@@ -30,10 +30,11 @@ TEST(VehicleParams, UnknownKeyNamesFileLineColumn) {
   const auto path = write_tmp("veh_unknown.yaml", "name: x\nrotor:\n  radius: 0.5\n  radiuss: 1\n");
   try {
     (void)load_vehicle_params(path);
-    FAIL() << "expected ParamError";
-  } catch (const ParamError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":4:3: unknown key 'rotor.radiuss'"),
-              std::string::npos)
+    FAIL() << "expected an InputError";
+  } catch (const config::InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find(path + ":4:3: rotor: unknown key 'radiuss' (allowed: radius,"),
+        std::string::npos)
         << e.what();
   }
 }
@@ -43,14 +44,16 @@ TEST(VehicleParams, BadValuesAreErrorsWithPlace) {
   try {
     (void)load_vehicle_params(path);
     FAIL();
-  } catch (const ParamError& e) {
-    EXPECT_NE(std::string(e.what()).find(":1:7: 'mass' must be a finite number"), std::string::npos)
+  } catch (const config::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":1:7: mass: cannot read 'heavy' as a number"),
+              std::string::npos)
         << e.what();
   }
-  EXPECT_THROW((void)load_vehicle_params(write_tmp("veh_syntax.yaml", "mass: [1,\n")), ParamError);
-  EXPECT_THROW((void)load_vehicle_params("/nonexistent/file.yaml"), ParamError);
+  EXPECT_THROW((void)load_vehicle_params(write_tmp("veh_syntax.yaml", "mass: [1,\n")),
+               config::InputError);
+  EXPECT_THROW((void)load_vehicle_params("/nonexistent/file.yaml"), config::InputError);
   EXPECT_THROW((void)load_vehicle_params(write_tmp("veh_cfg.yaml", "configuration: tri\n")),
-               ParamError);
+               config::InputError);
 }
 
 TEST(VehicleParams, WarmUpTimesMustNotBeNegative) {
@@ -59,9 +62,9 @@ TEST(VehicleParams, WarmUpTimesMustNotBeNegative) {
   EXPECT_DOUBLE_EQ(p.lrf.startup_time, 0.5);
   for (const char* bad : {"estimator:\n  init_time: -1\n", "lrf:\n  startup_time: -0.5\n"}) {
     try {
-      apply_vehicle_overrides(&p, YAML::Load(bad), "s.yaml");
+      apply_vehicle_overrides(&p, config::Node::parse(bad, "s.yaml"));
       FAIL() << bad;
-    } catch (const ParamError& e) {
+    } catch (const config::InputError& e) {
       const std::string key =
           std::string(bad).substr(0, 3) == "est" ? "estimator.init_time" : "lrf.startup_time";
       EXPECT_NE(std::string(e.what()).find("s.yaml:2:"), std::string::npos) << e.what();
@@ -73,27 +76,28 @@ TEST(VehicleParams, WarmUpTimesMustNotBeNegative) {
 TEST(VehicleParams, OverridesMergeAndValidate) {
   auto p = load_vehicle_params(preset_path(MSH_SOURCE_DIR, "msh_hexacopter"));
   const double radius = p.rotor.radius;
-  apply_vehicle_overrides(&p, YAML::Load("mass: 28.0\nbattery: {cells_parallel: 6}\n"),
-                          "scenario.yaml");
+  apply_vehicle_overrides(
+      &p, config::Node::parse("mass: 28.0\nbattery: {cells_parallel: 6}\n", "s.yaml"));
   EXPECT_DOUBLE_EQ(p.mass, 28.0);
   EXPECT_EQ(p.battery.cells_parallel, 6);
   EXPECT_EQ(p.battery.cells_series, 12);  // untouched
   EXPECT_DOUBLE_EQ(p.rotor.radius, radius);
-  EXPECT_THROW(apply_vehicle_overrides(&p, YAML::Load("mass: 30.0\nrotor: {radius: -1}"), "s.yaml"),
-               ParamError);
+  EXPECT_THROW(
+      apply_vehicle_overrides(&p, config::Node::parse("mass: 30.0\nrotor: {radius: -1}", "s.yaml")),
+      config::InputError);
   EXPECT_DOUBLE_EQ(p.mass, 28.0);  // all or nothing: the good key was not applied either
   try {
-    apply_vehicle_overrides(&p, YAML::Load("battery:\n  initial_soc: 1.5\n"), "s.yaml");
+    apply_vehicle_overrides(&p, config::Node::parse("battery:\n  initial_soc: 1.5\n", "s.yaml"));
     FAIL();
-  } catch (const ParamError& e) {
+  } catch (const config::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("s.yaml:2:16: battery.initial_soc"), std::string::npos)
         << e.what();
   }
   try {
-    apply_vehicle_overrides(&p, YAML::Load("battery:\n  cels: 3\n"), "s.yaml");
+    apply_vehicle_overrides(&p, config::Node::parse("battery:\n  cels: 3\n", "s.yaml"));
     FAIL();
-  } catch (const ParamError& e) {
-    EXPECT_NE(std::string(e.what()).find("s.yaml:2:3: unknown key 'battery.cels'"),
+  } catch (const config::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:2:3: battery: unknown key 'cels'"),
               std::string::npos)
         << e.what();
   }
