@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <utility>
 
 #include "config/reader.hpp"
@@ -285,11 +283,13 @@ std::vector<const ParameterServer::Entry*> ParameterServer::entries() const {
 }
 
 void ParameterServer::load_yaml_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParamError({path + ": cannot open parameter file"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  load_yaml_string(ss.str(), path);
+  std::string text;
+  try {
+    text = config::read_text_file(path, "parameter file");
+  } catch (const config::InputError& e) {
+    throw ParamError({e.what()});
+  }
+  load_yaml_string(text, path);
 }
 
 /// The state of one load: errors, and the assignments to apply if there are none.

@@ -67,6 +67,14 @@ bool is_null_text(std::string_view s) {
   return s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL";
 }
 
+std::string read_text_file(const std::string& path, std::string_view what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open " + std::string(what));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 std::string place(const std::string& file, int line, int column) {
   if (line <= 0) return file;
   return file + ":" + std::to_string(line) + ":" + std::to_string(column);
@@ -105,11 +113,7 @@ Node Node::parse(std::string_view text, const std::string& file) {
 Node Node::load_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path);
+  return parse(read_text_file(path, "the file"), path);
 }
 
 bool Node::defined() const {
@@ -340,6 +344,13 @@ std::string Node::existing_file(std::string_view what) const {
   const fs::path canonical = fs::weakly_canonical(p, ec);
   if (ec) fail(std::string(what) + ": cannot resolve '" + p.string() + "'");
   return canonical.string();
+}
+
+void read_numbers(const Node& node, double* out, std::size_t count, const std::string& what,
+                  const char* shape) {
+  if (!node.is_list() || node.size() != count) node.fail(what + ": expected " + shape);
+  for (std::size_t i = 0; i < count; ++i)
+    out[i] = node[i].as<double>(what);
 }
 
 // ---- StructReader -------------------------------------------------------------------------

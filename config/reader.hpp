@@ -49,6 +49,10 @@ namespace msh::config {
 /// YAML 1.2 core nulls: "", ~, null, Null, NULL.
 [[nodiscard]] bool is_null_text(std::string_view text);
 
+/// The whole content of a file; "path: cannot open <what>" (an InputError) when it cannot be
+/// read.
+[[nodiscard]] std::string read_text_file(const std::string& path, std::string_view what);
+
 /// "file:line:col" (1-based line and column), or "file" when line is 0.
 [[nodiscard]] std::string place(const std::string& file, int line, int column);
 
@@ -142,6 +146,11 @@ struct Range {
   double lo;
   double hi;
 };
+
+/// A list of exactly `count` numbers into out[0..count) (a vector type's Codec), or
+/// "what: expected <shape>" (e.g. "[x, y, z]").
+void read_numbers(const Node& node, double* out, std::size_t count, const std::string& what,
+                  const char* shape);
 
 /// Specialise to read a type the library does not know (e.g. an Eigen vector):
 /// `template <> struct Codec<T> { static void read(const Node&, T*, const std::string& what); };`

@@ -1,8 +1,6 @@
 #include "scenarios/expected_fsm.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "config/reader.hpp"
 #include "msh/expected_fsm_yaml.hpp"
@@ -63,11 +61,7 @@ ExpectedFsm ExpectedFsm::parse(const std::string& text, const std::string& name)
 }
 
 ExpectedFsm ExpectedFsm::load_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw config::InputError(path + ": cannot open the expected-FSM specification");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path);
+  return parse(config::read_text_file(path, "the expected-FSM specification"), path);
 }
 
 const ExpectedFsm& ExpectedFsm::shipped() {

@@ -9,8 +9,7 @@ namespace msh::config {
 template <>
 struct Codec<Eigen::Vector2d> {
   static void read(const Node& n, Eigen::Vector2d* out, const std::string& what) {
-    if (!n.is_list() || n.size() != 2) n.fail(what + ": expected [x, y]");
-    *out = {n[std::size_t{0}].as<double>(what), n[std::size_t{1}].as<double>(what)};
+    read_numbers(n, out->data(), 2, what, "[x, y]");
   }
 };
 }  // namespace msh::config

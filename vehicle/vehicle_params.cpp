@@ -10,9 +10,7 @@ namespace msh::config {
 template <>
 struct Codec<Eigen::Vector3d> {
   static void read(const Node& n, Eigen::Vector3d* out, const std::string& what) {
-    if (!n.is_list() || n.size() != 3) n.fail(what + ": expected [x, y, z]");
-    for (std::size_t i = 0; i < 3; ++i)
-      (*out)[static_cast<int>(i)] = n[i].as<double>(what);
+    read_numbers(n, out->data(), 3, what, "[x, y, z]");
   }
 };
 

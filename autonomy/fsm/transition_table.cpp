@@ -1,8 +1,6 @@
 #include "autonomy/fsm/transition_table.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "autonomy/event.hpp"
 #include "config/reader.hpp"
@@ -49,12 +47,8 @@ std::string resolve(const std::string& base_dir, const std::string& rel) {
 }  // namespace
 
 TransitionTable TransitionTable::load_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw config::InputError(path + ": cannot open the autonomy configuration");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse(ss.str(), path, dir);
+  const std::string text = config::read_text_file(path, "the autonomy configuration");
+  return parse(text, path, std::filesystem::path(path).parent_path().string());
 }
 
 void TransitionTable::read_events(const config::Node& list) {

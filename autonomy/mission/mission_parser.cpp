@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -944,11 +943,11 @@ MissionPlan parse_qgc(Doc* doc) {
 }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MissionError({path + ": cannot open mission plan"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  try {
+    return config::read_text_file(path, "mission plan");
+  } catch (const config::InputError& e) {
+    throw MissionError({e.what()});
+  }
 }
 
 std::string quote(const std::string& s) {

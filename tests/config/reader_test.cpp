@@ -178,6 +178,24 @@ TEST(ConfigReader, PlacesRecordWhereEachKeyWasRead) {
   EXPECT_EQ(places.at("motor.kv"), "p.yaml:2:7");
 }
 
+TEST(ConfigReader, FixedListsOfNumbers) {
+  double xyz[3] = {};
+  read_numbers(Node::parse("[1, 2.5, -3]", "v.yaml"), xyz, 3, "mean", "[x, y, z]");
+  EXPECT_DOUBLE_EQ(xyz[1], 2.5);
+  EXPECT_EQ(
+      error_of([&] { read_numbers(Node::parse("[1, 2]", "v.yaml"), xyz, 3, "mean", "[x, y, z]"); }),
+      "v.yaml:1:1: mean: expected [x, y, z]");
+  EXPECT_EQ(error_of([] { (void)read_text_file("/nonexistent/p.yaml", "parameter file"); }),
+            "/nonexistent/p.yaml: cannot open parameter file");
+}
+
+TEST(ConfigReader, DuplicateKeysAreRefused) {
+  EXPECT_EQ(error_of([] { Node::parse("a: 1\na: 2\n", "d.yaml").require_map("m", {"a"}); }),
+            "d.yaml:2:1: m: duplicate key 'a'");
+  EXPECT_EQ(error_of([] { (void)read_rig("name: a\nname: b\n"); }),
+            "rig.yaml:2:1: duplicate key 'name'");
+}
+
 TEST(ConfigReader, ExistingFileResolvesRelativeToTheDocument) {
   const auto dir = std::filesystem::temp_directory_path() / "msh_config_reader_files";
   std::filesystem::create_directories(dir);
