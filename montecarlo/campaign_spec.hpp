@@ -83,7 +83,7 @@ struct TrialPlan {
   std::vector<std::pair<std::string, std::string>> dispersed;  // for the disp.* columns
 };
 
-/// Loads a campaign file; throws YamlError with file:line:col.
+/// Loads a campaign file; bad input throws config::InputError with file:line:col.
 CampaignSpec load_campaign_spec(const std::string& path);
 
 /// The plan of trial `index`: a pure function of (spec, index), whatever thread runs it.
