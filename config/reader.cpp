@@ -353,6 +353,15 @@ void read_numbers(const Node& node, double* out, std::size_t count, const std::s
     out[i] = node[i].as<double>(what);
 }
 
+std::string Node::emit_with(std::string_view key, const std::string& value) const {
+  if (!is_map()) fail("expected a map");
+  YAML::Node copy = YAML::Clone(d_->node);
+  copy[std::string(key)] = value;
+  YAML::Emitter emit;
+  emit << copy;
+  return emit.c_str();
+}
+
 // ---- StructReader -------------------------------------------------------------------------
 
 StructReader::StructReader(Node map, std::string path, Places* places)

@@ -128,6 +128,9 @@ class Node {
   [[nodiscard]] Node required(std::string_view key) const;
   /// map[key] as a number in [lo, hi], or `fallback` when absent.
   [[nodiscard]] double number_in(std::string_view key, double fallback, double lo, double hi) const;
+  /// This map emitted as YAML text, with its `key` set to the scalar `value` (added when
+  /// absent): e.g. a copy of a file with a path in it made absolute.
+  [[nodiscard]] std::string emit_with(std::string_view key, const std::string& value) const;
   /// The scalar names a file, relative to this document's directory unless absolute: its
   /// canonical path, or an error here when it does not exist.
   [[nodiscard]] std::string existing_file(std::string_view what) const;

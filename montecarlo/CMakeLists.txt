@@ -5,9 +5,7 @@ if(NOT TARGET msh_reports)
   return()
 endif()
 find_package(nlohmann_json REQUIRED)
-find_package(yaml-cpp REQUIRED)  # campaign.cpp writes the campaign.yaml copy
 file(GLOB MSH_MONTECARLO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 msh_library(msh_montecarlo montecarlo
   SOURCES ${MSH_MONTECARLO_SOURCES}
-  DEPS msh_scenarios msh_reports Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE_DEPS yaml-cpp)
+  DEPS msh_scenarios msh_reports Threads::Threads nlohmann_json::nlohmann_json)

@@ -5,9 +5,9 @@
 #include <sstream>
 #include <thread>
 
-#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
+#include "config/reader.hpp"
 #include "montecarlo/campaign_writer.hpp"
 #include "msh/version.hpp"
 #include "reports/csv.hpp"
@@ -35,11 +35,9 @@ CampaignRun run_campaign(const CampaignSpec& spec, const TrialFn& trial,
   // Keep a copy of the spec as run, for --resume, `msh merge` and `msh replay DIR --trial K`;
   // its scenario path is made absolute so the copy loads from the campaign directory.
   {
-    YAML::Node copy = YAML::LoadFile(spec.file);
-    copy["scenario"] = spec.scenario;
-    YAML::Emitter emit;
-    emit << copy;
-    reports::atomic_write_file(options.out / "campaign.yaml", std::string(emit.c_str()) + "\n");
+    const std::string copy =
+        config::Node::load_file(spec.file).emit_with("scenario", spec.scenario);
+    reports::atomic_write_file(options.out / "campaign.yaml", copy + "\n");
   }
   const auto indices =
       shard_indices(spec.trials, options.shard, options.shard_count, writer.done());

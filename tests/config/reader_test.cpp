@@ -196,6 +196,11 @@ TEST(ConfigReader, DuplicateKeysAreRefused) {
             "rig.yaml:2:1: duplicate key 'name'");
 }
 
+TEST(ConfigReader, EmitWithReplacesOneKey) {
+  const Node n = Node::parse("name: c\nscenario: ../s.yaml\ntrials: 3\n", "c.yaml");
+  EXPECT_EQ(n.emit_with("scenario", "/abs/s.yaml"), "name: c\nscenario: /abs/s.yaml\ntrials: 3");
+}
+
 TEST(ConfigReader, ExistingFileResolvesRelativeToTheDocument) {
   const auto dir = std::filesystem::temp_directory_path() / "msh_config_reader_files";
   std::filesystem::create_directories(dir);
