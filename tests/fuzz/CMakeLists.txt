@@ -38,6 +38,7 @@ if(TARGET msh_autonomy)
   msh_fuzzer(fuzz_mission_plan SOURCE fuzz_mission_plan.cpp
              INSTRUMENT ${CMAKE_SOURCE_DIR}/autonomy/mission/mission_parser.cpp
                         ${CMAKE_SOURCE_DIR}/autonomy/mission/local_tangent_plane.cpp
+                        ${CMAKE_SOURCE_DIR}/config/reader.cpp
              LIBS msh_autonomy)
   file(GLOB _bt_sources ${CMAKE_SOURCE_DIR}/autonomy/bt/*.cpp)
   msh_fuzzer(fuzz_bt_xml SOURCE fuzz_bt_xml.cpp INSTRUMENT ${_bt_sources} LIBS msh_autonomy)
@@ -47,6 +48,7 @@ if(TARGET msh_autonomy)
   file(GLOB _fsm_sources ${CMAKE_SOURCE_DIR}/autonomy/fsm/*.cpp)
   msh_fuzzer(fuzz_config_yaml SOURCE fuzz_config_yaml.cpp
              INSTRUMENT ${CMAKE_SOURCE_DIR}/autonomy/params.cpp ${_fsm_sources}
+                        ${CMAKE_SOURCE_DIR}/config/reader.cpp
              LIBS msh_autonomy DEFINES MSH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
@@ -59,8 +61,10 @@ endif()
 if(TARGET msh_montecarlo AND TARGET msh_scenarios)
   msh_fuzzer(fuzz_scenario_yaml SOURCE fuzz_scenario_yaml.cpp
              INSTRUMENT ${CMAKE_SOURCE_DIR}/scenarios/scenario_spec.cpp
-                        ${CMAKE_SOURCE_DIR}/scenarios/yaml_checker.cpp
+                        ${CMAKE_SOURCE_DIR}/config/reader.cpp
                         ${CMAKE_SOURCE_DIR}/scenarios/terrain_config.cpp
+                        ${CMAKE_SOURCE_DIR}/vehicle/vehicle_params.cpp
                         ${CMAKE_SOURCE_DIR}/montecarlo/campaign_spec.cpp
+                        ${CMAKE_SOURCE_DIR}/montecarlo/distribution.cpp
              LIBS msh_montecarlo msh_scenarios)
 endif()
