@@ -1,7 +1,9 @@
 #include "vehicle/vehicle_params.hpp"
 
 #include <algorithm>
+#include <string>
 
+#include "config/limits.hpp"
 #include "config/reader.hpp"
 
 namespace msh::config {
@@ -75,7 +77,8 @@ void validate_located(const VehicleParams& v, const Locator& loc) {
   require(inertia.minCoeff() > 0.0, loc, "inertia", "inertia must be > 0");
   require(drag_area >= 0.0, loc, "drag_area", "drag_area must be >= 0");
   require(avionics_power >= 0.0, loc, "avionics_power", "avionics_power must be >= 0");
-  require(!rotors.empty() && rotors.size() <= 8, loc, "rotors", "need 1..8 rotors");
+  require(!rotors.empty() && rotors.size() <= static_cast<std::size_t>(config::kMaxRotors), loc,
+          "rotors", "need 1.." + std::to_string(config::kMaxRotors) + " rotors");
   if (configuration == VehicleParams::Configuration::kCoaxial) {
     require(rotors.size() == 2, loc, "rotors", "a coaxial vehicle has exactly 2 rotors");
     require(rotors[0].spin != rotors[1].spin, loc, "rotors", "coaxial rotors must counter-rotate");

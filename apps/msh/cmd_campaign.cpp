@@ -33,8 +33,7 @@ struct CampaignArgs {
   bool no_report = false;
 };
 
-std::function<int()> setup(CLI::App& sub) {
-  auto a = std::make_shared<CampaignArgs>();
+void add_options(CLI::App& sub, CampaignArgs* a) {
   sub.add_option("file", a->file, "campaign YAML")->required()->check(CLI::ExistingFile);
   sub.add_option("-j,--jobs", a->threads, "worker threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
@@ -43,82 +42,87 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--shard", a->shard, "run only shard i of N (i/N); combine with msh merge");
   sub.add_flag("--no-progress", a->no_progress, "no progress output");
   sub.add_flag("--no-report", a->no_report, "do not render report.html");
-  return [a] {
-    const auto spec = msh::montecarlo::load_campaign_spec(a->file);
-    msh::montecarlo::CampaignOptions o;
-    o.out = a->out.empty() ? fs::path("out") / spec.name : fs::path(a->out);
-    o.threads = a->threads;
-    o.resume = a->resume;
-    o.progress = !a->no_progress;
-    o.cancel = &g_cancel;
-    if (!a->shard.empty()) {
-      const auto slash = a->shard.find('/');
-      try {
-        if (slash == std::string::npos) throw std::invalid_argument("no slash");
-        std::size_t end1 = 0;
-        std::size_t end2 = 0;
-        o.shard = std::stoi(a->shard.substr(0, slash), &end1);
-        o.shard_count = std::stoi(a->shard.substr(slash + 1), &end2);
-        if (end1 != slash || end2 != a->shard.size() - slash - 1)
-          throw std::invalid_argument("junk");
-      } catch (const std::exception&) {
-        throw msh::app::BadInput("--shard " + a->shard + ": expected i/N, e.g. 0/3");
-      }
-      if (o.shard_count < 1 || o.shard < 0 || o.shard >= o.shard_count) {
-        throw msh::app::BadInput("--shard " + a->shard + ": need 0 <= i < N");
-      }
+}
+
+int run(const CampaignArgs& a) {
+  const auto spec = msh::montecarlo::load_campaign_spec(a.file);
+  msh::montecarlo::CampaignOptions o;
+  o.out = a.out.empty() ? fs::path("out") / spec.name : fs::path(a.out);
+  o.threads = a.threads;
+  o.resume = a.resume;
+  o.progress = !a.no_progress;
+  o.cancel = &g_cancel;
+  if (!a.shard.empty()) {
+    const auto slash = a.shard.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no slash");
+      std::size_t end1 = 0;
+      std::size_t end2 = 0;
+      o.shard = std::stoi(a.shard.substr(0, slash), &end1);
+      o.shard_count = std::stoi(a.shard.substr(slash + 1), &end2);
+      if (end1 != slash || end2 != a.shard.size() - slash - 1) throw std::invalid_argument("junk");
+    } catch (const std::exception&) {
+      throw msh::app::BadInput("--shard " + a.shard + ": expected i/N, e.g. 0/3");
     }
-    if (!a->resume && fs::exists(o.out / "trials.csv")) {
-      throw msh::app::BadInput(o.out.string() +
-                               ": already holds a campaign; use --resume or another --out");
+    if (o.shard_count < 1 || o.shard < 0 || o.shard >= o.shard_count) {
+      throw msh::app::BadInput("--shard " + a.shard + ": need 0 <= i < N");
     }
-    const auto model = msh::scenarios::ScenarioModel::load(spec.scenario);
-    std::signal(SIGINT, on_sigint);
-    std::signal(SIGTERM, on_sigint);
-    auto trial = [&model](const msh::montecarlo::TrialPlan& p) {
-      msh::scenarios::TrialRequest req;
-      req.index = p.index;
-      req.seed = p.seed;
-      req.overrides = p.overrides;
-      auto r = msh::scenarios::run_trial(*model, req);
-      r.dispersed = p.dispersed;
-      return r;
-    };
-    const auto run = msh::montecarlo::run_campaign(spec, trial, o);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-    // The base terrain's hillshade and its extent, for the report's maps.
-    {
-      const auto& hm = model->terrain()->terrain.heightmap;
-      msh::terrain::write_png(msh::terrain::hillshade(hm), o.out / "terrain.png");
-      const double h = 0.5 * hm.resolution();
-      char json[256];
-      std::snprintf(json, sizeof json,
-                    "{\"min_x\": %.3f, \"min_y\": %.3f, \"max_x\": %.3f, \"max_y\": %.3f}\n",
-                    hm.min_xy().x() - h, hm.min_xy().y() - h, hm.max_xy().x() + h,
-                    hm.max_xy().y() + h);
-      msh::reports::atomic_write_file(o.out / "terrain.json", json);
-    }
-    if (!a->no_report) msh::reports::write_report(o.out, o.out / "report.html");
-    // Outcome counts from the directory (so a resumed campaign counts all its trials).
-    const auto rows = msh::reports::CsvReader::from_file(o.out / "trials.csv");
-    std::map<std::string, int> counts;
-    for (std::size_t i = 0; i < rows.rows(); ++i)
-      ++counts[rows.get(i, "outcome")];
-    std::printf("campaign %s: %llu/%llu trials in %s (%.1f s wall)\n", spec.name.c_str(),
-                static_cast<unsigned long long>(run.finished),
-                static_cast<unsigned long long>(run.planned), o.out.string().c_str(),
-                run.stats.wall_s);
-    for (const auto& [k, v] : counts)
-      std::printf("  %-17s %d\n", k.c_str(), v);
-    if (!a->no_report) std::printf("report: %s\n", (o.out / "report.html").string().c_str());
-    if (run.stats.interrupted) {
-      std::printf("interrupted: continue with --resume --out %s\n", o.out.string().c_str());
-      return static_cast<int>(msh::app::kExitRunFailed);
-    }
-    return counts["error"] > 0 ? static_cast<int>(msh::app::kExitRunFailed)
-                               : static_cast<int>(msh::app::kExitOk);
+  }
+  if (!a.resume && fs::exists(o.out / "trials.csv")) {
+    throw msh::app::BadInput(o.out.string() +
+                             ": already holds a campaign; use --resume or another --out");
+  }
+  const auto model = msh::scenarios::ScenarioModel::load(spec.scenario);
+  std::signal(SIGINT, on_sigint);
+  std::signal(SIGTERM, on_sigint);
+  auto trial = [&model](const msh::montecarlo::TrialPlan& p) {
+    msh::scenarios::TrialRequest req;
+    req.index = p.index;
+    req.seed = p.seed;
+    req.overrides = p.overrides;
+    auto r = msh::scenarios::run_trial(*model, req);
+    r.dispersed = p.dispersed;
+    return r;
   };
+  const auto run = msh::montecarlo::run_campaign(spec, trial, o);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  // The base terrain's hillshade and its extent, for the report's maps.
+  {
+    const auto& hm = model->terrain()->terrain.heightmap;
+    msh::terrain::write_png(msh::terrain::hillshade(hm), o.out / "terrain.png");
+    const double h = 0.5 * hm.resolution();
+    char json[256];
+    std::snprintf(
+        json, sizeof json, "{\"min_x\": %.3f, \"min_y\": %.3f, \"max_x\": %.3f, \"max_y\": %.3f}\n",
+        hm.min_xy().x() - h, hm.min_xy().y() - h, hm.max_xy().x() + h, hm.max_xy().y() + h);
+    msh::reports::atomic_write_file(o.out / "terrain.json", json);
+  }
+  if (!a.no_report) msh::reports::write_report(o.out, o.out / "report.html");
+  // Outcome counts from the directory (so a resumed campaign counts all its trials).
+  const auto rows = msh::reports::CsvReader::from_file(o.out / "trials.csv");
+  std::map<std::string, int> counts;
+  for (std::size_t i = 0; i < rows.rows(); ++i)
+    ++counts[rows.get(i, "outcome")];
+  std::printf("campaign %s: %llu/%llu trials in %s (%.1f s wall)\n", spec.name.c_str(),
+              static_cast<unsigned long long>(run.finished),
+              static_cast<unsigned long long>(run.planned), o.out.string().c_str(),
+              run.stats.wall_s);
+  for (const auto& [k, v] : counts)
+    std::printf("  %-17s %d\n", k.c_str(), v);
+  if (!a.no_report) std::printf("report: %s\n", (o.out / "report.html").string().c_str());
+  if (run.stats.interrupted) {
+    std::printf("interrupted: continue with --resume --out %s\n", o.out.string().c_str());
+    return static_cast<int>(msh::app::kExitRunFailed);
+  }
+  return counts["error"] > 0 ? static_cast<int>(msh::app::kExitRunFailed)
+                             : static_cast<int>(msh::app::kExitOk);
+}
+
+std::function<int()> setup(CLI::App& sub) {
+  auto a = std::make_shared<CampaignArgs>();
+  add_options(sub, a.get());
+  return [a] { return run(*a); };
 }
 
 const msh::app::CommandRegistrar kRegistrar{{"campaign", "run a Monte Carlo campaign", setup}};

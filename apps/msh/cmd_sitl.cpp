@@ -103,8 +103,7 @@ void write_text(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-std::function<int()> setup(CLI::App& sub) {
-  auto a = std::make_shared<SitlArgs>();
+void add_options(CLI::App& sub, SitlArgs* a) {
   sub.add_option("scenario", a->scenario, "scenario YAML")->required()->check(CLI::ExistingFile);
   sub.add_option("--mavlink", a->mavlink,
                  "listen here: udp:HOST:PORT or udpin:HOST:PORT (loopback unless --allow-remote)")
@@ -132,61 +131,68 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_flag("--wait-for-peer", a->wait_for_peer,
                "start simulation time when the first MAVLink frame arrives (times count from "
                "the companion's start)");
-  return [a] {
-    msh::scenarios::SitlConfig cfg;
-    cfg.mavlink_url = a->mavlink;
-    cfg.allow_remote = a->allow_remote;
-    cfg.link_kill_at_s = a->link_kill_at;
-    cfg.link_kill_for_s = a->link_kill_for;
-    for (const auto& f : a->faults)
-      cfg.faults.push_back(parse_fault(f));
-    cfg.seed = a->seed;
-    cfg.record_samples = a->samples;
-    try {
-      msh::scenarios::check_sitl_url(cfg.mavlink_url, cfg.allow_remote);
-    } catch (const std::invalid_argument& e) {
-      throw msh::app::BadInput(e.what());
-    }
-    std::shared_ptr<const msh::scenarios::ScenarioModel> model;
-    try {
-      model = msh::scenarios::ScenarioModel::load(a->scenario);
-    } catch (const std::exception& e) {
-      throw msh::app::BadInput(e.what());
-    }
-    std::unique_ptr<msh::scenarios::SitlEndpoint> sitl;
-    try {
-      sitl = std::make_unique<msh::scenarios::SitlEndpoint>(model, cfg);
-    } catch (const msh::mavlink::TransportError& e) {
-      throw msh::app::BadInput(e.what());
-    } catch (const std::invalid_argument& e) {
-      throw msh::app::BadInput(e.what());
-    }
-    g_stop.store(false);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    std::printf("msh sitl: %s listening on %s (port %u), speed %gx%s\n", model->spec().name.c_str(),
-                sitl->describe().c_str(), static_cast<unsigned>(sitl->local_port()), a->speed,
-                a->speed == 0.0 ? " (as fast as possible)" : "");
+}
+
+int run(const SitlArgs& a) {
+  msh::scenarios::SitlConfig cfg;
+  cfg.mavlink_url = a.mavlink;
+  cfg.allow_remote = a.allow_remote;
+  cfg.link_kill_at_s = a.link_kill_at;
+  cfg.link_kill_for_s = a.link_kill_for;
+  for (const auto& f : a.faults)
+    cfg.faults.push_back(parse_fault(f));
+  cfg.seed = a.seed;
+  cfg.record_samples = a.samples;
+  try {
+    msh::scenarios::check_sitl_url(cfg.mavlink_url, cfg.allow_remote);
+  } catch (const std::invalid_argument& e) {
+    throw msh::app::BadInput(e.what());
+  }
+  std::shared_ptr<const msh::scenarios::ScenarioModel> model;
+  try {
+    model = msh::scenarios::ScenarioModel::load(a.scenario);
+  } catch (const std::exception& e) {
+    throw msh::app::BadInput(e.what());
+  }
+  std::unique_ptr<msh::scenarios::SitlEndpoint> sitl;
+  try {
+    sitl = std::make_unique<msh::scenarios::SitlEndpoint>(model, cfg);
+  } catch (const msh::mavlink::TransportError& e) {
+    throw msh::app::BadInput(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw msh::app::BadInput(e.what());
+  }
+  g_stop.store(false);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::printf("msh sitl: %s listening on %s (port %u), speed %gx%s\n", model->spec().name.c_str(),
+              sitl->describe().c_str(), static_cast<unsigned>(sitl->local_port()), a.speed,
+              a.speed == 0.0 ? " (as fast as possible)" : "");
+  std::fflush(stdout);
+  if (a.wait_for_peer && sitl->wait_for_peer(g_stop)) {
+    std::printf("msh sitl: peer heard, simulation time starts\n");
     std::fflush(stdout);
-    if (a->wait_for_peer && sitl->wait_for_peer(g_stop)) {
-      std::printf("msh sitl: peer heard, simulation time starts\n");
-      std::fflush(stdout);
-    }
-    sitl->run(a->speed, a->duration, g_stop);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-    const msh::scenarios::SitlVerdict v = sitl->finish();
-    const std::string json = v.to_json();
-    std::printf("%s\n", json.c_str());
-    std::fflush(stdout);
-    if (!a->out.empty()) write_text(a->out, json + "\n");
-    if (!a->trace.empty()) {
-      std::ostringstream csv;
-      sitl->trace().write_csv(csv);
-      write_text(a->trace, csv.str());
-    }
-    return static_cast<int>(msh::app::kExitOk);
-  };
+  }
+  sitl->run(a.speed, a.duration, g_stop);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const msh::scenarios::SitlVerdict v = sitl->finish();
+  const std::string json = v.to_json();
+  std::printf("%s\n", json.c_str());
+  std::fflush(stdout);
+  if (!a.out.empty()) write_text(a.out, json + "\n");
+  if (!a.trace.empty()) {
+    std::ostringstream csv;
+    sitl->trace().write_csv(csv);
+    write_text(a.trace, csv.str());
+  }
+  return static_cast<int>(msh::app::kExitOk);
+}
+
+std::function<int()> setup(CLI::App& sub) {
+  auto a = std::make_shared<SitlArgs>();
+  add_options(sub, a.get());
+  return [a] { return run(*a); };
 }
 
 const msh::app::CommandRegistrar kRegistrar{

@@ -72,10 +72,7 @@ void print_memory(const char* when, const msh::hardware::ResidentMemory& m) {
   std::fflush(stdout);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"msh-voxl2 - the msh autonomy on the VOXL2, flying a PX4 over MAVLink"};
+struct Args {
   std::string config;
   std::string mission;
   std::string link = "udpout:127.0.0.1:14540";
@@ -85,23 +82,75 @@ int main(int argc, char** argv) {
   double max_time_s = 0.0;
   bool keep_startup_pages = false;
   msh::hardware::Px4ConnectorConfig link_config;
-  app.add_option("--config", config, "autonomy config (transition table + trees)")
+};
+
+void add_options(CLI::App& app, Args* a) {
+  app.add_option("--config", a->config, "autonomy config (transition table + trees)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--mission", mission, "mission plan (our YAML/JSON or a QGC .plan)")
+  app.add_option("--mission", a->mission, "mission plan (our YAML/JSON or a QGC .plan)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--link", link, "udpout:HOST:PORT | udp:HOST:PORT | serial:DEVICE[:BAUD]");
-  app.add_option("--params", params_file, "parameter overrides (YAML)")->check(CLI::ExistingFile);
-  app.add_option("--set", overrides, "one parameter override key=value (repeatable)");
-  app.add_option("--rate", rate_hz, "control loop rate [Hz]")->check(CLI::Range(1.0, 1000.0));
-  app.add_option("--max-time", max_time_s, "stop after this many seconds (0: no limit)")
+  app.add_option("--link", a->link, "udpout:HOST:PORT | udp:HOST:PORT | serial:DEVICE[:BAUD]");
+  app.add_option("--params", a->params_file, "parameter overrides (YAML)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--set", a->overrides, "one parameter override key=value (repeatable)");
+  app.add_option("--rate", a->rate_hz, "control loop rate [Hz]")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--max-time", a->max_time_s, "stop after this many seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--rotors", link_config.rotor_count,
+  app.add_option("--rotors", a->link_config.rotor_count,
                  "rotors (ESCs) of the airframe, in ESC_STATUS order (default 6)")
       ->check(CLI::Range(1, msh::config::kMaxRotors));
-  app.add_flag("--keep-startup-pages", keep_startup_pages,
+  app.add_flag("--keep-startup-pages", a->keep_startup_pages,
                "do not release start-up memory before the loop (for measurements)");
+}
+
+void release_startup_pages() {
+  const msh::hardware::StartupTrim trim = msh::hardware::trim_startup_pages();
+  std::printf("msh-voxl2: released start-up pages (%d read-only mappings, %zu kB mapped%s)\n",
+              trim.mappings, trim.advised_bytes / 1024, trim.heap_trimmed ? ", heap trimmed" : "");
+  print_memory("after release", msh::hardware::read_resident_memory());
+}
+
+/// The control loop at `period` until the autonomy finishes (0), a signal or --max-time (1).
+int fly(msh::hardware::Px4MavlinkConnector& connector, msh::autonomy::Coordinator& coordinator,
+        msh::autonomy::TimeNs period, double max_time_s) {
+  const msh::autonomy::TimeNs start = msh::hardware::monotonic_clock_ns();
+  msh::autonomy::TimeNs next = start;
+  while (!g_stop) {
+    connector.spin_once();
+    coordinator.step(connector.now());
+    connector.spin_once();  // send what the step commanded without waiting a period
+    if (coordinator.finished()) return 0;
+    if (max_time_s > 0 && static_cast<double>(connector.now() - start) * 1e-9 > max_time_s) break;
+    next += period;
+    sleep_until(next);
+  }
+  return 1;
+}
+
+/// Stopped while airborne: hand the vehicle to PX4's land mode and wait for touchdown (60 s).
+void land_if_airborne(msh::hardware::Px4MavlinkConnector& connector, msh::autonomy::TimeNs period) {
+  const auto& tm = connector.telemetry();
+  if (!tm.armed || tm.landed == msh::autonomy::LandedState::kOnGround) return;
+  std::printf("msh-voxl2: stopping in the air: commanding AUTO.LAND\n");
+  std::fflush(stdout);
+  g_stop = false;
+  const msh::autonomy::TimeNs deadline = connector.now() + 60'000'000'000LL;
+  connector.request_mode(msh::autonomy::FlightMode::kAutoLand);
+  while (!g_stop && connector.now() < deadline &&
+         connector.telemetry().landed != msh::autonomy::LandedState::kOnGround) {
+    connector.spin_once();
+    sleep_until(connector.now() + period);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"msh-voxl2 - the msh autonomy on the VOXL2, flying a PX4 over MAVLink"};
+  Args a;
+  add_options(app, &a);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -113,14 +162,14 @@ int main(int argc, char** argv) {
   std::unique_ptr<Coordinator> coordinator;
   Log log;
   try {
-    msh::autonomy::ParameterServer params = Coordinator::default_parameters(config);
-    if (!params_file.empty()) params.load_yaml_file(params_file);
-    for (const auto& o : overrides)
+    msh::autonomy::ParameterServer params = Coordinator::default_parameters(a.config);
+    if (!a.params_file.empty()) params.load_yaml_file(a.params_file);
+    for (const auto& o : a.overrides)
       params.apply_override(o);
-    msh::autonomy::MissionPlan plan = msh::autonomy::MissionParser::load_file(mission);
+    msh::autonomy::MissionPlan plan = msh::autonomy::MissionParser::load_file(a.mission);
     connector = std::make_unique<msh::hardware::Px4MavlinkConnector>(
-        msh::mavlink::open_transport(link), msh::hardware::monotonic_clock_ns, link_config);
-    coordinator = std::make_unique<Coordinator>(config, *connector, params, std::move(plan));
+        msh::mavlink::open_transport(a.link), msh::hardware::monotonic_clock_ns, a.link_config);
+    coordinator = std::make_unique<Coordinator>(a.config, *connector, params, std::move(plan));
     coordinator->set_observer(&log);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "msh-voxl2: %s\n", e.what());
@@ -128,48 +177,13 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  std::printf("msh-voxl2: link %s, loop %.0f Hz\n", link.c_str(), rate_hz);
+  std::printf("msh-voxl2: link %s, loop %.0f Hz\n", a.link.c_str(), a.rate_hz);
   print_memory("after start-up", msh::hardware::read_resident_memory());
-  if (!keep_startup_pages) {
-    const msh::hardware::StartupTrim trim = msh::hardware::trim_startup_pages();
-    std::printf("msh-voxl2: released start-up pages (%d read-only mappings, %zu kB mapped%s)\n",
-                trim.mappings, trim.advised_bytes / 1024,
-                trim.heap_trimmed ? ", heap trimmed" : "");
-    print_memory("after release", msh::hardware::read_resident_memory());
-  }
+  if (!a.keep_startup_pages) release_startup_pages();
 
-  const auto period = static_cast<msh::autonomy::TimeNs>(1e9 / rate_hz);
-  const msh::autonomy::TimeNs start = msh::hardware::monotonic_clock_ns();
-  msh::autonomy::TimeNs next = start;
-  int code = 1;
-  while (!g_stop) {
-    connector->spin_once();
-    coordinator->step(connector->now());
-    connector->spin_once();  // send what the step commanded without waiting a period
-    if (coordinator->finished()) {
-      code = 0;
-      break;
-    }
-    if (max_time_s > 0 && static_cast<double>(connector->now() - start) * 1e-9 > max_time_s) break;
-    next += period;
-    sleep_until(next);
-  }
-
-  // Stopped while airborne: hand the vehicle to PX4's land mode and wait for touchdown.
-  const auto& tm = connector->telemetry();
-  if (code != 0 && tm.armed && tm.landed != msh::autonomy::LandedState::kOnGround) {
-    std::printf("msh-voxl2: stopping in the air: commanding AUTO.LAND\n");
-    std::fflush(stdout);
-    g_stop = false;
-    const msh::autonomy::TimeNs deadline = connector->now() + 60'000'000'000LL;
-    connector->request_mode(msh::autonomy::FlightMode::kAutoLand);
-    while (!g_stop && connector->now() < deadline &&
-           connector->telemetry().landed != msh::autonomy::LandedState::kOnGround) {
-      connector->spin_once();
-      next = connector->now() + period;
-      sleep_until(next);
-    }
-  }
+  const auto period = static_cast<msh::autonomy::TimeNs>(1e9 / a.rate_hz);
+  const int code = fly(*connector, *coordinator, period, a.max_time_s);
+  if (code != 0) land_if_airborne(*connector, period);
   print_memory("at exit", msh::hardware::read_resident_memory());
   std::printf("msh-voxl2: %s in state %.*s\n", code == 0 ? "finished" : "stopped",
               static_cast<int>(coordinator->current_state().size()),
