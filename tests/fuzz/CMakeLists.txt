@@ -37,6 +37,10 @@ endif()
 if(TARGET msh_autonomy)
   msh_fuzzer(fuzz_mission_plan SOURCE fuzz_mission_plan.cpp
              INSTRUMENT ${CMAKE_SOURCE_DIR}/autonomy/mission/mission_parser.cpp
+                        ${CMAKE_SOURCE_DIR}/autonomy/mission/plan_document.cpp
+                        ${CMAKE_SOURCE_DIR}/autonomy/mission/plan_format_msh.cpp
+                        ${CMAKE_SOURCE_DIR}/autonomy/mission/qgc_plan_import.cpp
+                        ${CMAKE_SOURCE_DIR}/autonomy/mission/plan_writer.cpp
                         ${CMAKE_SOURCE_DIR}/autonomy/mission/local_tangent_plane.cpp
                         ${CMAKE_SOURCE_DIR}/config/reader.cpp
              LIBS msh_autonomy)
