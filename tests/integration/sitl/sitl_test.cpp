@@ -221,6 +221,15 @@ struct RawPeer {
   }
 };
 
+// Steps the endpoint `s` seconds in 10 ms steps, the peer reading what it sent after each.
+void step_with_peer(SitlEndpoint& sitl, RawPeer& peer, double s) {
+  const SimTime end = sitl.now() + SimTime::from_seconds(s);
+  while (sitl.now() < end) {
+    sitl.step(SimTime::from_ms(10));
+    peer.poll();
+  }
+}
+
 // The FC's refusal reason decides the COMMAND_ACK result by a table: arming while the
 // estimator is still initialising (estimator.init_time, 2 s in the preset) is transient, so
 // TEMPORARILY_REJECTED; a mode the FC does not fly is DENIED; a mode PX4 has but msh does not
@@ -228,13 +237,7 @@ struct RawPeer {
 TEST(Sitl, RefusalsAreAckedByTheirReason) {
   SitlEndpoint sitl(arroyo(), loopback_config());
   RawPeer peer(sitl.local_port());
-  auto step = [&](double s) {
-    const SimTime end = sitl.now() + SimTime::from_seconds(s);
-    while (sitl.now() < end) {
-      sitl.step(SimTime::from_ms(10));
-      peer.poll();
-    }
-  };
+  auto step = [&](double s) { step_with_peer(sitl, peer, s); };
   ml::Heartbeat hb;
   hb.type = ml::mav_type::kOnboardController;
   peer.channel.send(hb);
@@ -259,13 +262,7 @@ TEST(Sitl, RefusalsAreAckedByTheirReason) {
 TEST(Sitl, OffboardDeniedWithoutASetpointStreamThenAcceptedWithOne) {
   SitlEndpoint sitl(arroyo(), loopback_config());
   RawPeer peer(sitl.local_port());
-  auto step = [&](double s) {
-    const SimTime end = sitl.now() + SimTime::from_seconds(s);
-    while (sitl.now() < end) {
-      sitl.step(SimTime::from_ms(10));
-      peer.poll();
-    }
-  };
+  auto step = [&](double s) { step_with_peer(sitl, peer, s); };
   ml::Heartbeat hb;
   hb.type = ml::mav_type::kOnboardController;
   hb.autopilot = ml::mav_autopilot::kInvalid;
