@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 #include "config/limits.hpp"
 
@@ -48,6 +49,10 @@ struct BatteryStatus {
   double current = 0.0;          // discharge current, positive out of the pack [A]
   double state_of_charge = 0.0;  // remaining charge fraction [0..1]
   bool valid = false;
+  // Charge drawn as the gauge counted it (BATTERY_STATUS current_consumed) [Ah], NaN unknown.
+  double consumed_ah = std::numeric_limits<double>::quiet_NaN();
+  // The gauge's full-charge capacity (BATTERY_INFO full_charge_capacity) [Ah], NaN unknown.
+  double full_charge_ah = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Rotor speeds commanded vs measured (ESC telemetry).
@@ -68,6 +73,9 @@ struct RangeReading {
   double distance = 0.0;  // [m]
   double agl = 0.0;       // height above ground implied by distance and attitude [m]
   bool valid = false;
+  // Horizontal run of the beam from the vehicle to the ground it met, world axes, from the
+  // estimated attitude [m]: a tilted beam measures the ground beside the vehicle, not under it.
+  Eigen::Vector2d ground_offset_W = Eigen::Vector2d::Zero();
 };
 
 /// Everything the autonomy may know about the vehicle, as of `stamp`.

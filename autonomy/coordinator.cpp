@@ -166,11 +166,12 @@ void Coordinator::step(TimeNs now) {
   scratch_events_.clear();
   const VehicleTelemetry& tm = connector_.telemetry();
   const PoseEstimate& nav = nav_.telemetry().estimate;
-  // The landing-site map's ground under the vehicle: the altimeter's second reference. The map
-  // is in the navigation frame; its height is handed over in the estimator's (z offset).
+  // The landing-site map's ground where the range finder's beam met it: the altimeter's second
+  // reference. The map is in the navigation frame; its height is handed over in the
+  // estimator's (z offset).
   std::optional<double> map_ground;
   if (lsd_ && nav.valid) {
-    map_ground = lsd_->ground_height(nav.p_W.head<2>());
+    map_ground = lsd_->ground_height(nav.p_W.head<2>() + tm.range.ground_offset_W);
     if (map_ground) *map_ground += tm.estimate.p_W.z() - nav.p_W.z();
   }
   healthguard_.set_map_ground(map_ground);

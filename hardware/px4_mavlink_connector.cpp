@@ -437,6 +437,7 @@ void Px4MavlinkConnector::on_battery(const mavlink::BatteryStatusMsg& bs) {
   tm_.battery.voltage = mv / 1000.0;                                               // [mV] -> [V]
   if (bs.current_battery != -1) tm_.battery.current = bs.current_battery / 100.0;  // [cA] -> [A]
   if (bs.battery_remaining != -1) tm_.battery.state_of_charge = bs.battery_remaining / 100.0;
+  if (bs.current_consumed != -1) tm_.battery.consumed_ah = bs.current_consumed / 1000.0;  // [mAh]
   tm_.battery.valid = true;
 }
 
@@ -458,6 +459,12 @@ void Px4MavlinkConnector::on_distance(const mavlink::DistanceSensor& ds) {
   tm_.range.valid = ds.current_distance > 0 && ds.current_distance >= ds.min_distance &&
                     ds.current_distance <= ds.max_distance && cos_tilt > 0.0;
   tm_.range.agl = tm_.range.valid ? d * cos_tilt : 0.0;
+  // The beam runs along body -z: its horizontal part is minus the x, y elements of the body z
+  // axis in world axes (elements (0,2) and (1,2) of the rotation matrix).
+  tm_.range.ground_offset_W = tm_.range.valid
+                                  ? Eigen::Vector2d(-2.0 * d * (q.x() * q.z() + q.w() * q.y()),
+                                                    -2.0 * d * (q.y() * q.z() - q.w() * q.x()))
+                                  : Eigen::Vector2d::Zero();
 }
 
 void Px4MavlinkConnector::on_esc_status(const mavlink::EscStatus& esc) {

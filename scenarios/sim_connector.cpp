@@ -140,6 +140,8 @@ void SimConnector::refresh(engine::SimTime now) {
   tm_.battery.voltage = bat.voltage;
   tm_.battery.current = bat.current;
   tm_.battery.state_of_charge = bat.state_of_charge;
+  tm_.battery.consumed_ah = bat.consumed_ah;
+  tm_.battery.full_charge_ah = bat.full_charge_ah;
   tm_.battery.valid = bat.valid;
   const vehicle::RotorTelemetry rotors = vehicle_->rotor_status();
   tm_.actuators.rotor_count = std::min(rotors.count, config::kMaxRotors);
@@ -153,6 +155,7 @@ void SimConnector::refresh(engine::SimTime now) {
   tm_.link.heartbeat_age = 0.0;
   tm_.range.distance = range_.distance;
   tm_.range.agl = range_.agl;
+  tm_.range.ground_offset_W = range_.ground_offset_W;
   tm_.range.valid = range_.valid;
 }
 

@@ -14,6 +14,8 @@ struct BatteryTelemetry {
   double current = 0.0;          // out of the pack [A]
   double state_of_charge = 0.0;  // [0..1]
   bool valid = false;
+  double consumed_ah = 0.0;     // charge drawn as the gauge counted it [Ah]
+  double full_charge_ah = 0.0;  // the gauge's learned full-charge capacity [Ah]
 };
 
 /// Li-ion pack after Tremblay & Dessaint 2009 ("Experimental Validation of a Battery Dynamic

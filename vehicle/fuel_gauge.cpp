@@ -60,7 +60,7 @@ void FuelGauge::step(const Battery& pack, double dt) {
   if (!initialised_) {
     // The pack has rested before the flight: the first reading sets the SoC.
     initialised_ = true;
-    i_filtered_ = i_cell;
+    i_filtered_ = 0.0;  // rested: no polarisation yet
     soc_ = pack.cut_off() ? 0.0 : soc_from_voltage(v, i, i_filtered_);
   }
   if (dt != filter_dt_) {  // the physics step is fixed: one exp per trial, not per step
@@ -94,6 +94,8 @@ BatteryTelemetry FuelGauge::telemetry(const Battery& pack, const FaultTable& fau
   t.voltage = voltage_gain_ * pack.voltage() + params_.voltage_noise * nv;
   t.current = measured_current(pack.current()) + params_.current_noise * ni;
   t.state_of_charge = soc_;
+  t.consumed_ah = charge_counted_ah_;
+  t.full_charge_ah = capacity_ah_;
   t.valid = true;
   if (faults.empty()) return t;
   if (faults.active(FaultComponent::kBattery, FaultType::kStuck, -1, now)) {

@@ -50,8 +50,9 @@ LrfReading RangeFinder::sample(const TruthState& truth, const StateEstimate& est
     r.distance = 0.0;
   }
   if (r.valid) {
-    const double cos_down = -(estimate.q_WB * beam_B_).z();
-    r.agl = r.distance * cos_down;
+    const Eigen::Vector3d beam_W = estimate.q_WB * beam_B_;
+    r.agl = r.distance * -beam_W.z();
+    r.ground_offset_W = r.distance * beam_W.head<2>();
   }
   history_[head_] = r;
   head_ = (head_ + 1) % kHistory;

@@ -15,6 +15,7 @@ struct LrfReading {
   double distance = 0.0;  // along the beam [m]
   double agl = 0.0;       // height above ground implied by distance and estimated attitude [m]
   bool valid = false;
+  Eigen::Vector2d ground_offset_W = Eigen::Vector2d::Zero();  // beam's horizontal run [m]
 };
 
 /// Single-beam laser range finder (Lightware SF11/C-class: 0.2-100 m). The beam leaves the

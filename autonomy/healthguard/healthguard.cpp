@@ -33,6 +33,9 @@ struct MonitorDef {
 //    19.8 V, keeps a margin above the 2.5 V discharge cut-off of Sony 18650 Li-ion cells
 //    (Sony US18650VTC4 datasheet). Debounced 2 s because manoeuvres sag the pack briefly.
 //  - Current 40 A: above the pack's continuous rating a landing is due; 2 s debounce.
+//  - SoC deficit 7 points for 5 s: above the healthy packs' largest deficit (5 points, from the
+//    gauge's 0.1 % voltage gain error on the flat middle of the curve), below what a 30 %
+//    capacity loss opens (9 points after a fifth of the charge, on top of the jump).
 //  - Estimator: 2 m 1-sigma position, confidence 0.3, 5-sigma normalised innovation.
 //  - Actuator: 20 % relative speed shortfall for 0.3 s (a failing or stuck rotor); 7 %
 //    command asymmetry within a spin group for 2 s over a 2 s low-pass: a thrust loss of 13 %
@@ -84,6 +87,14 @@ constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
      0.0,
      10000.0,
      "discharge current [A]"},
+    {MonitorId::kBatterySocDeficit,
+     "battery.soc_deficit",
+     events::kBatteryLow,
+     true,
+     {true, 0.07, 0.04, 5.0, 10.0},
+     0.0,
+     1.0,
+     "SoC below coulomb counting from the first sample [0..1]"},
     {MonitorId::kEstimatorSigma,
      "estimator.sigma",
      events::kStateEstimatorFailure,
@@ -210,6 +221,9 @@ void HealthguardConfig::declare_parameters(ParameterServer* params) {
     params->declare(p + ".recover_s", d.defaults.recover_s, 0.0, 3600.0,
                     "recovery must persist this long before re-arming [s]");
   }
+  params->declare("healthguard.battery.capacity_ah", c.battery_capacity_ah, 0.0, 1.0e5,
+                  "full-charge capacity the SoC deficit counts against when the telemetry "
+                  "reports none (PX4's BAT1_CAPACITY), 0 = unknown [Ah]");
   params->declare("healthguard.actuator.min_command", c.actuator_min_command, 0.001, 1.0e5,
                   "floor of |commanded| in the relative rotor speed error [rad/s]");
   params->declare("healthguard.actuator.time_constant", c.actuator_time_constant, 0.0, 10.0,
@@ -246,6 +260,7 @@ HealthguardConfig HealthguardConfig::from_params(const ParameterServer& params) 
                                   params.origin(p + ".trip") + ")");
     }
   }
+  c.battery_capacity_ah = params.get<double>("healthguard.battery.capacity_ah");
   c.actuator_min_command = params.get<double>("healthguard.actuator.min_command");
   c.actuator_time_constant = params.get<double>("healthguard.actuator.time_constant");
   c.asymmetry_time_constant = params.get<double>("healthguard.actuator.asymmetry_time_constant");
@@ -289,6 +304,7 @@ void Healthguard::reset() {
   have_actuator_ = false;
   seen_estimate_ = false;
   seen_link_ = false;
+  have_soc_reference_ = false;
   alt_count_ = 0;
   alt_head_ = 0;
 }
@@ -424,6 +440,20 @@ double Healthguard::rotor_asymmetry(const VehicleTelemetry& tm, double dt, bool*
   return worst;
 }
 
+double Healthguard::soc_deficit(const BatteryStatus& b, bool* valid) {
+  const double capacity =
+      std::isfinite(b.full_charge_ah) ? b.full_charge_ah : config_.battery_capacity_ah;
+  *valid =
+      b.valid && std::isfinite(b.state_of_charge) && std::isfinite(b.consumed_ah) && capacity > 0.0;
+  if (!*valid) return 0.0;
+  if (!have_soc_reference_) {
+    have_soc_reference_ = true;
+    soc_reference_ = b.state_of_charge;
+    consumed_reference_ = b.consumed_ah;
+  }
+  return soc_reference_ - (b.consumed_ah - consumed_reference_) / capacity - b.state_of_charge;
+}
+
 void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
   // Battery.
   const bool bat = tm.battery.valid;
@@ -435,6 +465,9 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
          tm.battery.voltage, out);
   update(MonitorId::kBatteryCurrent, now, bat && std::isfinite(tm.battery.current),
          tm.battery.current, out);
+  bool deficit_valid = false;
+  const double deficit = soc_deficit(tm.battery, &deficit_valid);
+  update(MonitorId::kBatterySocDeficit, now, deficit_valid, deficit, out);
 
   // Estimator: an invalid estimate counts as zero confidence; sigma/innovation need a valid one.
   const PoseEstimate& est = tm.estimate;

@@ -24,6 +24,8 @@
 //                                                             for a wrong SoC estimate)
 //   battery.current          discharge current above         BatteryCritical (drain beyond
 //                                                             the pack's rating)
+//   battery.soc_deficit      SoC below what the charge drawn says, above   BatteryLow (a pack
+//                            that lost capacity; see below)
 //   estimator.sigma          position_sigma above            StateEstimatorFailure
 //   estimator.confidence     confidence below (invalid = 0)  StateEstimatorFailure
 //   estimator.innovation     normalised innovation above     StateEstimatorFailure
@@ -35,8 +37,10 @@
 //   link.heartbeat_age       heartbeat age above (disconnected = +inf age)  LinkLost
 //   altimeter.residual       see below                       AltimeterInconsistent
 //   altimeter.map_residual   |z - agl - h_map| above, h_map the terrain height the landing-site
-//                            map holds under the vehicle (set_map_ground; the camera saw that
-//                            ground a few seconds earlier in the same estimated frame)
+//                            map holds where the range finder's beam met the ground (under a
+//                            tilted vehicle that is beside it: RangeReading::ground_offset_W;
+//                            set_map_ground; the camera saw that ground a few seconds earlier
+//                            in the same estimated frame)
 //                                                            AltimeterInconsistent
 //
 // Rotor asymmetry. A rotor that lost thrust (damaged blade, weak motor) still reaches the speed
@@ -50,6 +54,19 @@
 // MSH hexacopter's heading changes demand it for many seconds),
 // evaluated after `actuator.asymmetry_settle_s` airborne (liftoff corrections are not a fault)
 // with at least 4 rotors; on the ground (idle, spool-up, touchdown) the filter is reset.
+//
+// SoC deficit. A pack that loses capacity in flight (a failing cell group, a connector) keeps
+// the charge already drawn, so its true SoC drops at once and then falls faster than the
+// charge drawn says. The fuel gauge does not know the loss; only its voltage correction under
+// load pulls its SoC down. With (s0, q0) the gauge's SoC and consumed charge at the first usable
+// sample, q the consumed charge now and C the gauge's full-charge capacity, the signal is
+//     deficit = (s0 - (q - q0) / C) - soc,
+// how far the reported SoC has fallen below pure coulomb counting from the start. A healthy
+// pack keeps it within the gauge's own error (its voltage gain error moves the voltage-implied
+// SoC by a few per cent on the flat middle of the Li-ion curve); a lost capacity f at SoC s
+// opens it by (1 - s) f / (1 - f) at once and by f / (1 - f) of every charge drawn after. C is
+// the telemetry's full-charge capacity, else `battery.capacity_ah` (PX4's BAT1_CAPACITY);
+// without either, or without a consumed count, the monitor has no input.
 //
 // Altimeter consistency. With z the estimate's height (ENU, above the takeoff point) and agl
 // the laser range finder's height above the ground below, d = z - agl is the terrain
@@ -91,6 +108,7 @@ enum class MonitorId : std::uint8_t {
   kBatterySocEmergency,
   kBatteryVoltage,
   kBatteryCurrent,
+  kBatterySocDeficit,
   kEstimatorSigma,
   kEstimatorConfidence,
   kEstimatorInnovation,
@@ -100,7 +118,7 @@ enum class MonitorId : std::uint8_t {
   kAltimeterResidual,
   kAltimeterMapResidual,
 };
-inline constexpr std::size_t kMonitorCount = 13;
+inline constexpr std::size_t kMonitorCount = 14;
 
 /// Where a monitor is in its Nominal -> Pending -> Tripped -> (recovering) -> Nominal cycle.
 enum class MonitorPhase : std::uint8_t { kDisabled, kNominal, kPending, kTripped, kRecovering };
@@ -134,6 +152,9 @@ struct HealthguardConfig {
   double altimeter_window_s = 2.0;   // residual window W [s]
   double altimeter_max_slope = 1.0;  // steepest terrain slope expected, tan(angle) [-]
   double altimeter_min_agl = 0.5;    // LRF readings below this are not used [m]
+  // Full-charge capacity the SoC deficit counts against when the telemetry reports none
+  // (PX4's BAT1_CAPACITY) [Ah]; 0: unknown.
+  double battery_capacity_ah = 0.0;
 
   /// The defaults (the same values declare_parameters declares).
   [[nodiscard]] static HealthguardConfig defaults();
@@ -213,6 +234,7 @@ class Healthguard {
   void update(MonitorId id, TimeNs now, bool valid, double value, std::vector<Event>* out);
   [[nodiscard]] double altimeter_residual(TimeNs now, const VehicleTelemetry& tm, bool* valid);
   [[nodiscard]] double rotor_asymmetry(const VehicleTelemetry& tm, double dt, bool* valid);
+  [[nodiscard]] double soc_deficit(const BatteryStatus& b, bool* valid);
 
   HealthguardConfig config_;
   std::array<MonitorStatus, kMonitorCount> status_{};
@@ -228,8 +250,11 @@ class Healthguard {
   double airborne_s_ = 0.0;  // time in the air since the last ground contact [s]
   TimeNs last_actuator_ = 0;
   bool have_actuator_ = false;
-  bool seen_estimate_ = false;  // a valid estimate has arrived at least once
-  bool seen_link_ = false;      // the link has been up at least once
+  bool seen_estimate_ = false;       // a valid estimate has arrived at least once
+  bool have_soc_reference_ = false;  // (soc_reference_, consumed_reference_) set
+  double soc_reference_ = 0.0;       // gauge SoC at the first usable sample [0..1]
+  double consumed_reference_ = 0.0;  // consumed charge then [Ah]
+  bool seen_link_ = false;           // the link has been up at least once
 };
 
 }  // namespace msh::autonomy

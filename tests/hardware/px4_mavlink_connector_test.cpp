@@ -213,6 +213,7 @@ TEST_F(ConnectorTest, TelemetryIsConvertedToEnuAndFlu) {
   bs.voltages[0] = 4000, bs.voltages[1] = 4010, bs.voltages[2] = 3990, bs.voltages[3] = 4000;
   bs.current_battery = 1250;  // 12.5 A
   bs.battery_remaining = 62;
+  bs.current_consumed = 4321;  // [mAh]
   px4_.send(bs);
   ml::DistanceSensor ds;
   ds.min_distance = 10, ds.max_distance = 4000, ds.current_distance = 3000;
@@ -246,10 +247,13 @@ TEST_F(ConnectorTest, TelemetryIsConvertedToEnuAndFlu) {
   EXPECT_NEAR(tm.battery.voltage, 16.0, 1e-9);
   EXPECT_NEAR(tm.battery.current, 12.5, 1e-9);
   EXPECT_NEAR(tm.battery.state_of_charge, 0.62, 1e-9);
+  EXPECT_NEAR(tm.battery.consumed_ah, 4.321, 1e-12);
+  EXPECT_TRUE(std::isnan(tm.battery.full_charge_ah));  // BATTERY_STATUS does not carry it
   EXPECT_TRUE(tm.battery.valid);
   EXPECT_TRUE(tm.range.valid);
   EXPECT_NEAR(tm.range.distance, 30.0, 1e-9);
   EXPECT_NEAR(tm.range.agl, 30.0, 1e-6);  // level
+  EXPECT_NEAR(tm.range.ground_offset_W.norm(), 0.0, 1e-6);
   ASSERT_EQ(connector_->status_messages().size(), 1U);
   EXPECT_EQ(connector_->status_messages().back().text, "Landing detected");
 
@@ -262,6 +266,11 @@ TEST_F(ConnectorTest, TelemetryIsConvertedToEnuAndFlu) {
   px4_.send(ds);
   step();
   EXPECT_NEAR(connector_->telemetry().range.agl, 15.0, 1e-5);
+  // Right wing down, heading north: the beam meets the ground 30 sin 60 deg m to the left of
+  // the vehicle, i.e. to the west (ENU -x).
+  const Eigen::Vector2d off = connector_->telemetry().range.ground_offset_W;
+  EXPECT_NEAR(off.x(), -30.0 * std::sin(kPi / 3.0), 1e-4);
+  EXPECT_NEAR(off.y(), 0.0, 1e-4);
 }
 
 TEST_F(ConnectorTest, LocalPositionAndAttitudeWithoutOdometry) {

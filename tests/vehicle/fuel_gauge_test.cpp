@@ -42,6 +42,39 @@ TEST(FuelGauge, StartsFromTheRestVoltageAndCountsWithinItsErrors) {
   }
 }
 
+TEST(FuelGauge, ARestedPackHasNoPolarisation) {
+  // Without measurement or learning errors the rest voltage gives the SoC exactly: a rested pack
+  // has no polarisation, though the avionics already draw a current. Reading the first current
+  // as settled polarisation put the SoC 3.5 points high at 80 %.
+  FuelGaugeParams exact;
+  exact.current_gain_sigma = 0.0;
+  exact.current_offset_max = 0.0;
+  exact.voltage_gain_sigma = 0.0;
+  exact.capacity_sigma = 0.0;
+  auto p = pack();
+  for (const double soc : {0.95, 0.8, 0.6}) {
+    p.initial_soc = soc;
+    Battery b(p);
+    FuelGauge g(p, exact, 3);
+    double t = 0.0;
+    fly(&b, &g, 50.0, 0.01, FaultTable(), &t);
+    EXPECT_NEAR(g.state_of_charge(), soc, 1e-4) << soc;
+  }
+}
+
+// What goes out as BATTERY_STATUS: the gauge's count and its capacity, not the cells'.
+TEST(FuelGauge, ReportsItsCountAndItsCapacity) {
+  const auto p = pack();
+  Battery b(p);
+  FuelGauge g(p, FuelGaugeParams{}, 5);
+  double t = 0.0;
+  fly(&b, &g, 600.0, 30.0, FaultTable(), &t);
+  const BatteryTelemetry m = g.telemetry(b, FaultTable(), SimTime::from_seconds(t));
+  EXPECT_EQ(m.consumed_ah, g.charge_counted_ah());
+  EXPECT_EQ(m.full_charge_ah, g.learned_capacity_ah());
+  EXPECT_NE(m.full_charge_ah, p.capacity_ah * p.cells_parallel);  // learned, with its error
+}
+
 TEST(FuelGauge, CountsChargeAndEnergyFromItsOwnMeasurements) {
   // What goes out as BATTERY_STATUS current_consumed / energy_consumed: within the current
   // sensor's errors of the truth (gain 0.5 % 1 sigma, offset 0.04 A max: 4 sigma + offset),

@@ -84,10 +84,14 @@ TEST(RangeFinder, TiltedMountAndAttitudeGiveAgl) {
   auto r = lrf.sample(t, est_of(t), ground, none);
   EXPECT_NEAR(r.distance, 10.0 / std::cos(0.3), 1e-9);
   EXPECT_NEAR(r.agl, 10.0, 1e-9);
+  // The tilted beam meets the ground ahead (body +x = world +x here), 10 tan(0.3) m away.
+  EXPECT_NEAR(r.ground_offset_W.x(), 10.0 * std::tan(0.3), 1e-9);
+  EXPECT_NEAR(r.ground_offset_W.y(), 0.0, 1e-12);
   // Pitching by the mount tilt (about body +y) points the beam straight down.
   t = at(10.0, 0.3);
   r = lrf.sample(t, est_of(t), ground, none);
   EXPECT_NEAR(r.distance, 10.0, 1e-9);
+  EXPECT_NEAR(r.ground_offset_W.norm(), 0.0, 1e-9);
   // On a 10 % slope the beam hits nearer.
   const testing::PlaneCaster slope(0.0, 0.1, 0.0);
   t = at(10.0, 0.3);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ VehicleTelemetry nominal() {
   tm.estimate.innovation = 0.5;
   tm.estimate.p_W = Eigen::Vector3d(0, 0, 10);
   tm.battery = {24.0, 10.0, 0.9, true};
+  tm.battery.consumed_ah = 0.0;  // nothing drawn: SoC and count agree
+  tm.battery.full_charge_ah = 20.0;
   tm.actuators.rotor_count = 6;
   for (int i = 0; i < 6; ++i) {
     tm.actuators.commanded[static_cast<std::size_t>(i)] = 250.0;
@@ -188,9 +191,10 @@ TEST(Healthguard, SocStepFiresOnceAfterDebounceWithMeasurement) {
 
 TEST(Healthguard, SocRampCrossesLowCriticalEmergencyInOrder) {
   Healthguard hg;
-  // 0.5 -> 0.0 over 50 s (1 %/s).
+  // 0.5 -> 0.0 over 50 s (1 %/s), the charge drawn counted alike (no deficit).
   const auto ev = run(&hg, 60.0, [](double t, VehicleTelemetry* tm) {
     tm->battery.state_of_charge = std::max(0.0, 0.5 - 0.01 * t);
+    tm->battery.consumed_ah = 20.0 * (0.5 - tm->battery.state_of_charge);
   });
   ASSERT_EQ(ev.size(), 3U);
   EXPECT_EQ(ev[0].name, events::kBatteryLow);
@@ -300,6 +304,62 @@ TEST(Healthguard, VoltageSagAndOvercurrent) {
   });
   ASSERT_EQ(named(ev2, events::kBatteryCritical).size(), 1U);
   EXPECT_DOUBLE_EQ(ev2[0].measurement, 45.0);
+}
+
+/// A 20 Ah pack drawing 40 A (1/30 of its charge a minute) whose gauge SoC falls `rate` times
+/// as fast as the charge counted says, from SoC 0.9.
+void drain(double t, double rate, VehicleTelemetry* tm) {
+  tm->battery.consumed_ah = 40.0 * t / 3600.0;
+  tm->battery.full_charge_ah = 20.0;
+  tm->battery.state_of_charge = 0.9 - rate * tm->battery.consumed_ah / 20.0;
+}
+
+// The SoC deficit: the reported SoC against coulomb counting from the first sample. A gauge
+// error of a few points (here a 4-point step, as the voltage correction moves a healthy gauge)
+// is no fault; a pack whose SoC falls 1.5 times as fast as its charge drawn (a third of its
+// capacity lost) is BatteryLow once the deficit passes 7 points for 5 s, long before SoC 30 %.
+TEST(Healthguard, SocFallingFasterThanTheChargeDrawnIsALostCapacity) {
+  Healthguard healthy;
+  const auto ok = run(&healthy, 300.0, [](double t, VehicleTelemetry* tm) {
+    drain(t, 1.0, tm);
+    if (t > 100.0) tm->battery.state_of_charge -= 0.04;
+  });
+  EXPECT_TRUE(named(ok, events::kBatteryLow).empty());
+  EXPECT_TRUE(healthy.status(MonitorId::kBatterySocDeficit).input_valid);
+  EXPECT_NEAR(healthy.status(MonitorId::kBatterySocDeficit).value, 0.04, 1e-9);
+
+  Healthguard faded;
+  const auto ev = run(&faded, 300.0, [](double t, VehicleTelemetry* tm) { drain(t, 1.5, tm); });
+  const auto low = named(ev, events::kBatteryLow);
+  ASSERT_EQ(low.size(), 1U);
+  EXPECT_NE(low[0].detail.find("battery.soc_deficit"), std::string::npos);
+  // deficit = 0.5 x counted fraction = 0.5 x t / 1800 passes 0.07 at t = 252 s, + 5 s.
+  EXPECT_NEAR(static_cast<double>(low[0].stamp) / kSec, 252.0 + 5.0, 0.02);
+  EXPECT_GT(faded.status(MonitorId::kBatterySocLow).value, 0.30);  // SoC itself still fine
+}
+
+// Without a consumed count, or without any capacity (none in the telemetry, no
+// battery.capacity_ah), the monitor has no input; the parameter stands in for the telemetry.
+TEST(Healthguard, SocDeficitNeedsACountAndACapacity) {
+  Healthguard no_count;
+  run(&no_count, 2.0, [](double, VehicleTelemetry* tm) {
+    tm->battery.consumed_ah = std::numeric_limits<double>::quiet_NaN();
+  });
+  EXPECT_FALSE(no_count.status(MonitorId::kBatterySocDeficit).input_valid);
+  Healthguard no_capacity;
+  run(&no_capacity, 2.0, [](double t, VehicleTelemetry* tm) {
+    drain(t, 2.0, tm);
+    tm->battery.full_charge_ah = std::numeric_limits<double>::quiet_NaN();
+  });
+  EXPECT_FALSE(no_capacity.status(MonitorId::kBatterySocDeficit).input_valid);
+  HealthguardConfig cfg = HealthguardConfig::defaults();
+  cfg.battery_capacity_ah = 20.0;
+  Healthguard from_param(cfg);
+  const auto ev = run(&from_param, 300.0, [](double t, VehicleTelemetry* tm) {
+    drain(t, 1.5, tm);
+    tm->battery.full_charge_ah = std::numeric_limits<double>::quiet_NaN();
+  });
+  EXPECT_EQ(named(ev, events::kBatteryLow).size(), 1U);
 }
 
 TEST(Healthguard, InvalidBatteryHoldsState) {
