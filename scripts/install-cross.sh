@@ -41,10 +41,7 @@ done
 
 # shellcheck source=lib/packages.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib/packages.sh"
-missing=()
-for p in "${pkgs[@]}"; do
-  installed "$p" || missing+=("$p")
-done
+missing_packages "${pkgs[@]}"
 if ((${#missing[@]} == 0)); then
   exit 0
 fi
@@ -53,17 +50,14 @@ if ((check_only)); then
   exit 1
 fi
 echo "install-cross.sh: installing ${missing[*]}" >&2
-sudo_cmd=()
-if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
-export DEBIAN_FRONTEND=noninteractive
 if ! dpkg --print-foreign-architectures | grep -qx arm64; then
-  "${sudo_cmd[@]}" dpkg --add-architecture arm64
+  as_root dpkg --add-architecture arm64
 fi
-"${sudo_cmd[@]}" apt-get update -qq
+as_root apt-get update -qq
 simulation=$(apt-get -s install --no-install-recommends "${missing[@]}")
 if grep -q '^Remv' <<<"$simulation"; then
   echo "install-cross.sh: refusing: apt would remove these packages:" >&2
   grep '^Remv' <<<"$simulation" >&2
   exit 1
 fi
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+as_root apt-get install -y -qq --no-install-recommends "${missing[@]}"
