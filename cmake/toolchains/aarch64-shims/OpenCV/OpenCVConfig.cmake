@@ -2,6 +2,7 @@
 # libraries and headers but not the CMake files (those come with the libopencv-dev meta
 # package, which cannot be co-installed). Provides OpenCV_INCLUDE_DIRS, OpenCV_LIBS and the
 # opencv_<module> targets for the modules that are there.
+include(${CMAKE_CURRENT_LIST_DIR}/../MshShim.cmake)
 set(OpenCV_VERSION 4.6.0)
 set(OpenCV_VERSION_MAJOR 4)
 set(_dir /usr/lib/aarch64-linux-gnu)
@@ -19,11 +20,7 @@ foreach(_m IN LISTS _wanted)
     set(OpenCV_NOT_FOUND_MESSAGE "missing ${_lib}: install libopencv-${_m}-dev:arm64 (scripts/install-cross.sh)")
     return()
   endif()
-  if(NOT TARGET opencv_${_m})
-    add_library(opencv_${_m} SHARED IMPORTED)
-    set_target_properties(opencv_${_m} PROPERTIES IMPORTED_LOCATION ${_lib}
-                          INTERFACE_INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")
-  endif()
+  msh_shim_library(opencv_${_m} ${_lib} ${OpenCV_INCLUDE_DIRS})
   list(APPEND OpenCV_LIBS opencv_${_m})
   set(OpenCV_${_m}_FOUND TRUE)
 endforeach()

@@ -2,6 +2,7 @@
 # + the headers of the native libpcl-dev (/usr/include/pcl-1.13; FLANN and Boost headers from
 # /usr/include). Sets what PCL's own config sets that msh uses: PCL_FOUND, PCL_VERSION,
 # PCL_INCLUDE_DIRS, PCL_LIBRARIES, PCL_DEFINITIONS, PCL_<C>_FOUND / _LIBRARIES / _INCLUDE_DIRS.
+include(${CMAKE_CURRENT_LIST_DIR}/../MshShim.cmake)
 set(PCL_VERSION 1.13.0)
 set(_dir /usr/lib/aarch64-linux-gnu)
 # Component -> the components it needs (PCL's own dependency graph for these modules).
@@ -42,11 +43,7 @@ foreach(_c IN LISTS _wanted)
       set(PCL_NOT_FOUND_MESSAGE "missing ${_lib}: install libpcl-${_pkg}1.13:arm64 (scripts/install-cross.sh)")
       return()
     endif()
-    if(NOT TARGET pcl_${_d})
-      add_library(pcl_${_d} SHARED IMPORTED)
-      set_target_properties(pcl_${_d} PROPERTIES IMPORTED_LOCATION ${_lib}
-                            INTERFACE_INCLUDE_DIRECTORIES "${PCL_INCLUDE_DIRS}")
-    endif()
+    msh_shim_library(pcl_${_d} ${_lib} ${PCL_INCLUDE_DIRS})
     list(APPEND PCL_LIBRARIES pcl_${_d})
   endforeach()
   string(TOUPPER ${_c} _C)
