@@ -5,6 +5,7 @@
 #include <set>
 #include <utility>
 
+#include "config/quote.hpp"
 #include "config/reader.hpp"
 
 namespace msh::autonomy {
@@ -39,29 +40,6 @@ std::string format_double(double v) {
   return s;
 }
 
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out + '"';
-}
-
 std::string format_value(const ParamValue& v) {
   switch (v.index()) {
     case 0:
@@ -71,7 +49,7 @@ std::string format_value(const ParamValue& v) {
     case 2:
       return format_double(std::get<double>(v));
     case 3:
-      return quote(std::get<std::string>(v));
+      return config::quoted(std::get<std::string>(v));
     default: {
       std::string s = "[";
       const auto& vec = std::get<std::vector<double>>(v);

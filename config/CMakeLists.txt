@@ -1,4 +1,5 @@
 # msh_config: what every reader of outside input shares: the InputError family, and the one YAML
-# reader (config/reader.hpp; std + yaml-cpp, which stays private: no public header includes it).
+# reader (config/reader.hpp; std + yaml-cpp, which stays private: no public header includes it),
+# and the one quoting of strings written as JSON / YAML (config/quote.hpp).
 find_package(yaml-cpp REQUIRED)
-msh_library(msh_config config SOURCES input_error.cpp reader.cpp PRIVATE_DEPS yaml-cpp)
+msh_library(msh_config config SOURCES input_error.cpp quote.cpp reader.cpp PRIVATE_DEPS yaml-cpp)

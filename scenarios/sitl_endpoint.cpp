@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "config/quote.hpp"
 #include "engine/rng.hpp"
 #include "engine/scheduler.hpp"
 #include "hardware/mavlink/channel.hpp"
@@ -167,32 +168,6 @@ const char* result_name(std::uint8_t r) {
   }
 }
 
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
-}
-
 void check_rate(int hz, const char* what) {
   if (hz <= 0 || hz > 100000) {
     throw std::invalid_argument(std::string("sitl: ") + what + " rate " + std::to_string(hz) +
@@ -240,7 +215,7 @@ std::string SitlVerdict::to_json() const {
   };
   auto str = [&](const char* k, const std::string& v) {
     key(k);
-    j += "\"" + json_escape(v) + "\"";
+    j += config::quoted(v);
   };
   auto dbl = [&](const char* k, double v) {
     key(k);
