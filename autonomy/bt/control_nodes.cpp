@@ -74,41 +74,6 @@ NodeStatus ControlNode::tick_reactive(NodeStatus stop_on) {
   return all_skipped ? NodeStatus::kSkipped : pass_on;
 }
 
-NodeStatus SequenceNode::tick() {
-  return tick_in_order(&current_, &all_skipped_, NodeStatus::kFailure, false);
-}
-
-void SequenceNode::halt() {
-  current_ = 0;
-  ControlNode::halt();
-}
-
-NodeStatus SequenceWithMemoryNode::tick() {
-  return tick_in_order(&current_, &all_skipped_, NodeStatus::kFailure, true);
-}
-
-void SequenceWithMemoryNode::halt() {
-  // As BT.CPP v4: the memory (current_) survives a halt.
-  ControlNode::halt();
-}
-
-NodeStatus ReactiveSequenceNode::tick() {
-  return tick_reactive(NodeStatus::kFailure);
-}
-
-NodeStatus FallbackNode::tick() {
-  return tick_in_order(&current_, &all_skipped_, NodeStatus::kSuccess, false);
-}
-
-void FallbackNode::halt() {
-  current_ = 0;
-  ControlNode::halt();
-}
-
-NodeStatus ReactiveFallbackNode::tick() {
-  return tick_reactive(NodeStatus::kSuccess);
-}
-
 // --- IfThenElse / WhileDoElse -----------------------------------------------------------------
 NodeStatus IfThenElseNode::tick() {
   set_status(NodeStatus::kRunning);

@@ -38,64 +38,52 @@ class ControlNode : public TreeNode {
   std::vector<TreeNode*> children_;
 };
 
+/// The Sequence / Fallback family: ticks children in order and stops at the first that returns
+/// `StopOn` (tick_in_order). Without `Memory` a halt restarts it from the first child.
+template <NodeStatus StopOn, bool Memory>
+class InOrderNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ private:
+  NodeStatus tick() override { return tick_in_order(&current_, &all_skipped_, StopOn, Memory); }
+  void halt() override {
+    if constexpr (!Memory) current_ = 0;
+    ControlNode::halt();
+  }
+  std::size_t current_ = 0;
+  bool all_skipped_ = true;
+};
+
+/// The reactive family: every tick from the first child, stopping at `StopOn` (tick_reactive).
+template <NodeStatus StopOn>
+class ReactiveNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ private:
+  NodeStatus tick() override { return tick_reactive(StopOn); }
+};
+
 /// <Sequence>: ticks children in order; Failure of one fails it (and restarts from the first
 /// next time); Running returns Running and resumes that child next tick. Skipped children are
 /// passed over; all skipped -> Skipped.
-class SequenceNode final : public ControlNode {
- public:
-  using ControlNode::ControlNode;
-
- private:
-  NodeStatus tick() override;
-  void halt() override;
-  std::size_t current_ = 0;
-  bool all_skipped_ = true;
-};
+using SequenceNode = InOrderNode<NodeStatus::kFailure, false>;
 
 /// <SequenceWithMemory>: as Sequence, but after a Failure it resumes from the failed child
 /// (the memory is kept across halts too, as BT.CPP v4).
-class SequenceWithMemoryNode final : public ControlNode {
- public:
-  using ControlNode::ControlNode;
-
- private:
-  NodeStatus tick() override;
-  void halt() override;
-  std::size_t current_ = 0;
-  bool all_skipped_ = true;
-};
+using SequenceWithMemoryNode = InOrderNode<NodeStatus::kFailure, true>;
 
 /// <ReactiveSequence>: every tick re-ticks all children from the first; when one returns
 /// Running the others are halted/reset; an earlier Failure halts the running later child.
-class ReactiveSequenceNode final : public ControlNode {
- public:
-  using ControlNode::ControlNode;
-
- private:
-  NodeStatus tick() override;
-};
+using ReactiveSequenceNode = ReactiveNode<NodeStatus::kFailure>;
 
 /// <Fallback>: ticks children in order until one succeeds; all fail -> Failure.
-class FallbackNode final : public ControlNode {
- public:
-  using ControlNode::ControlNode;
-
- private:
-  NodeStatus tick() override;
-  void halt() override;
-  std::size_t current_ = 0;
-  bool all_skipped_ = true;
-};
+using FallbackNode = InOrderNode<NodeStatus::kSuccess, false>;
 
 /// <ReactiveFallback>: every tick from the first child; an earlier Success halts the running
 /// later child.
-class ReactiveFallbackNode final : public ControlNode {
- public:
-  using ControlNode::ControlNode;
-
- private:
-  NodeStatus tick() override;
-};
+using ReactiveFallbackNode = ReactiveNode<NodeStatus::kSuccess>;
 
 /// <IfThenElse>: 2 or 3 children. If the first succeeds tick the second, else the third (or
 /// fail when there is none); the branch taken runs to completion.

@@ -17,7 +17,7 @@ void DecoratorNode::reset_child() {
   if (child_[0] != nullptr) child_[0]->halt_node();
 }
 
-// --- Inverter / ForceSuccess / ForceFailure -------------------------------------------------
+// --- Inverter ----------------------------------------------------------------------------
 NodeStatus InverterNode::tick() {
   set_status(NodeStatus::kRunning);
   const NodeStatus s = child()->execute_tick();
@@ -33,87 +33,68 @@ NodeStatus InverterNode::tick() {
   }
 }
 
-NodeStatus ForceSuccessNode::tick() {
-  set_status(NodeStatus::kRunning);
-  const NodeStatus s = child()->execute_tick();
-  if (is_completed(s)) {
-    reset_child();
-    return NodeStatus::kSuccess;
-  }
-  return s;
-}
-
-NodeStatus ForceFailureNode::tick() {
-  set_status(NodeStatus::kRunning);
-  const NodeStatus s = child()->execute_tick();
-  if (is_completed(s)) {
-    reset_child();
-    return NodeStatus::kFailure;
-  }
-  return s;
-}
-
 // --- RetryUntilSuccessful / Repeat -----------------------------------------------------------
-NodeStatus DecoratorNode::tick_looping(int limit, int* count, bool* all_skipped,
-                                       NodeStatus again_on) {
-  bool loop = *count < limit || limit == -1;
-  if (status() == NodeStatus::kIdle) *all_skipped = true;
+NodeStatus LoopingDecoratorNode::tick() {
+  int limit = 0;
+  if (!get_input(limit_port_, &limit)) fail(std::string(limit_port_) + " is not set");
+  bool loop = count_ < limit || limit == -1;
+  if (status() == NodeStatus::kIdle) all_skipped_ = true;
   set_status(NodeStatus::kRunning);
   while (loop) {
     const NodeStatus s = child()->execute_tick();
-    *all_skipped = *all_skipped && s == NodeStatus::kSkipped;
+    all_skipped_ = all_skipped_ && s == NodeStatus::kSkipped;
     if (s == NodeStatus::kRunning) return s;
     reset_child();
     if (s == NodeStatus::kSkipped) return s;
-    if (s != again_on) {
-      *count = 0;
+    if (s != again_on_) {
+      count_ = 0;
       return s;
     }
-    ++*count;
-    loop = *count < limit || limit == -1;
+    ++count_;
+    loop = count_ < limit || limit == -1;
     // Unbounded: yield between runs so that one tick can never loop forever.
     if (limit == -1) return NodeStatus::kRunning;
   }
-  *count = 0;
-  return *all_skipped ? NodeStatus::kSkipped : again_on;
+  count_ = 0;
+  return all_skipped_ ? NodeStatus::kSkipped : again_on_;
 }
 
-NodeStatus DecoratorNode::tick_child_once(bool* started) {
-  const NodeStatus s = child()->execute_tick();
-  if (is_completed(s) || s == NodeStatus::kSkipped) {
-    *started = false;
-    reset_child();
-  }
-  return s;
+void LoopingDecoratorNode::halt() {
+  count_ = 0;
+  DecoratorNode::halt();
 }
 
 PortsList RetryUntilSuccessfulNode::provided_ports() {
   return {input_port<int>("num_attempts", "attempts before failing (-1: forever)")};
 }
 
-NodeStatus RetryUntilSuccessfulNode::tick() {
-  int max_attempts = 0;
-  if (!get_input("num_attempts", &max_attempts)) fail("num_attempts is not set");
-  return tick_looping(max_attempts, &tries_, &all_skipped_, NodeStatus::kFailure);
-}
-
-void RetryUntilSuccessfulNode::halt() {
-  tries_ = 0;
-  DecoratorNode::halt();
-}
-
 PortsList RepeatNode::provided_ports() {
   return {input_port<int>("num_cycles", "repetitions (-1: forever)")};
 }
 
-NodeStatus RepeatNode::tick() {
-  int cycles = 0;
-  if (!get_input("num_cycles", &cycles)) fail("num_cycles is not set");
-  return tick_looping(cycles, &repeats_, &all_skipped_, NodeStatus::kSuccess);
+// --- Timeout / Delay: the clock -------------------------------------------------------------
+unsigned ClockDecoratorNode::start(const char* msec_port, const char* node) {
+  unsigned msec = 0;
+  if (!get_input(msec_port, &msec)) fail(std::string(msec_port) + " is not set");
+  if (config().context == nullptr || !config().context->clock) {
+    fail(std::string(node) + " needs a clock: Tree::set_clock or Factory::set_clock");
+  }
+  started_ = true;
+  set_status(NodeStatus::kRunning);
+  return msec;
 }
 
-void RepeatNode::halt() {
-  repeats_ = 0;
+NodeStatus ClockDecoratorNode::tick_child_once() {
+  const NodeStatus s = child()->execute_tick();
+  if (is_completed(s) || s == NodeStatus::kSkipped) {
+    started_ = false;
+    reset_child();
+  }
+  return s;
+}
+
+void ClockDecoratorNode::halt() {
+  started_ = false;
   DecoratorNode::halt();
 }
 
@@ -124,15 +105,9 @@ PortsList TimeoutNode::provided_ports() {
 
 NodeStatus TimeoutNode::tick() {
   if (!started_) {
-    unsigned msec = 0;
-    if (!get_input("msec", &msec)) fail("msec is not set");
-    if (config().context == nullptr || !config().context->clock) {
-      fail("Timeout needs a clock: Tree::set_clock or Factory::set_clock");
-    }
-    started_ = true;
+    const unsigned msec = start("msec", "Timeout");
     enabled_ = msec > 0;
     deadline_ = now() + static_cast<TimeNs>(msec) * kNsPerMs;
-    set_status(NodeStatus::kRunning);
   } else if (enabled_ && now() >= deadline_) {
     // The timer expired while the child was running: halt it and fail (BT.CPP's timer
     // callback halts the child; the next tick returns Failure).
@@ -140,12 +115,7 @@ NodeStatus TimeoutNode::tick() {
     reset_child();
     return NodeStatus::kFailure;
   }
-  return tick_child_once(&started_);
-}
-
-void TimeoutNode::halt() {
-  started_ = false;
-  DecoratorNode::halt();
+  return tick_child_once();
 }
 
 // --- Delay ----------------------------------------------------------------------------------
@@ -155,22 +125,11 @@ PortsList DelayNode::provided_ports() {
 
 NodeStatus DelayNode::tick() {
   if (!started_) {
-    unsigned msec = 0;
-    if (!get_input("delay_msec", &msec)) fail("delay_msec is not set");
-    if (config().context == nullptr || !config().context->clock) {
-      fail("Delay needs a clock: Tree::set_clock or Factory::set_clock");
-    }
-    started_ = true;
+    const unsigned msec = start("delay_msec", "Delay");
     until_ = now() + static_cast<TimeNs>(msec) * kNsPerMs;
-    set_status(NodeStatus::kRunning);
   }
   if (now() < until_) return NodeStatus::kRunning;
-  return tick_child_once(&started_);
-}
-
-void DelayNode::halt() {
-  started_ = false;
-  DecoratorNode::halt();
+  return tick_child_once();
 }
 
 // --- RunOnce --------------------------------------------------------------------------------

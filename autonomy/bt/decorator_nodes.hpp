@@ -2,6 +2,7 @@
 #include <array>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "autonomy/bt/tree_node.hpp"
 
@@ -24,12 +25,6 @@ class DecoratorNode : public TreeNode {
   void reset_child();
   /// The child.
   [[nodiscard]] TreeNode* child() const { return child_[0]; }
-  /// Repeat (`again_on` Success) / RetryUntilSuccessful (`again_on` Failure): re-runs the child
-  /// while it returns `again_on`, up to `limit` times (-1: forever, yielding Running between
-  /// runs); *count is the runs so far.
-  NodeStatus tick_looping(int limit, int* count, bool* all_skipped, NodeStatus again_on);
-  /// Ticks the child; when it finishes or skips, resets it and clears *started.
-  NodeStatus tick_child_once(bool* started);
 
  private:
   std::array<TreeNode*, 1> child_{nullptr};
@@ -44,81 +39,109 @@ class InverterNode final : public DecoratorNode {
   NodeStatus tick() override;
 };
 
-/// <ForceSuccess>: a finished child gives Success.
-class ForceSuccessNode final : public DecoratorNode {
+/// ForceSuccess / ForceFailure: a finished child gives `Result`.
+template <NodeStatus Result>
+class ForceNode final : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
 
  private:
-  NodeStatus tick() override;
+  NodeStatus tick() override {
+    set_status(NodeStatus::kRunning);
+    const NodeStatus s = child()->execute_tick();
+    if (!is_completed(s)) return s;
+    reset_child();
+    return Result;
+  }
 };
 
+/// <ForceSuccess>: a finished child gives Success.
+using ForceSuccessNode = ForceNode<NodeStatus::kSuccess>;
+
 /// <ForceFailure>: a finished child gives Failure.
-class ForceFailureNode final : public DecoratorNode {
- public:
-  using DecoratorNode::DecoratorNode;
+using ForceFailureNode = ForceNode<NodeStatus::kFailure>;
+
+/// Repeat (`again_on` Success) / RetryUntilSuccessful (`again_on` Failure): re-runs the child
+/// while it returns `again_on`, up to the int input port `limit_port` times (-1: forever,
+/// yielding Running between runs).
+class LoopingDecoratorNode : public DecoratorNode {
+ protected:
+  LoopingDecoratorNode(std::string name, NodeConfig config, const char* limit_port,
+                       NodeStatus again_on)
+      : DecoratorNode(std::move(name), std::move(config)),
+        limit_port_(limit_port),
+        again_on_(again_on) {}
 
  private:
-  NodeStatus tick() override;
+  NodeStatus tick() final;
+  void halt() final;
+  const char* limit_port_;
+  NodeStatus again_on_;
+  int count_ = 0;  // runs so far
+  bool all_skipped_ = true;
 };
 
 /// <RetryUntilSuccessful num_attempts="N">: re-runs a failing child up to N times (-1: forever;
 /// then it returns Running after each failed attempt instead of looping inside one tick).
-class RetryUntilSuccessfulNode final : public DecoratorNode {
+class RetryUntilSuccessfulNode final : public LoopingDecoratorNode {
  public:
-  using DecoratorNode::DecoratorNode;
+  RetryUntilSuccessfulNode(std::string name, NodeConfig config)
+      : LoopingDecoratorNode(std::move(name), std::move(config), "num_attempts",
+                             NodeStatus::kFailure) {}
   /// Ports: num_attempts (int, required).
   static PortsList provided_ports();
-
- private:
-  NodeStatus tick() override;
-  void halt() override;
-  int tries_ = 0;
-  bool all_skipped_ = true;
 };
 
 /// <Repeat num_cycles="N">: re-runs a succeeding child N times (-1: forever; then it returns
 /// Running after each cycle instead of looping inside one tick). Child Failure -> Failure.
-class RepeatNode final : public DecoratorNode {
+class RepeatNode final : public LoopingDecoratorNode {
  public:
-  using DecoratorNode::DecoratorNode;
+  RepeatNode(std::string name, NodeConfig config)
+      : LoopingDecoratorNode(std::move(name), std::move(config), "num_cycles",
+                             NodeStatus::kSuccess) {}
   /// Ports: num_cycles (int, required).
   static PortsList provided_ports();
+};
 
- private:
-  NodeStatus tick() override;
+/// Timeout / Delay: a decorator that reads a delay in ms from an input port on its first tick
+/// and measures it on the tree clock.
+class ClockDecoratorNode : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
   void halt() override;
-  int repeats_ = 0;
-  bool all_skipped_ = true;
+  /// First tick: reads the unsigned input port `msec_port` (required) and checks that the tree
+  /// has a clock (else fails naming `node`); sets Running and started. Returns the ms read.
+  unsigned start(const char* msec_port, const char* node);
+  /// Ticks the child; when it finishes or skips, resets it and clears started.
+  NodeStatus tick_child_once();
+  bool started_ = false;
 };
 
 /// <Timeout msec="T">: halts the child and fails when it is still running T ms (tree clock)
 /// after the decorator started. msec="0" disables the timeout (as BT.CPP).
-class TimeoutNode final : public DecoratorNode {
+class TimeoutNode final : public ClockDecoratorNode {
  public:
-  using DecoratorNode::DecoratorNode;
+  using ClockDecoratorNode::ClockDecoratorNode;
   /// Ports: msec (unsigned, required).
   static PortsList provided_ports();
 
  private:
   NodeStatus tick() override;
-  void halt() override;
-  bool started_ = false;
   TimeNs deadline_ = 0;
   bool enabled_ = false;
 };
 
 /// <Delay delay_msec="T">: Running for T ms (tree clock), then ticks the child.
-class DelayNode final : public DecoratorNode {
+class DelayNode final : public ClockDecoratorNode {
  public:
-  using DecoratorNode::DecoratorNode;
+  using ClockDecoratorNode::ClockDecoratorNode;
   /// Ports: delay_msec (unsigned, required).
   static PortsList provided_ports();
 
  private:
   NodeStatus tick() override;
-  void halt() override;
-  bool started_ = false;
   TimeNs until_ = 0;
 };
 
