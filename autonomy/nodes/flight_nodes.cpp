@@ -1,9 +1,6 @@
 // Flight action/condition nodes: health, modes, arming, takeoff, descents and landing.
-// bt::detail::make_port<Eigen::Vector3d> value-initialises with T{} (Eigen leaves it
-// uninitialised): GCC 12 flags it at -O3. Reported to the BT engine's owner.
-#if defined(__GNUC__) && !defined(__clang__)  // a GCC warning; Clang has no such group
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+#include "autonomy/nodes/port_warning.hpp"  // first
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,9 +9,6 @@
 
 namespace msh::autonomy::nodes {
 namespace {
-
-using bt::NodeStatus;
-using bt::PortsList;
 
 bool parse_mode(const std::string& s, FlightMode* mode) {
   static const std::pair<const char*, FlightMode> kModes[] = {
@@ -104,7 +98,6 @@ class WaitUntilReady final : public MissionAction {
   NodeStatus on_running() override {
     return tm().link.connected ? NodeStatus::kSuccess : NodeStatus::kRunning;
   }
-  void on_halted() override {}
 };
 
 /// WaitSensorsReady [max_innovation] (Init): Running until every preflight sensor has been
@@ -152,7 +145,6 @@ class WaitSensorsReady final : public MissionAction {
                ? NodeStatus::kSuccess
                : NodeStatus::kRunning;
   }
-  void on_halted() override {}
   TimeNs ok_since_ = -1;
   TimeNs range_ok_at_ = -1;
   double max_innovation_ = 5.0;
@@ -232,7 +224,6 @@ class RotorSpinUpTest final : public MissionAction {
     }
     return true;
   }
-  void on_halted() override {}
   Phase phase_ = Phase::kArming;
   bool passed_ = true;
 };
@@ -261,7 +252,6 @@ class SetMode final : public MissionAction {
     vehicle().request_mode(mode_);
     return NodeStatus::kRunning;
   }
-  void on_halted() override {}
   FlightMode mode_ = FlightMode::kOffboard;
   Eigen::Vector3d hold_at_ = Eigen::Vector3d::Zero();
 };
@@ -284,7 +274,6 @@ class Arm final : public MissionAction {
     vehicle().arm();
     return NodeStatus::kRunning;
   }
-  void on_halted() override {}
   Eigen::Vector3d hold_at_ = Eigen::Vector3d::Zero();
 };
 
@@ -295,17 +284,12 @@ class Disarm final : public MissionAction {
   using MissionAction::MissionAction;
 
  private:
-  NodeStatus on_start() override {
-    start_clock();
-    return on_running();
-  }
   NodeStatus on_running() override {
     if (!tm().armed) return NodeStatus::kSuccess;
     if (elapsed() > cfg().mode_timeout_s) return NodeStatus::kFailure;
     vehicle().disarm();
     return NodeStatus::kRunning;
   }
-  void on_halted() override {}
 };
 
 /// The takeoff target altitude: port, else the plan's takeoff waypoint, else the parameter.
@@ -376,7 +360,6 @@ class Takeoff final : public MissionAction {
     vehicle().send_setpoint(sp);
     return NodeStatus::kRunning;
   }
-  void on_halted() override {}
   double target_ = 0.0;
   double speed_ = 0.0;
   Eigen::Vector3d xy_ = Eigen::Vector3d::Zero();
@@ -443,7 +426,6 @@ class DescendBase : public MissionAction {
     if (elapsed() > cfg().landed_timeout_s) return NodeStatus::kFailure;
     return NodeStatus::kRunning;
   }
-  void on_halted() override {}
   bool rapid_;
   bool untrusted_ = false;
   double forward_speed_ = 0.0;  // [m/s]
@@ -477,10 +459,6 @@ class Land final : public MissionAction {
   using MissionAction::MissionAction;
 
  private:
-  NodeStatus on_start() override {
-    start_clock();
-    return on_running();
-  }
   NodeStatus on_running() override {
     if (tm().landed == LandedState::kOnGround || tm().mode == FlightMode::kAutoLand)
       return NodeStatus::kSuccess;
@@ -488,7 +466,6 @@ class Land final : public MissionAction {
     vehicle().request_mode(FlightMode::kAutoLand);
     return NodeStatus::kRunning;
   }
-  void on_halted() override {}
 };
 
 /// WaitLanded: Running until the land detector reports on-ground; Failure after timeout.
@@ -497,15 +474,10 @@ class WaitLanded final : public MissionAction {
   using MissionAction::MissionAction;
 
  private:
-  NodeStatus on_start() override {
-    start_clock();
-    return on_running();
-  }
   NodeStatus on_running() override {
     if (tm().landed == LandedState::kOnGround) return NodeStatus::kSuccess;
     return elapsed() > cfg().landed_timeout_s ? NodeStatus::kFailure : NodeStatus::kRunning;
   }
-  void on_halted() override {}
 };
 
 /// FlyToPosition position="{p}" [keep_altitude]: flies to p (at the current altitude when
@@ -533,7 +505,6 @@ class FlyToPosition final : public MissionAction {
     return fly_towards(target_, speed_) <= cfg().point_tolerance ? NodeStatus::kSuccess
                                                                  : NodeStatus::kRunning;
   }
-  void on_halted() override {}
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
   double speed_ = 3.0;
 };

@@ -1,9 +1,6 @@
 // Landing nodes: choose a site (closest / most confident), final check, search pattern.
-// bt::detail::make_port<Eigen::Vector3d> value-initialises with T{} (Eigen leaves it
-// uninitialised): GCC 12 flags it at -O3. Reported to the BT engine's owner.
-#if defined(__GNUC__) && !defined(__clang__)  // a GCC warning; Clang has no such group
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+#include "autonomy/nodes/port_warning.hpp"  // first
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -13,9 +10,6 @@
 
 namespace msh::autonomy::nodes {
 namespace {
-
-using bt::NodeStatus;
-using bt::PortsList;
 
 /// The sites published on the GlobalBlackboard (nullptr or empty: none known).
 const std::vector<lsd::LandingSite>* published_sites(const MissionContext& ctx) {

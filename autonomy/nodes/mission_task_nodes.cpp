@@ -1,9 +1,6 @@
 // Mission nodes: load the plan, fly its waypoints, run their tasks, post internal events.
-// bt::detail::make_port<Eigen::Vector3d> value-initialises with T{} (Eigen leaves it
-// uninitialised): GCC 12 flags it at -O3. Reported to the BT engine's owner.
-#if defined(__GNUC__) && !defined(__clang__)  // a GCC warning; Clang has no such group
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
+#include "autonomy/nodes/port_warning.hpp"  // first
+
 #include <cmath>
 #include <vector>
 
@@ -12,9 +9,6 @@
 
 namespace msh::autonomy::nodes {
 namespace {
-
-using bt::NodeStatus;
-using bt::PortsList;
 
 const Waypoint* waypoint_at(const MissionContext& ctx, int index) {
   if (ctx.plan == nullptr || index < 0 || static_cast<size_t>(index) >= ctx.plan->waypoints.size())
@@ -57,21 +51,33 @@ class LoadMission final : public bt::SyncActionNode {
   MissionContext* ctx_;
 };
 
-/// FlyToWaypoint index="{@mission_index}": flies to the plan's waypoint at its speed; a
-/// takeoff waypoint is already done (Success), land/rtl waypoints are flown at the current
-/// altitude (the Land state lands). Failure when disarmed or out of OFFBOARD.
-class FlyToWaypoint final : public MissionAction {
+/// Base of the actions on the plan's waypoint at the input port `index`.
+class WaypointAction : public MissionAction {
  public:
   using MissionAction::MissionAction;
   static PortsList provided_ports() {
     return {bt::input_port<int>("index", "waypoint index in the plan")};
   }
 
- private:
-  NodeStatus on_start() override {
+ protected:
+  /// The plan's waypoint at `index` (nullptr when there is none).
+  [[nodiscard]] const Waypoint* indexed_waypoint() const {
     int index = -1;
     get_input("index", &index);
-    const Waypoint* wp = waypoint_at(*ctx_, index);
+    return waypoint_at(*ctx_, index);
+  }
+};
+
+/// FlyToWaypoint index="{@mission_index}": flies to the plan's waypoint at its speed; a
+/// takeoff waypoint is already done (Success), land/rtl waypoints are flown at the current
+/// altitude (the Land state lands). Failure when disarmed or out of OFFBOARD.
+class FlyToWaypoint final : public WaypointAction {
+ public:
+  using WaypointAction::WaypointAction;
+
+ private:
+  NodeStatus on_start() override {
+    const Waypoint* wp = indexed_waypoint();
     if (wp == nullptr) return NodeStatus::kFailure;
     if (wp->kind == WaypointKind::kTakeoff) return NodeStatus::kSuccess;
     target_ = wp->p_W;
@@ -90,7 +96,6 @@ class FlyToWaypoint final : public MissionAction {
     if (!tm().armed || tm().mode != FlightMode::kOffboard) return NodeStatus::kFailure;
     return fly_towards(target_, speed_) <= radius_ ? NodeStatus::kSuccess : NodeStatus::kRunning;
   }
-  void on_halted() override {}
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
   double speed_ = 1.0;
   double radius_ = 1.0;
@@ -99,18 +104,13 @@ class FlyToWaypoint final : public MissionAction {
 /// ExecuteWaypointTasks index="{@mission_index}": runs the waypoint's tasks in order, each
 /// only when its condition holds on the GlobalBlackboard: ScienceTask hovers for its duration
 /// (at its heading), LandingSiteSearchTask flies its pattern (telling the LSD manager).
-class ExecuteWaypointTasks final : public MissionAction {
+class ExecuteWaypointTasks final : public WaypointAction {
  public:
-  using MissionAction::MissionAction;
-  static PortsList provided_ports() {
-    return {bt::input_port<int>("index", "waypoint index in the plan")};
-  }
+  using WaypointAction::WaypointAction;
 
  private:
   NodeStatus on_start() override {
-    int index = -1;
-    get_input("index", &index);
-    wp_ = waypoint_at(*ctx_, index);
+    wp_ = indexed_waypoint();
     if (wp_ == nullptr) return NodeStatus::kFailure;
     task_ = 0;
     task_started_ = false;
@@ -194,7 +194,6 @@ class ExecuteScienceTask final : public MissionAction {
     hold(at_);
     return elapsed() >= duration_ ? NodeStatus::kSuccess : NodeStatus::kRunning;
   }
-  void on_halted() override {}
   double duration_ = 0.0;
   Eigen::Vector3d at_ = Eigen::Vector3d::Zero();
 };

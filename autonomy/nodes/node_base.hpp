@@ -8,6 +8,9 @@
 
 namespace msh::autonomy::nodes {
 
+using bt::NodeStatus;
+using bt::PortsList;
+
 inline constexpr double kNsPerS = 1e9;
 
 /// Base of stateful mission actions: the context, the start time and common helpers.
@@ -17,6 +20,13 @@ class MissionAction : public bt::StatefulActionNode {
       : bt::StatefulActionNode(name, config), ctx_(ctx) {}
 
  protected:
+  /// By default an action starts its clock (for elapsed()) and goes on as on_running().
+  NodeStatus on_start() override {
+    start_clock();
+    return on_running();
+  }
+  /// By default a halted action has nothing to undo.
+  void on_halted() override {}
   [[nodiscard]] Connector& vehicle() const { return *ctx_->connector; }
   [[nodiscard]] const VehicleTelemetry& tm() const { return ctx_->connector->telemetry(); }
   [[nodiscard]] const MissionNodeConfig& cfg() const { return ctx_->config; }
