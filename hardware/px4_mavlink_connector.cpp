@@ -36,6 +36,14 @@ double yaw_of(const Eigen::Quaterniond& q) {
                     1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
+// COMPONENT_ARM_DISARM: param1 1 arms, 0 disarms.
+ml::CommandLong arm_disarm_command(bool arm) {
+  ml::CommandLong cmd;
+  cmd.command = ml::mav_cmd::kComponentArmDisarm;
+  cmd.param1 = arm ? 1.0F : 0.0F;
+  return cmd;
+}
+
 }  // namespace
 
 Px4MavlinkConnector::Px4MavlinkConnector(std::unique_ptr<mavlink::Transport> transport, Clock clock,
@@ -109,18 +117,12 @@ bool Px4MavlinkConnector::request_mode(FlightMode mode) {
 }
 
 bool Px4MavlinkConnector::arm() {
-  ml::CommandLong cmd;
-  cmd.command = ml::mav_cmd::kComponentArmDisarm;
-  cmd.param1 = 1.0F;
-  queue_command(cmd, false);
+  queue_command(arm_disarm_command(true), false);
   return true;
 }
 
 bool Px4MavlinkConnector::disarm() {
-  ml::CommandLong cmd;
-  cmd.command = ml::mav_cmd::kComponentArmDisarm;
-  cmd.param1 = 0.0F;
-  queue_command(cmd, false);
+  queue_command(arm_disarm_command(false), false);
   return true;
 }
 

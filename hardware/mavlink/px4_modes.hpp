@@ -1,6 +1,8 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 #include "hardware/mavlink/enums.hpp"
 
@@ -61,27 +63,26 @@ inline constexpr Px4Mode kAutoLoiter{px4_main_mode::kAuto, px4_auto_sub_mode::kL
 inline constexpr Px4Mode kAutoLand{px4_main_mode::kAuto, px4_auto_sub_mode::kLand};
 }  // namespace px4_mode
 
-/// The PX4 mode of a flight-mode enum with the enumerators kManual, kPosition, kOffboard,
-/// kAutoTakeoff, kAutoLand, kAutoLoiter and kUnknown (the autonomy's and the simulated flight
-/// controller's FlightMode: one mapping for the companion and the SITL endpoint, without this
-/// library depending on either); nullopt for kUnknown.
+/// The flight modes msh flies and their PX4 modes, for a flight-mode enum with the enumerators
+/// kManual, kPosition, kOffboard, kAutoTakeoff, kAutoLand, kAutoLoiter and kUnknown (the
+/// autonomy's and the simulated flight controller's FlightMode: one mapping for the companion
+/// and the SITL endpoint, without this library depending on either). px4_mode_for and
+/// flight_mode_from both read it.
+template <class FlightModeEnum>
+inline constexpr std::array<std::pair<FlightModeEnum, Px4Mode>, 6> kPx4Modes = {{
+    {FlightModeEnum::kManual, px4_mode::kManual},
+    {FlightModeEnum::kPosition, px4_mode::kPosctl},
+    {FlightModeEnum::kOffboard, px4_mode::kOffboard},
+    {FlightModeEnum::kAutoTakeoff, px4_mode::kAutoTakeoff},
+    {FlightModeEnum::kAutoLand, px4_mode::kAutoLand},
+    {FlightModeEnum::kAutoLoiter, px4_mode::kAutoLoiter},
+}};
+
+/// The PX4 mode of a flight mode (kPx4Modes); nullopt for kUnknown.
 template <class FlightModeEnum>
 [[nodiscard]] constexpr std::optional<Px4Mode> px4_mode_for(FlightModeEnum mode) {
-  switch (mode) {
-    case FlightModeEnum::kManual:
-      return px4_mode::kManual;
-    case FlightModeEnum::kPosition:
-      return px4_mode::kPosctl;
-    case FlightModeEnum::kOffboard:
-      return px4_mode::kOffboard;
-    case FlightModeEnum::kAutoTakeoff:
-      return px4_mode::kAutoTakeoff;
-    case FlightModeEnum::kAutoLand:
-      return px4_mode::kAutoLand;
-    case FlightModeEnum::kAutoLoiter:
-      return px4_mode::kAutoLoiter;
-    case FlightModeEnum::kUnknown:
-      break;
+  for (const auto& [m, px4] : kPx4Modes<FlightModeEnum>) {
+    if (m == mode) return px4;
   }
   return std::nullopt;
 }
@@ -93,55 +94,47 @@ template <class FlightModeEnum>
 enum class Px4Decode : std::uint8_t { kCommanded, kReported };
 
 /// The flight-mode enum value of a PX4 mode: the inverse of px4_mode_for for the modes it
-/// produces (flight_mode_from(*px4_mode_for(m)) == m), kUnknown for the rest (see Px4Decode).
+/// produces (flight_mode_from(*px4_mode_for(m)) == m; the sub mode counts in main mode AUTO
+/// only), kUnknown for the rest (see Px4Decode).
 template <class FlightModeEnum>
 [[nodiscard]] constexpr FlightModeEnum flight_mode_from(Px4Mode mode, Px4Decode decode) {
-  const bool reported = decode == Px4Decode::kReported;
-  switch (mode.main_mode) {
-    case px4_main_mode::kManual:
-      return FlightModeEnum::kManual;
-    case px4_main_mode::kAltctl:
-    case px4_main_mode::kAcro:
-    case px4_main_mode::kStabilized:
-      return reported ? FlightModeEnum::kManual : FlightModeEnum::kUnknown;
-    case px4_main_mode::kPosctl:
-      return FlightModeEnum::kPosition;
-    case px4_main_mode::kOffboard:
-      return FlightModeEnum::kOffboard;
-    case px4_main_mode::kAuto:
-      switch (mode.sub_mode) {
-        case px4_auto_sub_mode::kTakeoff:
-          return FlightModeEnum::kAutoTakeoff;
-        case px4_auto_sub_mode::kLoiter:
-          return FlightModeEnum::kAutoLoiter;
-        case px4_auto_sub_mode::kLand:
-          return FlightModeEnum::kAutoLand;
-        case px4_auto_sub_mode::kPrecland:
-          return reported ? FlightModeEnum::kAutoLand : FlightModeEnum::kUnknown;
-        default:
-          return FlightModeEnum::kUnknown;
-      }
-    default:
-      return FlightModeEnum::kUnknown;
+  const bool is_auto = mode.main_mode == px4_main_mode::kAuto;
+  for (const auto& [m, px4] : kPx4Modes<FlightModeEnum>) {
+    if (px4.main_mode == mode.main_mode && (!is_auto || px4.sub_mode == mode.sub_mode)) return m;
   }
+  if (decode == Px4Decode::kReported) {
+    switch (mode.main_mode) {
+      case px4_main_mode::kAltctl:
+      case px4_main_mode::kAcro:
+      case px4_main_mode::kStabilized:
+        return FlightModeEnum::kManual;
+      case px4_main_mode::kAuto:
+        if (mode.sub_mode == px4_auto_sub_mode::kPrecland) return FlightModeEnum::kAutoLand;
+        break;
+      default:
+        break;
+    }
+  }
+  return FlightModeEnum::kUnknown;
 }
 
-/// EXTENDED_SYS_STATE.landed_state (MAV_LANDED_STATE) of a landed-state enum with the
-/// enumerators kUnknown, kOnGround, kTakingOff, kInAir, kLanding (the autonomy's and the
-/// simulated flight controller's LandedState).
+/// The landed states and their EXTENDED_SYS_STATE.landed_state (MAV_LANDED_STATE), for a
+/// landed-state enum with the enumerators kUnknown, kOnGround, kTakingOff, kInAir, kLanding
+/// (the autonomy's and the simulated flight controller's LandedState). mav_landed_state_of and
+/// landed_state_from both read it.
+template <class LandedStateEnum>
+inline constexpr std::array<std::pair<LandedStateEnum, std::uint8_t>, 4> kMavLandedStates = {{
+    {LandedStateEnum::kOnGround, mav_landed_state::kOnGround},
+    {LandedStateEnum::kInAir, mav_landed_state::kInAir},
+    {LandedStateEnum::kTakingOff, mav_landed_state::kTakeoff},
+    {LandedStateEnum::kLanding, mav_landed_state::kLanding},
+}};
+
+/// MAV_LANDED_STATE of a landed state (kMavLandedStates); UNDEFINED for kUnknown.
 template <class LandedStateEnum>
 [[nodiscard]] constexpr std::uint8_t mav_landed_state_of(LandedStateEnum s) {
-  switch (s) {
-    case LandedStateEnum::kOnGround:
-      return mav_landed_state::kOnGround;
-    case LandedStateEnum::kInAir:
-      return mav_landed_state::kInAir;
-    case LandedStateEnum::kTakingOff:
-      return mav_landed_state::kTakeoff;
-    case LandedStateEnum::kLanding:
-      return mav_landed_state::kLanding;
-    case LandedStateEnum::kUnknown:
-      break;
+  for (const auto& [state, mav] : kMavLandedStates<LandedStateEnum>) {
+    if (state == s) return mav;
   }
   return mav_landed_state::kUndefined;
 }
@@ -150,18 +143,10 @@ template <class LandedStateEnum>
 /// MAVLink does not define.
 template <class LandedStateEnum>
 [[nodiscard]] constexpr LandedStateEnum landed_state_from(std::uint8_t mav_landed) {
-  switch (mav_landed) {
-    case mav_landed_state::kOnGround:
-      return LandedStateEnum::kOnGround;
-    case mav_landed_state::kInAir:
-      return LandedStateEnum::kInAir;
-    case mav_landed_state::kTakeoff:
-      return LandedStateEnum::kTakingOff;
-    case mav_landed_state::kLanding:
-      return LandedStateEnum::kLanding;
-    default:
-      return LandedStateEnum::kUnknown;
+  for (const auto& [state, mav] : kMavLandedStates<LandedStateEnum>) {
+    if (mav == mav_landed) return state;
   }
+  return LandedStateEnum::kUnknown;
 }
 
 }  // namespace msh::mavlink

@@ -19,10 +19,6 @@ class SerialTransport final : public Transport {
   /// a baud rate termios does not know.
   explicit SerialTransport(const SerialConfig& config);
   ~SerialTransport() override;
-  SerialTransport(const SerialTransport&) = delete;
-  SerialTransport& operator=(const SerialTransport&) = delete;
-  SerialTransport(SerialTransport&&) = delete;
-  SerialTransport& operator=(SerialTransport&&) = delete;
 
   bool write(std::span<const std::uint8_t> bytes) override;
   std::size_t read(std::span<std::uint8_t> buffer) override;

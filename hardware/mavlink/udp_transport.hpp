@@ -21,10 +21,6 @@ class UdpTransport final : public Transport {
   /// Opens and binds the socket; throws TransportError with the address on failure.
   explicit UdpTransport(const UdpConfig& config);
   ~UdpTransport() override;
-  UdpTransport(const UdpTransport&) = delete;
-  UdpTransport& operator=(const UdpTransport&) = delete;
-  UdpTransport(UdpTransport&&) = delete;
-  UdpTransport& operator=(UdpTransport&&) = delete;
 
   bool write(std::span<const std::uint8_t> bytes) override;
   std::size_t read(std::span<std::uint8_t> buffer) override;
