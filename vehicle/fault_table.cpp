@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "config/reader.hpp"
 
@@ -66,59 +68,57 @@ bool FaultTable::any_active(FaultComponent c, int index, engine::SimTime now) co
   return false;
 }
 
+namespace {
+
+// The names of the components and the fault types: name, parse_component / parse_type and their
+// error messages all read these.
+constexpr std::pair<FaultComponent, const char*> kComponentNames[] = {
+    {FaultComponent::kRotor, "rotor"},
+    {FaultComponent::kBattery, "battery"},
+    {FaultComponent::kEstimator, "estimator"},
+    {FaultComponent::kLrf, "lrf"},
+    {FaultComponent::kCamera, "camera"}};
+constexpr std::pair<FaultType, const char*> kTypeNames[] = {
+    {FaultType::kOff, "off"},           {FaultType::kStuck, "stuck"},
+    {FaultType::kDegraded, "degraded"}, {FaultType::kNoisy, "noisy"},
+    {FaultType::kDelayed, "delayed"},   {FaultType::kOffset, "offset"}};
+
+template <class E, std::size_t N>
+const char* name_in(const std::pair<E, const char*> (&names)[N], E e) {
+  for (const auto& [value, name] : names) {
+    if (value == e) return name;
+  }
+  return "?";
+}
+
+// The value named `s`; else std::invalid_argument "unknown fault <what> 's' (all names)".
+template <class E, std::size_t N>
+E parse_in(const std::pair<E, const char*> (&names)[N], const std::string& s, const char* what) {
+  std::string all;
+  for (const auto& [value, name] : names) {
+    if (s == name) return value;
+    if (!all.empty()) all += ", ";
+    all += name;
+  }
+  throw std::invalid_argument(std::string("unknown fault ") + what + " '" + s + "' (" + all + ")");
+}
+
+}  // namespace
+
 FaultComponent FaultTable::parse_component(const std::string& s) {
-  if (s == "rotor") return FaultComponent::kRotor;
-  if (s == "battery") return FaultComponent::kBattery;
-  if (s == "estimator") return FaultComponent::kEstimator;
-  if (s == "lrf") return FaultComponent::kLrf;
-  if (s == "camera") return FaultComponent::kCamera;
-  throw std::invalid_argument("unknown fault component '" + s +
-                              "' (rotor, battery, estimator, lrf, camera)");
+  return parse_in(kComponentNames, s, "component");
 }
 
 FaultType FaultTable::parse_type(const std::string& s) {
-  if (s == "off") return FaultType::kOff;
-  if (s == "stuck") return FaultType::kStuck;
-  if (s == "degraded") return FaultType::kDegraded;
-  if (s == "noisy") return FaultType::kNoisy;
-  if (s == "delayed") return FaultType::kDelayed;
-  if (s == "offset") return FaultType::kOffset;
-  throw std::invalid_argument("unknown fault type '" + s +
-                              "' (off, stuck, degraded, noisy, delayed, offset)");
+  return parse_in(kTypeNames, s, "type");
 }
 
 const char* FaultTable::name(FaultComponent c) {
-  switch (c) {
-    case FaultComponent::kRotor:
-      return "rotor";
-    case FaultComponent::kBattery:
-      return "battery";
-    case FaultComponent::kEstimator:
-      return "estimator";
-    case FaultComponent::kLrf:
-      return "lrf";
-    case FaultComponent::kCamera:
-      return "camera";
-  }
-  return "?";
+  return name_in(kComponentNames, c);
 }
 
 const char* FaultTable::name(FaultType t) {
-  switch (t) {
-    case FaultType::kOff:
-      return "off";
-    case FaultType::kStuck:
-      return "stuck";
-    case FaultType::kDegraded:
-      return "degraded";
-    case FaultType::kNoisy:
-      return "noisy";
-    case FaultType::kDelayed:
-      return "delayed";
-    case FaultType::kOffset:
-      return "offset";
-  }
-  return "?";
+  return name_in(kTypeNames, t);
 }
 
 namespace {

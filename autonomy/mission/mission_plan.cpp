@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 namespace msh::autonomy {
 
@@ -54,28 +55,21 @@ bool Condition::holds(const ConditionValue* actual) const {
   return op == Op::kEq ? equal : !equal;
 }
 
+namespace {
+// The operators' spellings: op_name and parse_op both read this.
+constexpr std::pair<const char*, Condition::Op> kOps[] = {
+    {"==", Condition::Op::kEq}, {"!=", Condition::Op::kNe}, {"<", Condition::Op::kLt},
+    {"<=", Condition::Op::kLe}, {">", Condition::Op::kGt},  {">=", Condition::Op::kGe}};
+}  // namespace
+
 const char* Condition::op_name(Op op) {
-  switch (op) {
-    case Op::kEq:
-      return "==";
-    case Op::kNe:
-      return "!=";
-    case Op::kLt:
-      return "<";
-    case Op::kLe:
-      return "<=";
-    case Op::kGt:
-      return ">";
-    case Op::kGe:
-      return ">=";
+  for (const auto& [name, o] : kOps) {
+    if (o == op) return name;
   }
   return "?";
 }
 
 bool Condition::parse_op(std::string_view text, Op* op) {
-  static constexpr std::pair<const char*, Op> kOps[] = {{"==", Op::kEq}, {"!=", Op::kNe},
-                                                        {"<", Op::kLt},  {"<=", Op::kLe},
-                                                        {">", Op::kGt},  {">=", Op::kGe}};
   for (const auto& [name, o] : kOps) {
     if (text == name) {
       *op = o;
