@@ -21,6 +21,84 @@ double clamp01(double v) {
   return std::min(1.0, std::max(0.0, v));
 }
 
+std::size_t cell_index(int c, int r, std::size_t un) {
+  return static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
+}
+
+/// The least-squares plane z = z0 + ga u + gb v of one footprint window, in cell units centred
+/// on its cell, with the moments its residual needs.
+struct WindowPlane {
+  double ga = 0.0;
+  double gb = 0.0;
+  double z0 = 0.0;
+  double suz = 0.0;
+  double svz = 0.0;
+  double sz = 0.0;
+};
+
+/// Solves the window's normal equations from its moment sums s, taken about (cx, cy) [cells
+/// from W's corner]; false with fewer than 6 cells or a (near) singular system.
+bool solve_window_plane(const Moments& s, double cx, double cy, WindowPlane* p) {
+  const double cnt = s[kN];
+  if (cnt < 6.0) {
+    return false;
+  }
+  const double su = s[kX] - cnt * cx;
+  const double sv = s[kY] - cnt * cy;
+  const double suu = s[kXX] - 2.0 * cx * s[kX] + cnt * cx * cx;
+  const double svv = s[kYY] - 2.0 * cy * s[kY] + cnt * cy * cy;
+  const double suv = s[kXY] - cx * s[kY] - cy * s[kX] + cnt * cx * cy;
+  const double suz = s[kXZ] - cx * s[kZ];
+  const double svz = s[kYZ] - cy * s[kZ];
+  const double sz = s[kZ];
+  // Symmetric 3x3 normal equations [suu suv su; suv svv sv; su sv cnt] [ga gb z0] = rhs.
+  const double m00 = svv * cnt - sv * sv;
+  const double m01 = su * sv - suv * cnt;
+  const double m02 = suv * sv - svv * su;
+  const double m11 = suu * cnt - su * su;
+  const double m12 = suv * su - suu * sv;
+  const double m22 = suu * svv - suv * suv;
+  const double det = suu * m00 + suv * m01 + su * m02;
+  if (!(det > 1e-9 * cnt * cnt * cnt)) {
+    return false;
+  }
+  p->ga = (m00 * suz + m01 * svz + m02 * sz) / det;
+  p->gb = (m01 * suz + m11 * svz + m12 * sz) / det;
+  p->z0 = (m02 * suz + m12 * svz + m22 * sz) / det;
+  p->suz = suz;
+  p->svz = svz;
+  p->sz = sz;
+  return true;
+}
+
+/// Slope, roughness, sigma and plane height of an observable cell from its window's plane.
+void fit_hazards(const Moments& s, const WindowPlane& p, double tan_unit, double z_ref,
+                 HazardCell* h) {
+  const double cnt = s[kN];
+  const double rss = s[kZZ] - (p.ga * p.suz + p.gb * p.svz + p.z0 * p.sz);
+  h->slope = static_cast<float>(std::atan(std::sqrt(p.ga * p.ga + p.gb * p.gb) * tan_unit));
+  // Roughness of the terrain: the residual less what the cell-mean noise explains, plus the
+  // spread inside the cells.
+  h->roughness = static_cast<float>(
+      std::sqrt(std::max(0.0, (rss - s[kVar]) / cnt) + std::max(0.0, s[kSpread]) / cnt));
+  h->sigma = static_cast<float>(std::sqrt(std::max(0.0, s[kVar]) / cnt));
+  h->plane_z = static_cast<float>(p.z0 + z_ref);
+}
+
+/// The steps of an observed cell above (*top) and below (*bottom) its own window's plane.
+void cell_steps(const FusedCell& f, const WindowPlane& p, double res, double z_ref,
+                double sigma_margin, float* top, float* bottom) {
+  const double z = f.mean - z_ref;
+  const double at_cell = p.z0 + p.ga * (f.dx / res) + p.gb * (f.dy / res);
+  // The cell's mean height + k standard errors of that mean (not of its points: a cell of
+  // 20 points with 3 cm noise knows its mean to 0.7 cm) + 2 x the in-cell spread noise
+  // cannot explain (a rock narrower than the cell); the resolution margin is in
+  // LsdParams::rock_test_limit. The k sigma is per cell, so the safe test adds none.
+  const double e_cell = sigma_margin * f.mean_sigma + 2.0 * f.rock_spread;
+  *top = static_cast<float>(std::max(0.0, z + e_cell - at_cell));
+  *bottom = static_cast<float>(std::max(0.0, at_cell - (z - e_cell)));
+}
+
 }  // namespace
 
 const HazardCell* HazardGrid::at(double x, double y) const {
@@ -98,27 +176,10 @@ void HazardSegmenter::reset_output(HazardGrid* out, int cells) {
 
 void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   const int n = map.cells();
-  const auto un = static_cast<std::size_t>(n);
   const double res = map.resolution(0);
   const int rad = static_cast<int>(std::ceil(params_.footprint_radius / res - 1e-9));
   const double window_cells = static_cast<double>((2 * rad + 1) * (2 * rad + 1));
-  reset_output(out, n);
-  out->cells = n;
-  out->resolution = res;
-  out->origin = map.origin(0);
-  cells_ = n;
-  resolution_ = res;
-  origin_ = out->origin;
-  // Planes of the last call lie in its fit box: only that is cleared.
-  if (has_plane_.size() != un * un) {
-    has_plane_.assign(un * un, 0);
-  } else {
-    for (int r = plane_box_.r0; r < plane_box_.r1; ++r) {
-      const auto row = has_plane_.begin() + static_cast<std::ptrdiff_t>(r) * n;
-      std::fill(row + plane_box_.c0, row + plane_box_.c1, 0);
-    }
-  }
-  plane_box_ = Window{};
+  start_segment(map, out);
 
   // 0. Where can a cell be observed at all (its window's finest-layer coverage reaching
   // min_coverage, exactly as h.observed below)? Planes and steps are needed only there and
@@ -136,35 +197,73 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
                  std::min(n, fit_box_.c1 + rad + 1), std::min(n, fit_box_.r1 + rad + 1)};
   written_ = w;
   plane_box_ = fit_box_;
-  const int ww = w.width();
-  const int wh = w.height();
-  const auto uww = static_cast<std::size_t>(ww);
-  const auto uwh = static_cast<std::size_t>(wh);
   map.fuse(&fused_, w.c0, w.r0, w.c1, w.r1);
-  auto at = [&](int c, int r) {
-    return static_cast<std::size_t>(r) * un + static_cast<std::size_t>(c);
-  };
 
   // Heights relative to the mean observed height keep the moment sums well conditioned.
   double z_ref = 0.0;
+  if (!mean_observed_height(w, &z_ref)) {
+    return;
+  }
+  z_ref_ = z_ref;
+  // 1. Summed-area tables of the plane-fit moments over W.
+  sum_moments(w, res, z_ref);
+  // 2. Least-squares plane per footprint window, in coordinates centred on the cell.
+  fit_planes(w, rad, res, window_cells, z_ref, out);
+  // 3. Rocks and holes: the largest step of any cell in the footprint (max filter).
+  filter_rocks(w, rad);
+  // 4. Safe mask: every test at value + margin * sigma.
+  mark_safe(w, rad, out);
+  // 5. Clearance: distance transform of the safe mask, and the safe cells' confidence.
+  measure_clearance(w, res, out);
+}
+
+void HazardSegmenter::start_segment(const ElevationMap& map, HazardGrid* out) {
+  const int n = map.cells();
+  const auto un = static_cast<std::size_t>(n);
+  reset_output(out, n);
+  out->cells = n;
+  out->resolution = map.resolution(0);
+  out->origin = map.origin(0);
+  cells_ = n;
+  resolution_ = out->resolution;
+  origin_ = out->origin;
+  // Planes of the last call lie in its fit box: only that is cleared.
+  if (has_plane_.size() != un * un) {
+    has_plane_.assign(un * un, 0);
+  } else {
+    for (int r = plane_box_.r0; r < plane_box_.r1; ++r) {
+      const auto row = has_plane_.begin() + static_cast<std::ptrdiff_t>(r) * n;
+      std::fill(row + plane_box_.c0, row + plane_box_.c1, 0);
+    }
+  }
+  plane_box_ = Window{};
+}
+
+bool HazardSegmenter::mean_observed_height(const Window& w, double* z_ref) const {
+  const auto un = static_cast<std::size_t>(cells_);
+  double sum = 0.0;
   std::size_t observed = 0;
   for (int r = w.r0; r < w.r1; ++r) {
     for (int c = w.c0; c < w.c1; ++c) {
-      const FusedCell& f = fused_[at(c, r)];
+      const FusedCell& f = fused_[cell_index(c, r, un)];
       if (f.level >= 0) {
-        z_ref += f.mean;
+        sum += f.mean;
         ++observed;
       }
     }
   }
   if (observed == 0) {
-    return;
+    return false;
   }
-  z_ref /= static_cast<double>(observed);
-  z_ref_ = z_ref;
+  *z_ref = sum / static_cast<double>(observed);
+  return true;
+}
 
-  // 1. Summed-area tables of the plane-fit moments over W, (ww + 1) x (wh + 1) entries per
-  // channel, in cell units from W's corner.
+void HazardSegmenter::sum_moments(const Window& w, double res, double z_ref) {
+  const auto un = static_cast<std::size_t>(cells_);
+  const auto uww = static_cast<std::size_t>(w.width());
+  const auto uwh = static_cast<std::size_t>(w.height());
+  // (ww + 1) x (wh + 1) entries per channel, in cell units from W's corner.
   const std::size_t stride = uww + 1;
   // Only the zero row and column need clearing: every other entry is written below.
   integral_.resize(stride * (uwh + 1) * kChannels);
@@ -181,7 +280,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
   static_assert(kChannels == 12, "six channel pairs");
   for (std::size_t r = 0; r < uwh; ++r) {
     V2 acc[6] = {};
-    const FusedCell* src = &fused_[at(w.c0, w.r0 + static_cast<int>(r))];
+    const FusedCell* src = &fused_[cell_index(w.c0, w.r0 + static_cast<int>(r), un)];
     for (std::size_t c = 0; c < uww; ++c) {
       const FusedCell& f = src[c];
       if (f.level >= 0) {
@@ -208,8 +307,16 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       }
     }
   }
+}
 
-  // 2. Least-squares plane per footprint window, in coordinates centred on the cell.
+void HazardSegmenter::fit_planes(const Window& w, int rad, double res, double window_cells,
+                                 double z_ref, HazardGrid* out) {
+  const int n = cells_;
+  const auto un = static_cast<std::size_t>(n);
+  const auto uww = static_cast<std::size_t>(w.width());
+  const auto uwh = static_cast<std::size_t>(w.height());
+  const std::size_t stride = uww + 1;
+  auto sat = [&](std::size_t c, std::size_t r) { return &integral_[(r * stride + c) * kChannels]; };
   top_.assign(uww * uwh, 0.0F);
   bottom_.assign(uww * uwh, 0.0F);
   grad_.resize(2 * un * un);
@@ -221,7 +328,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
     const auto r0 = static_cast<std::size_t>(std::max(0, r - rad) - w.r0);
     const auto r1 = static_cast<std::size_t>(std::min(n - 1, r + rad) + 1 - w.r0);
     for (int c = fit_box_.c0; c < fit_box_.c1; ++c) {
-      if (fit_[at(c, r)] == 0) {
+      if (fit_[cell_index(c, r, un)] == 0) {
         continue;
       }
       const auto c0 = static_cast<std::size_t>(std::max(0, c - rad) - w.c0);
@@ -229,38 +336,14 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       const Moments s =
           Eigen::Map<const Moments>(sat(c1, r1)) - Eigen::Map<const Moments>(sat(c0, r1)) -
           Eigen::Map<const Moments>(sat(c1, r0)) + Eigen::Map<const Moments>(sat(c0, r0));
-      const double cnt = s[kN];
-      if (cnt < 6.0) {
+      WindowPlane pl;
+      if (!solve_window_plane(s, c - w.c0, r - w.r0, &pl)) {
         continue;
       }
-      const double cx = c - w.c0;
-      const double cy = r - w.r0;
-      const double su = s[kX] - cnt * cx;
-      const double sv = s[kY] - cnt * cy;
-      const double suu = s[kXX] - 2.0 * cx * s[kX] + cnt * cx * cx;
-      const double svv = s[kYY] - 2.0 * cy * s[kY] + cnt * cy * cy;
-      const double suv = s[kXY] - cx * s[kY] - cy * s[kX] + cnt * cx * cy;
-      const double suz = s[kXZ] - cx * s[kZ];
-      const double svz = s[kYZ] - cy * s[kZ];
-      const double sz = s[kZ];
-      // Symmetric 3x3 normal equations [suu suv su; suv svv sv; su sv cnt] [ga gb z0] = rhs.
-      const double m00 = svv * cnt - sv * sv;
-      const double m01 = su * sv - suv * cnt;
-      const double m02 = suv * sv - svv * su;
-      const double m11 = suu * cnt - su * su;
-      const double m12 = suv * su - suu * sv;
-      const double m22 = suu * svv - suv * suv;
-      const double det = suu * m00 + suv * m01 + su * m02;
-      if (!(det > 1e-9 * cnt * cnt * cnt)) {
-        continue;
-      }
-      const double ga = (m00 * suz + m01 * svz + m02 * sz) / det;
-      const double gb = (m01 * suz + m11 * svz + m12 * sz) / det;
-      const double z0 = (m02 * suz + m12 * svz + m22 * sz) / det;
-      const std::size_t i = at(c, r);
-      grad_[2 * i] = static_cast<float>(ga);
-      grad_[2 * i + 1] = static_cast<float>(gb);
-      plane_[i] = static_cast<float>(z0);
+      const std::size_t i = cell_index(c, r, un);
+      grad_[2 * i] = static_cast<float>(pl.ga);
+      grad_[2 * i + 1] = static_cast<float>(pl.gb);
+      plane_[i] = static_cast<float>(pl.z0);
       has_plane_[i] = 1;
       // Coverage counts the cells the finest layer observed: coarse fills give a plane, not the
       // sampling density that small rocks need. An unobserved cell's plane serves only its
@@ -269,53 +352,44 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       const int fine_cells = cov_row[c - cov_box_.c0];
       if (fine_cells >= cov_min_) {
         HazardCell& h = out->data[i];
-        const double rss = s[kZZ] - (ga * suz + gb * svz + z0 * sz);
         h.coverage = static_cast<float>(static_cast<double>(fine_cells) / window_cells);
-        h.slope = static_cast<float>(std::atan(std::sqrt(ga * ga + gb * gb) * tan_unit));
-        // Roughness of the terrain: the residual less what the cell-mean noise explains, plus
-        // the spread inside the cells.
-        h.roughness = static_cast<float>(
-            std::sqrt(std::max(0.0, (rss - s[kVar]) / cnt) + std::max(0.0, s[kSpread]) / cnt));
-        h.sigma = static_cast<float>(std::sqrt(std::max(0.0, s[kVar]) / cnt));
-        h.plane_z = static_cast<float>(z0 + z_ref);
+        fit_hazards(s, pl, tan_unit, z_ref, &h);
         h.observed = h.coverage >= static_cast<float>(params_.min_coverage);  // true
       }
       const FusedCell& f = fused_[i];
       if (f.level >= 0) {
-        const double z = f.mean - z_ref;
-        const double at_cell = z0 + ga * (f.dx / res) + gb * (f.dy / res);
-        // The cell's mean height + k standard errors of that mean (not of its points: a cell of
-        // 20 points with 3 cm noise knows its mean to 0.7 cm) + 2 x the in-cell spread noise
-        // cannot explain (a rock narrower than the cell); the resolution margin is in
-        // LsdParams::rock_test_limit. The k sigma is per cell, so the safe test adds none.
-        const double e_cell = params_.hazard_sigma_margin * f.mean_sigma + 2.0 * f.rock_spread;
         const std::size_t wi =
             static_cast<std::size_t>(r - w.r0) * uww + static_cast<std::size_t>(c - w.c0);
-        top_[wi] = static_cast<float>(std::max(0.0, z + e_cell - at_cell));
-        bottom_[wi] = static_cast<float>(std::max(0.0, at_cell - (z - e_cell)));
+        cell_steps(f, pl, res, z_ref, params_.hazard_sigma_margin, &top_[wi], &bottom_[wi]);
       }
     }
   }
+}
 
-  // 3. Rocks and holes: the largest step of any cell in the footprint (max filter). Steps are
-  // zero outside the fit cells, so W's edge (a zero border) changes nothing.
-  sub_rock_.resize(uww * uwh);  // cv::max writes every entry
-  {
-    cv::Mat top(wh, ww, CV_32F, top_.data());
-    cv::Mat bottom(wh, ww, CV_32F, bottom_.data());
-    cv::Mat rock(wh, ww, CV_32F, sub_rock_.data());
-    const cv::Mat kernel =
-        cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * rad + 1, 2 * rad + 1));
-    cv::Mat top_max;
-    cv::Mat bottom_max;
-    cv::dilate(top, top_max, kernel);
-    cv::dilate(bottom, bottom_max, kernel);
-    cv::max(top_max, bottom_max, rock);
-  }
+void HazardSegmenter::filter_rocks(const Window& w, int rad) {
+  // Steps are zero outside the fit cells, so W's edge (a zero border) changes nothing.
+  const int ww = w.width();
+  const int wh = w.height();
+  // cv::max writes every entry
+  sub_rock_.resize(static_cast<std::size_t>(ww) * static_cast<std::size_t>(wh));
+  cv::Mat top(wh, ww, CV_32F, top_.data());
+  cv::Mat bottom(wh, ww, CV_32F, bottom_.data());
+  cv::Mat rock(wh, ww, CV_32F, sub_rock_.data());
+  const cv::Mat kernel =
+      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * rad + 1, 2 * rad + 1));
+  cv::Mat top_max;
+  cv::Mat bottom_max;
+  cv::dilate(top, top_max, kernel);
+  cv::dilate(bottom, bottom_max, kernel);
+  cv::max(top_max, bottom_max, rock);
+}
 
-  // 4. Safe mask: every test at value + margin * sigma; the border ring (truncated windows) is
-  // never safe.
-  sub_mask_.resize(uww * uwh);  // every entry is written below
+void HazardSegmenter::mark_safe(const Window& w, int rad, HazardGrid* out) {
+  // The border ring (truncated windows) is never safe.
+  const int n = cells_;
+  const auto un = static_cast<std::size_t>(n);
+  const auto uww = static_cast<std::size_t>(w.width());
+  sub_mask_.resize(uww * static_cast<std::size_t>(w.height()));  // every entry is written below
   const double k = params_.hazard_sigma_margin;
   // Rocks are tested against the limit less the resolution margin (LsdParams::rock_test_limit).
   const double rock_limit = rock_limit_;
@@ -323,7 +397,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
     for (int c = w.c0; c < w.c1; ++c) {
       const std::size_t wi =
           static_cast<std::size_t>(r - w.r0) * uww + static_cast<std::size_t>(c - w.c0);
-      HazardCell& h = out->data[at(c, r)];
+      HazardCell& h = out->data[cell_index(c, r, un)];
       h.rock = sub_rock_[wi];
       sub_mask_[wi] = 0;
       if (!h.observed) {
@@ -342,11 +416,18 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
       sub_mask_[wi] = h.safe ? 255 : 0;
     }
   }
+}
 
-  // 5. Clearance: OpenCV distance transform of the safe mask (distance to the nearest zero).
-  // W has a ring of unsafe cells inside it (or is the map's edge, whose ring is never safe), so
-  // the nearest zero of any cell of W is in W.
-  sub_dist_.resize(uww * uwh);  // the distance transform writes every entry
+void HazardSegmenter::measure_clearance(const Window& w, double res, HazardGrid* out) {
+  // OpenCV distance transform of the safe mask (distance to the nearest zero). W has a ring of
+  // unsafe cells inside it (or is the map's edge, whose ring is never safe), so the nearest zero
+  // of any cell of W is in W.
+  const int n = cells_;
+  const auto un = static_cast<std::size_t>(n);
+  const int ww = w.width();
+  const int wh = w.height();
+  const auto uww = static_cast<std::size_t>(ww);
+  sub_dist_.resize(uww * static_cast<std::size_t>(wh));  // the transform writes every entry
   const float max_dist = static_cast<float>(n) * static_cast<float>(res);
   {
     cv::Mat mask(wh, ww, CV_8U, sub_mask_.data());
@@ -357,7 +438,7 @@ void HazardSegmenter::segment(const ElevationMap& map, HazardGrid* out) {
     for (int c = w.c0; c < w.c1; ++c) {
       const std::size_t wi =
           static_cast<std::size_t>(r - w.r0) * uww + static_cast<std::size_t>(c - w.c0);
-      HazardCell& h = out->data[at(c, r)];
+      HazardCell& h = out->data[cell_index(c, r, un)];
       h.clearance = std::min(max_dist, sub_dist_[wi] * static_cast<float>(res));
       if (h.safe && static_cast<double>(h.clearance) >= params_.min_clearance) {
         h.confidence = confidence(h);
@@ -424,24 +505,11 @@ bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double wi
   const std::vector<unsigned char>& fine = map.fine_mask();
   // Observable cells lie within one window of a finest-layer cell, and fit cells within one
   // more: region s, the finest cells' bounding box grown by two windows, holds them all.
-  Window box{n, n, 0, 0};
-  for (int r = 0; r < n; ++r) {
-    const unsigned char* row = &fine[static_cast<std::size_t>(r) * un];
-    const unsigned char* first = std::find(row, row + n, 1);
-    if (first == row + n) continue;
-    const unsigned char* last =
-        std::find(std::reverse_iterator(row + n), std::reverse_iterator(first), 1).base();
-    box.c0 = std::min(box.c0, static_cast<int>(first - row));
-    box.c1 = std::max(box.c1, static_cast<int>(last - row));
-    box.r0 = std::min(box.r0, r);
-    box.r1 = r + 1;
-  }
-  if (everywhere_) box = Window{0, 0, n, n};
+  const Window box = everywhere_ ? Window{0, 0, n, n} : fine_box(fine, n);
   if (box.empty()) return false;
   const Window s{std::max(0, box.c0 - 2 * rad), std::max(0, box.r0 - 2 * rad),
                  std::min(n, box.c1 + 2 * rad), std::min(n, box.r1 + 2 * rad)};
-  const auto sw = static_cast<std::size_t>(s.width());
-  const auto cells = sw * static_cast<std::size_t>(s.height());
+  const auto cells = static_cast<std::size_t>(s.width()) * static_cast<std::size_t>(s.height());
   // A cell is observable when its coverage (fine / window cells, the float comparison of
   // h.observed) reaches min_coverage; that grows with the count, so it is a count threshold.
   const int window_n = (2 * rad + 1) * (2 * rad + 1);
@@ -457,6 +525,31 @@ bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double wi
   window_counts(&fine[static_cast<std::size_t>(box.r0) * un + static_cast<std::size_t>(box.c0)], un,
                 box, s, rad, &col_sums_, fine_cov_.data());
   cov_box_ = s;
+  if (!mark_observable(cells)) {
+    return false;
+  }
+  mark_fit(s, n, rad);
+  return true;
+}
+
+HazardSegmenter::Window HazardSegmenter::fine_box(const std::vector<unsigned char>& fine, int n) {
+  const auto un = static_cast<std::size_t>(n);
+  Window box{n, n, 0, 0};
+  for (int r = 0; r < n; ++r) {
+    const unsigned char* row = &fine[static_cast<std::size_t>(r) * un];
+    const unsigned char* first = std::find(row, row + n, 1);
+    if (first == row + n) continue;
+    const unsigned char* last =
+        std::find(std::reverse_iterator(row + n), std::reverse_iterator(first), 1).base();
+    box.c0 = std::min(box.c0, static_cast<int>(first - row));
+    box.c1 = std::max(box.c1, static_cast<int>(last - row));
+    box.r0 = std::min(box.r0, r);
+    box.r1 = r + 1;
+  }
+  return box;
+}
+
+bool HazardSegmenter::mark_observable(std::size_t cells) {
   obs_.resize(cells);
   // Locals: the byte stores below could alias the members for the compiler.
   const int* cov = fine_cov_.data();
@@ -467,13 +560,15 @@ bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double wi
     obs[i] = cov[i] >= cov_min ? 1 : 0;
     observable += obs[i];
   }
-  const bool any = observable > 0;
-  if (!any) {
-    return false;
-  }
+  return observable > 0;
+}
+
+void HazardSegmenter::mark_fit(const Window& s, int n, int rad) {
   // Fit cells: every cell of s with an observable one in its window (the max filter of the rock
   // test). fit_ is read inside fit_box_ only, which lies in s: only s is written.
-  fit_count_.resize(cells);
+  const auto un = static_cast<std::size_t>(n);
+  const auto sw = static_cast<std::size_t>(s.width());
+  fit_count_.resize(sw * static_cast<std::size_t>(s.height()));
   window_counts(obs_.data(), sw, s, s, rad, &col_sums_, fit_count_.data());
   fit_.resize(un * un);
   Window fit{n, n, 0, 0};
@@ -498,7 +593,6 @@ bool HazardSegmenter::mark_fit_cells(const ElevationMap& map, int rad, double wi
     }
   }
   fit_box_ = fit;
-  return true;
 }
 
 double HazardSegmenter::footprint_deviation(const Eigen::Vector2d& xy) const {

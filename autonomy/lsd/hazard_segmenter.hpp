@@ -119,8 +119,30 @@ class HazardSegmenter {
   std::vector<float> sub_dist_;
   std::vector<float> sub_rock_;
 
+  /// Resets the output grid and the last call's planes, and takes the map's geometry.
+  void start_segment(const ElevationMap& map, HazardGrid* out);
+  /// Mean height of the fused cells observed in w; false when there are none.
+  bool mean_observed_height(const Window& w, double* z_ref) const;
+  /// The summed-area tables of the plane-fit moments over w, (width + 1) x (height + 1) entries
+  /// per channel, heights relative to z_ref.
+  void sum_moments(const Window& w, double res, double z_ref);
+  /// Planes of the fit cells, the hazards of the observable ones and every fit cell's steps.
+  void fit_planes(const Window& w, int rad, double res, double window_cells, double z_ref,
+                  HazardGrid* out);
+  /// sub_rock_: the largest step over each cell's footprint window (max filter of the steps).
+  void filter_rocks(const Window& w, int rad);
+  /// The rocks, the safe tests and the safe mask (sub_mask_) over w.
+  void mark_safe(const Window& w, int rad, HazardGrid* out);
+  /// Clearance from the safe mask's distance transform, and the confidence of the safe cells.
+  void measure_clearance(const Window& w, double res, HazardGrid* out);
   /// Marks fit_ and fit_box_ (and fine_cov_ over cov_box_); false when no cell can be observed.
   bool mark_fit_cells(const ElevationMap& map, int rad, double window_cells);
+  /// Bounding box of the finest-layer cells (empty when there are none).
+  static Window fine_box(const std::vector<unsigned char>& fine, int n);
+  /// obs_: the cells of cov_box_ (`cells` of them) that can be observed; false when none can.
+  bool mark_observable(std::size_t cells);
+  /// fit_ over s and fit_box_: the cells with an observable one in their window.
+  void mark_fit(const Window& s, int n, int rad);
   /// out[dst cell] = sum of a 0/1 grid over the cell's (2 rad + 1)^2 window clipped to the map.
   /// The grid is given over src (row-major, stride per row) and is zero outside it; out is
   /// dst.width() x dst.height(), row-major. Exact (integers).
