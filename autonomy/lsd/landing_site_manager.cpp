@@ -54,6 +54,32 @@ double sampled_fraction_of(const LsdParams& p, const std::vector<HeightSample>& 
   return inside > 0 ? static_cast<double>(sampled) / inside : 0.0;
 }
 
+/// Appends the points horizontally closer to xy than sqrt(keep2), in order.
+void append_within(const std::vector<HeightSample>& points, const Eigen::Vector2d& xy, double keep2,
+                   std::vector<HeightSample>* out) {
+  for (const HeightSample& p : points) {
+    if (xy_distance2(p.p_W.cast<double>(), xy) < keep2) {
+      out->push_back(p);
+    }
+  }
+}
+
+/// A site first detected now at the candidate.
+LandingSite new_site(const SiteCandidate& c, int id, TimeNs now) {
+  LandingSite s;
+  s.id = id;
+  s.position = c.p_W;
+  s.clearance = c.hazard.clearance;
+  s.slope = c.hazard.slope;
+  s.roughness = c.hazard.roughness;
+  s.rock_height = c.hazard.rock;
+  s.sigma = c.hazard.sigma;
+  s.confidence = c.hazard.confidence;
+  s.first_seen = now;
+  s.last_seen = now;
+  s.detections = 1;
+  return s;
+}
 }  // namespace
 
 struct LandingSiteManager::Impl {
@@ -112,7 +138,23 @@ void LandingSiteManager::update(const DepthFrame& frame) {
   m.map.insert(m.samples);
   m.segmenter.segment(m.map, &m.grid);
 
-  // 2. Re-assess the known sites the map covers; evict those that now show a hazard.
+  // 2. Re-assess the known sites the map covers; evict those that now show a hazard. 3. Ageing.
+  reassess_sites(now);
+  // 4. New candidates, merged with known and rejected sites.
+  add_candidates(now);
+  // 5. Raw points of this frame around every site, newest kept when over the bound.
+  keep_frame_points();
+
+  // 6. Rank, bound.
+  std::sort(sites_.begin(), sites_.end(), ranks_before);
+  while (sites_.size() > static_cast<std::size_t>(params_.max_sites)) {
+    m.site_points.erase(sites_.back().id);
+    sites_.pop_back();
+  }
+}
+
+void LandingSiteManager::reassess_sites(TimeNs now) {
+  Impl& m = *impl_;
   const double res = m.grid.resolution;
   const int rad = static_cast<int>(std::ceil(params_.footprint_radius / res - 1e-9));
   const double inner_half = (0.5 * m.grid.cells - rad - 1) * res;
@@ -124,44 +166,48 @@ void LandingSiteManager::update(const DepthFrame& frame) {
     const HazardCell* h = m.grid.at(s.position.x(), s.position.y());
     const bool assessable =
         h != nullptr && h->observed && std::abs(d.x()) < inner_half && std::abs(d.y()) < inner_half;
-    if (assessable) {
-      const double hazard_clearance = m.grid.hazard_distance(
-          s.position.head<2>(), std::max(params_.full_clearance, s.clearance));
-      const double deviation = m.segmenter.footprint_deviation(s.position.head<2>());
-      if (!h->safe || hazard_clearance < params_.min_clearance ||
-          deviation > params_.rock_test_limit()) {
-        m.site_points.erase(s.id);
-        continue;
-      }
-      HazardCell now_cell = *h;
-      now_cell.clearance =
-          std::max(h->clearance, static_cast<float>(std::min(s.clearance, hazard_clearance)));
-      const double conf = m.segmenter.confidence(now_cell);
-      if (conf < params_.min_confidence) {
-        m.site_points.erase(s.id);
-        continue;
-      }
-      s.position.z() = h->plane_z;
-      s.clearance = now_cell.clearance;
-      s.slope = h->slope;
-      s.roughness = h->roughness;
-      s.rock_height = h->rock;
-      s.sigma = h->sigma;
-      s.confidence = conf;
-      s.last_seen = now;
-      ++s.detections;
-    }
-    // 3. Ageing.
-    if (now - s.last_seen > params_.max_site_age_ns) {
+    // Evicted when the map now shows a hazard there, or when not confirmed for too long.
+    if ((assessable && !reassess(*h, now, &s)) || now - s.last_seen > params_.max_site_age_ns) {
       m.site_points.erase(s.id);
       continue;
     }
     kept.push_back(s);
   }
   sites_.swap(kept);
+}
 
-  // 4. New candidates, merged with known and rejected sites.
+bool LandingSiteManager::reassess(const HazardCell& h, TimeNs now, LandingSite* s) const {
+  const Impl& m = *impl_;
+  const double hazard_clearance =
+      m.grid.hazard_distance(s->position.head<2>(), std::max(params_.full_clearance, s->clearance));
+  const double deviation = m.segmenter.footprint_deviation(s->position.head<2>());
+  if (!h.safe || hazard_clearance < params_.min_clearance ||
+      deviation > params_.rock_test_limit()) {
+    return false;
+  }
+  HazardCell now_cell = h;
+  now_cell.clearance =
+      std::max(h.clearance, static_cast<float>(std::min(s->clearance, hazard_clearance)));
+  const double conf = m.segmenter.confidence(now_cell);
+  if (conf < params_.min_confidence) {
+    return false;
+  }
+  s->position.z() = h.plane_z;
+  s->clearance = now_cell.clearance;
+  s->slope = h.slope;
+  s->roughness = h.roughness;
+  s->rock_height = h.rock;
+  s->sigma = h.sigma;
+  s->confidence = conf;
+  s->last_seen = now;
+  ++s->detections;
+  return true;
+}
+
+void LandingSiteManager::add_candidates(TimeNs now) {
+  Impl& m = *impl_;
   const double merge2 = params_.merge_radius * params_.merge_radius;
+  const double keep2 = params_.site_points_radius * params_.site_points_radius;
   for (const SiteCandidate& c : m.segmenter.candidates(m.grid)) {
     const Eigen::Vector2d xy = c.p_W.head<2>();
     const bool near_rejected =
@@ -173,32 +219,18 @@ void LandingSiteManager::update(const DepthFrame& frame) {
     if (near_rejected || duplicate) {
       continue;
     }
-    LandingSite s;
-    s.id = m.next_id++;
-    s.position = c.p_W;
-    s.clearance = c.hazard.clearance;
-    s.slope = c.hazard.slope;
-    s.roughness = c.hazard.roughness;
-    s.rock_height = c.hazard.rock;
-    s.sigma = c.hazard.sigma;
-    s.confidence = c.hazard.confidence;
-    s.first_seen = now;
-    s.last_seen = now;
-    s.detections = 1;
+    const LandingSite s = new_site(c, m.next_id++, now);
     // Raw points of the recent frames that saw it, for the final check.
     auto& pts = m.site_points[s.id];
-    const double keep2 = params_.site_points_radius * params_.site_points_radius;
     for (const auto& frame_points : m.recent) {
-      for (const HeightSample& p : frame_points) {
-        if (xy_distance2(p.p_W.cast<double>(), xy) < keep2) {
-          pts.push_back(p);
-        }
-      }
+      append_within(frame_points, xy, keep2, &pts);
     }
     sites_.push_back(s);
   }
+}
 
-  // 5. Raw points of this frame around every site, newest kept when over the bound.
+void LandingSiteManager::keep_frame_points() {
+  Impl& m = *impl_;
   const double keep2 = params_.site_points_radius * params_.site_points_radius;
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
@@ -214,11 +246,7 @@ void LandingSiteManager::update(const DepthFrame& frame) {
       continue;  // this frame saw nothing around the site
     }
     auto& pts = m.site_points[s.id];
-    for (const HeightSample& p : m.samples) {
-      if (xy_distance2(p.p_W.cast<double>(), xy) < keep2) {
-        pts.push_back(p);
-      }
-    }
+    append_within(m.samples, xy, keep2, &pts);
     const auto cap = static_cast<std::size_t>(params_.max_site_points);
     if (pts.size() > cap) {
       pts.erase(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(pts.size() - cap));
@@ -229,13 +257,6 @@ void LandingSiteManager::update(const DepthFrame& frame) {
     while (m.recent.size() > static_cast<std::size_t>(params_.recent_frames)) {
       m.recent.pop_front();
     }
-  }
-
-  // 6. Rank, bound.
-  std::sort(sites_.begin(), sites_.end(), ranks_before);
-  while (sites_.size() > static_cast<std::size_t>(params_.max_sites)) {
-    m.site_points.erase(sites_.back().id);
-    sites_.pop_back();
   }
 }
 

@@ -82,6 +82,18 @@ class LandingSiteManager {
   [[nodiscard]] const LsdParams& params() const { return params_; }
 
  private:
+  /// Re-assesses the known sites the map covers (evicting those that now show a hazard) and
+  /// evicts those not confirmed for max_site_age_ns.
+  void reassess_sites(TimeNs now);
+  /// Refreshes *s from the hazard cell h under it; false when it now shows a hazard there or
+  /// its confidence fell below min_confidence.
+  bool reassess(const HazardCell& h, TimeNs now, LandingSite* s) const;
+  /// Adds the segmenter's candidates that are neither known nor rejected sites.
+  void add_candidates(TimeNs now);
+  /// Keeps the latest frame's raw points around every site (newest kept when over the bound),
+  /// and the frame among the recent ones.
+  void keep_frame_points();
+
   struct Impl;
   LsdParams params_;
   std::unique_ptr<Impl> impl_;
