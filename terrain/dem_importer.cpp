@@ -151,74 +151,77 @@ double bilinear(const std::vector<double>& z, int w, int h, double px, double py
          (at(x0, y0 + 1) * (1.0 - tx) + at(x0 + 1, y0 + 1) * tx) * ty;
 }
 
-}  // namespace
+DemError dem_error(const std::string& name, const std::string& what) {
+  return DemError(name + ": " + what);
+}
 
-DemImporter::DemImporter(DemImportOptions options) : options_(std::move(options)) {}
+using Dataset = std::unique_ptr<GDALDataset, DatasetCloser>;
 
-Terrain DemImporter::import(const std::filesystem::path& path, DemInfo* info_out) const {
-  const std::string name = path.string();
-  auto fail = [&](const std::string& what) -> DemError { return DemError(name + ": " + what); };
-  const DemImportOptions& opt = options_;
+void check_options(const DemImportOptions& opt, const std::string& name) {
   if (!std::isfinite(opt.resolution) || opt.resolution < 0.0 ||
       (opt.resolution > 0.0 && opt.resolution < kMinResolution)) {
-    throw fail("absurd resolution " + std::to_string(opt.resolution) +
-               " m (use 0 for native, or >= 1 mm)");
+    throw dem_error(name, "absurd resolution " + std::to_string(opt.resolution) +
+                              " m (use 0 for native, or >= 1 mm)");
   }
   if (opt.crop && (!opt.roi_min.allFinite() || !opt.roi_max.allFinite() ||
                    !(opt.roi_min.array() < opt.roi_max.array()).all())) {
-    throw fail("crop region must have finite min < max");
+    throw dem_error(name, "crop region must have finite min < max");
   }
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw fail("file not found");
-  if (!std::filesystem::is_regular_file(path, ec)) throw fail("not a regular file");
+}
 
-  gdal_init();
-  CPLErrorHandlerPusher quiet(CPLQuietErrorHandler);
-  CPLErrorReset();
-  std::unique_ptr<GDALDataset, DatasetCloser> ds(GDALDataset::FromHandle(
+Dataset open_raster(const std::string& name) {
+  Dataset ds(GDALDataset::FromHandle(
       GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
   if (!ds) {
     const char* msg = CPLGetLastErrorMsg();
-    throw fail(
+    throw dem_error(
+        name,
         std::string("unsupported or unreadable raster format (") +
-        ((msg != nullptr && *msg != '\0') ? msg : "no GDAL raster driver recognises the file") +
-        ")");
+            ((msg != nullptr && *msg != '\0') ? msg : "no GDAL raster driver recognises the file") +
+            ")");
   }
-  DemInfo info;
-  info.path = name;
-  info.driver = ds->GetDriver() != nullptr ? ds->GetDriver()->GetDescription() : "unknown";
-  const int w = ds->GetRasterXSize();
-  const int h = ds->GetRasterYSize();
-  info.source_cols = w;
-  info.source_rows = h;
-  if (ds->GetRasterCount() < 1) throw fail("no raster band");
+  return ds;
+}
+
+/// The raster's size and north-up geotransform gt, checked; into info.
+void read_geometry(GDALDataset& ds, const std::string& name, DemInfo* info, double gt[6]) {
+  info->driver = ds.GetDriver() != nullptr ? ds.GetDriver()->GetDescription() : "unknown";
+  const int w = ds.GetRasterXSize();
+  const int h = ds.GetRasterYSize();
+  info->source_cols = w;
+  info->source_rows = h;
+  if (ds.GetRasterCount() < 1) throw dem_error(name, "no raster band");
   if (w < 2 || h < 2)
-    throw fail("raster is " + std::to_string(w) + "x" + std::to_string(h) + ", need at least 2x2");
+    throw dem_error(
+        name, "raster is " + std::to_string(w) + "x" + std::to_string(h) + ", need at least 2x2");
   if (static_cast<std::int64_t>(w) * h > kMaxSourcePixels) {
-    throw fail("raster is " + std::to_string(w) + "x" + std::to_string(h) +
-               " pixels, more than the 2^30 supported");
+    throw dem_error(name, "raster is " + std::to_string(w) + "x" + std::to_string(h) +
+                              " pixels, more than the 2^30 supported");
   }
-  double gt[6] = {0, 1, 0, 0, 0, 1};
-  if (ds->GetGeoTransform(gt) != CE_None)
-    throw fail("no georeferencing (geotransform) in the file");
-  if (gt[2] != 0.0 || gt[4] != 0.0) throw fail("rotated/sheared geotransform is not supported");
+  if (ds.GetGeoTransform(gt) != CE_None)
+    throw dem_error(name, "no georeferencing (geotransform) in the file");
+  if (gt[2] != 0.0 || gt[4] != 0.0)
+    throw dem_error(name, "rotated/sheared geotransform is not supported");
   if (!std::isfinite(gt[0]) || !std::isfinite(gt[3]) || !std::isfinite(gt[1]) ||
       !std::isfinite(gt[5]) || gt[1] == 0.0 || gt[5] == 0.0) {
-    throw fail("invalid geotransform (zero or non-finite pixel size)");
+    throw dem_error(name, "invalid geotransform (zero or non-finite pixel size)");
   }
-  info.source_pixel_size = Eigen::Vector2d(std::abs(gt[1]), std::abs(gt[5]));
+  info->source_pixel_size = Eigen::Vector2d(std::abs(gt[1]), std::abs(gt[5]));
+}
 
-  // Read band 1 as double, apply scale/offset, and mark nodata.
-  GDALRasterBand* band = ds->GetRasterBand(1);
+/// Band 1 as metres (scale and offset applied), nodata filled from valid neighbours.
+std::vector<double> read_elevations(GDALDataset& ds, const std::string& name, int w, int h,
+                                    DemInfo* info) {
+  GDALRasterBand* band = ds.GetRasterBand(1);
   std::vector<double> z(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
   CPLErrorReset();
   if (band->RasterIO(GF_Read, 0, 0, w, h, z.data(), w, h, GDT_Float64, 0, 0, nullptr) != CE_None) {
-    throw fail("cannot read the raster (" + last_gdal_error() + ")");
+    throw dem_error(name, "cannot read the raster (" + last_gdal_error() + ")");
   }
   int has_nodata = 0;
   const double nodata = band->GetNoDataValue(&has_nodata);
-  info.has_nodata = has_nodata != 0;
-  info.nodata_value = nodata;
+  info->has_nodata = has_nodata != 0;
+  info->nodata_value = nodata;
   int has_scale = 0;
   int has_offset = 0;
   double scale = band->GetScale(&has_scale);
@@ -230,7 +233,7 @@ Terrain DemImporter::import(const std::filesystem::path& path, DemInfo* info_out
   for (std::size_t i = 0; i < z.size(); ++i) {
     const double v = z[i];
     bool ok = std::isfinite(v);
-    if (ok && info.has_nodata && (v == nodata || std::abs(v - nodata) <= 1e-6 * std::abs(nodata)))
+    if (ok && info->has_nodata && (v == nodata || std::abs(v - nodata) <= 1e-6 * std::abs(nodata)))
       ok = false;
     const double m = v * scale + offset;
     if (ok && !(std::abs(m) <= kMaxAbsElevation)) ok = false;
@@ -238,147 +241,191 @@ Terrain DemImporter::import(const std::filesystem::path& path, DemInfo* info_out
     z[i] = ok ? m : 0.0;
     n_valid += ok ? 1 : 0;
   }
-  if (n_valid == 0) throw fail("every cell is nodata");
-  info.nodata_filled = fill_nodata(z, valid, w, h);
+  if (n_valid == 0) throw dem_error(name, "every cell is nodata");
+  info->nodata_filled = fill_nodata(z, valid, w, h);
+  return z;
+}
 
-  // CRS and the map from the local metric frame to source pixel coordinates.
-  const OGRSpatialReference* srs = ds->GetSpatialRef();
-  const double xc = gt[0] + gt[1] * w / 2.0;
-  const double yc = gt[3] + gt[5] * h / 2.0;
-  info.center_crs = Eigen::Vector2d(xc, yc);
+/// The local metric frame: how its points map to the source CRS, and the DEM's extent in it.
+struct LocalFrame {
+  double xc = 0.0;  // DEM centre in the source CRS
+  double yc = 0.0;
   std::unique_ptr<OGRSpatialReference> geo;
   std::unique_ptr<OGRSpatialReference> local;
-  std::unique_ptr<OGRCoordinateTransformation> to_geo;
+  std::unique_ptr<OGRCoordinateTransformation> to_geo;  // set for a geographic CRS
   std::unique_ptr<OGRCoordinateTransformation> to_local;
   double unit = 1.0;  // metres per CRS unit (projected)
   Eigen::Vector2d ext_min;
   Eigen::Vector2d ext_max;
   double native_res = 0.0;
+};
+
+/// info's CRS name, body radius and geographic flag; the metres per unit of a projected CRS.
+void describe_crs(const OGRSpatialReference* srs, DemInfo* info, double* unit) {
   if (srs == nullptr || srs->IsEmpty()) {
-    info.crs = "none (coordinates assumed in metres)";
-  } else {
-    const char* n = srs->GetName();
-    info.crs = n != nullptr ? n : "unnamed";
-    const char* auth = srs->GetAuthorityName(nullptr);
-    const char* code = srs->GetAuthorityCode(nullptr);
-    if (auth != nullptr && code != nullptr) info.crs += std::string(" (") + auth + ":" + code + ")";
-    OGRErr err = OGRERR_NONE;
-    info.body_radius = srs->GetSemiMajor(&err);
-    if (err != OGRERR_NONE) info.body_radius = 0.0;
-    info.geographic = srs->IsGeographic() != 0;
-    if (!info.geographic) {
-      unit = srs->GetLinearUnits(static_cast<const char**>(nullptr));
-      if (!(unit > 0.0) || !std::isfinite(unit)) unit = 1.0;
-    }
+    info->crs = "none (coordinates assumed in metres)";
+    return;
   }
-  if (info.geographic) {
-    // Azimuthal equidistant about the DEM centre on the file's own datum.
-    geo = std::make_unique<OGRSpatialReference>(*srs);
-    geo->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    local = std::make_unique<OGRSpatialReference>();
-    if (local->CopyGeogCSFrom(geo.get()) != OGRERR_NONE ||
-        local->SetAE(yc, xc, 0.0, 0.0) != OGRERR_NONE) {
-      throw fail("cannot set up a local frame for CRS '" + info.crs + "'");
-    }
-    local->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    to_geo.reset(OGRCreateCoordinateTransformation(local.get(), geo.get()));
-    to_local.reset(OGRCreateCoordinateTransformation(geo.get(), local.get()));
-    if (!to_geo || !to_local)
-      throw fail("cannot transform CRS '" + info.crs + "' (" + last_gdal_error() + ")");
-    // Inner rectangle of the pixel-centre box, sampled along its edges.
-    const double lon_a = gt[0] + 0.5 * gt[1];
-    const double lon_b = gt[0] + (w - 0.5) * gt[1];
-    const double lat_a = gt[3] + 0.5 * gt[5];
-    const double lat_b = gt[3] + (h - 0.5) * gt[5];
-    const double west = std::min(lon_a, lon_b);
-    const double east = std::max(lon_a, lon_b);
-    const double south = std::min(lat_a, lat_b);
-    const double north = std::max(lat_a, lat_b);
-    if (south < -90.0 || north > 90.0) throw fail("latitudes outside [-90, 90]");
-    constexpr int kEdge = 33;
-    std::vector<double> ex;
-    std::vector<double> ey;
-    for (int k = 0; k < kEdge; ++k) {
-      const double f = static_cast<double>(k) / (kEdge - 1);
-      ex.insert(ex.end(), {west, east, west + f * (east - west), west + f * (east - west)});
-      ey.insert(ey.end(), {south + f * (north - south), south + f * (north - south), south, north});
-    }
-    if (!to_local->Transform(static_cast<int>(ex.size()), ex.data(), ey.data())) {
-      throw fail("cannot project the DEM corners to the local frame");
-    }
-    ext_min = Eigen::Vector2d(-1e300, -1e300);
-    ext_max = Eigen::Vector2d(1e300, 1e300);
-    for (std::size_t k = 0; k < ex.size(); k += 4) {
-      ext_min.x() = std::max(ext_min.x(), ex[k]);
-      ext_max.x() = std::min(ext_max.x(), ex[k + 1]);
-      ext_min.y() = std::max(ext_min.y(), ey[k + 2]);
-      ext_max.y() = std::min(ext_max.y(), ey[k + 3]);
-    }
-    // Native pixel size in metres at the centre.
-    double px[3] = {xc, xc + std::abs(gt[1]), xc};
-    double py[3] = {yc, yc, yc + std::abs(gt[5])};
-    if (!to_local->Transform(3, px, py)) throw fail("cannot project the DEM centre");
-    native_res = std::min(std::hypot(px[1] - px[0], py[1] - py[0]),
-                          std::hypot(px[2] - px[0], py[2] - py[0]));
-  } else {
-    const double hx = (w - 1) / 2.0 * std::abs(gt[1]) * unit;
-    const double hy = (h - 1) / 2.0 * std::abs(gt[5]) * unit;
-    ext_min = Eigen::Vector2d(-hx, -hy);
-    ext_max = Eigen::Vector2d(hx, hy);
-    native_res = std::min(std::abs(gt[1]), std::abs(gt[5])) * unit;
+  const char* n = srs->GetName();
+  info->crs = n != nullptr ? n : "unnamed";
+  const char* auth = srs->GetAuthorityName(nullptr);
+  const char* code = srs->GetAuthorityCode(nullptr);
+  if (auth != nullptr && code != nullptr) info->crs += std::string(" (") + auth + ":" + code + ")";
+  OGRErr err = OGRERR_NONE;
+  info->body_radius = srs->GetSemiMajor(&err);
+  if (err != OGRERR_NONE) info->body_radius = 0.0;
+  info->geographic = srs->IsGeographic() != 0;
+  if (!info->geographic) {
+    *unit = srs->GetLinearUnits(static_cast<const char**>(nullptr));
+    if (!(*unit > 0.0) || !std::isfinite(*unit)) *unit = 1.0;
   }
-  if (!(ext_max.array() > ext_min.array()).all() || !ext_min.allFinite() || !ext_max.allFinite()) {
-    throw fail("DEM has no usable extent");
+}
+
+/// Azimuthal equidistant about the DEM centre on the file's own datum: the transforms, the
+/// inner rectangle of the pixel-centre box (sampled along its edges) and the native pixel size
+/// in metres at the centre.
+void geographic_frame(const OGRSpatialReference& srs, const double gt[6], int w, int h,
+                      const std::string& name, const DemInfo& info, LocalFrame* f) {
+  const double xc = f->xc;
+  const double yc = f->yc;
+  f->geo = std::make_unique<OGRSpatialReference>(srs);
+  f->geo->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  f->local = std::make_unique<OGRSpatialReference>();
+  if (f->local->CopyGeogCSFrom(f->geo.get()) != OGRERR_NONE ||
+      f->local->SetAE(yc, xc, 0.0, 0.0) != OGRERR_NONE) {
+    throw dem_error(name, "cannot set up a local frame for CRS '" + info.crs + "'");
+  }
+  f->local->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  f->to_geo.reset(OGRCreateCoordinateTransformation(f->local.get(), f->geo.get()));
+  f->to_local.reset(OGRCreateCoordinateTransformation(f->geo.get(), f->local.get()));
+  if (!f->to_geo || !f->to_local)
+    throw dem_error(name, "cannot transform CRS '" + info.crs + "' (" + last_gdal_error() + ")");
+  const double lon_a = gt[0] + 0.5 * gt[1];
+  const double lon_b = gt[0] + (w - 0.5) * gt[1];
+  const double lat_a = gt[3] + 0.5 * gt[5];
+  const double lat_b = gt[3] + (h - 0.5) * gt[5];
+  const double west = std::min(lon_a, lon_b);
+  const double east = std::max(lon_a, lon_b);
+  const double south = std::min(lat_a, lat_b);
+  const double north = std::max(lat_a, lat_b);
+  if (south < -90.0 || north > 90.0) throw dem_error(name, "latitudes outside [-90, 90]");
+  constexpr int kEdge = 33;
+  std::vector<double> ex;
+  std::vector<double> ey;
+  for (int k = 0; k < kEdge; ++k) {
+    const double t = static_cast<double>(k) / (kEdge - 1);
+    ex.insert(ex.end(), {west, east, west + t * (east - west), west + t * (east - west)});
+    ey.insert(ey.end(), {south + t * (north - south), south + t * (north - south), south, north});
+  }
+  if (!f->to_local->Transform(static_cast<int>(ex.size()), ex.data(), ey.data())) {
+    throw dem_error(name, "cannot project the DEM corners to the local frame");
+  }
+  f->ext_min = Eigen::Vector2d(-1e300, -1e300);
+  f->ext_max = Eigen::Vector2d(1e300, 1e300);
+  for (std::size_t k = 0; k < ex.size(); k += 4) {
+    f->ext_min.x() = std::max(f->ext_min.x(), ex[k]);
+    f->ext_max.x() = std::min(f->ext_max.x(), ex[k + 1]);
+    f->ext_min.y() = std::max(f->ext_min.y(), ey[k + 2]);
+    f->ext_max.y() = std::min(f->ext_max.y(), ey[k + 3]);
+  }
+  double px[3] = {xc, xc + std::abs(gt[1]), xc};
+  double py[3] = {yc, yc, yc + std::abs(gt[5])};
+  if (!f->to_local->Transform(3, px, py)) throw dem_error(name, "cannot project the DEM centre");
+  f->native_res =
+      std::min(std::hypot(px[1] - px[0], py[1] - py[0]), std::hypot(px[2] - px[0], py[2] - py[0]));
+}
+
+/// The CRS (into info) and the local metric frame of the DEM, cropped as the options ask.
+LocalFrame local_frame(GDALDataset& ds, const double gt[6], int w, int h,
+                       const DemImportOptions& opt, const std::string& name, DemInfo* info) {
+  const OGRSpatialReference* srs = ds.GetSpatialRef();
+  LocalFrame f;
+  f.xc = gt[0] + gt[1] * w / 2.0;
+  f.yc = gt[3] + gt[5] * h / 2.0;
+  info->center_crs = Eigen::Vector2d(f.xc, f.yc);
+  describe_crs(srs, info, &f.unit);
+  if (info->geographic) {
+    geographic_frame(*srs, gt, w, h, name, *info, &f);
+  } else {
+    const double hx = (w - 1) / 2.0 * std::abs(gt[1]) * f.unit;
+    const double hy = (h - 1) / 2.0 * std::abs(gt[5]) * f.unit;
+    f.ext_min = Eigen::Vector2d(-hx, -hy);
+    f.ext_max = Eigen::Vector2d(hx, hy);
+    f.native_res = std::min(std::abs(gt[1]), std::abs(gt[5])) * f.unit;
+  }
+  if (!(f.ext_max.array() > f.ext_min.array()).all() || !f.ext_min.allFinite() ||
+      !f.ext_max.allFinite()) {
+    throw dem_error(name, "DEM has no usable extent");
   }
   if (opt.crop) {
-    ext_min = ext_min.cwiseMax(opt.roi_min);
-    ext_max = ext_max.cwiseMin(opt.roi_max);
-    if (!(ext_max.array() > ext_min.array()).all())
-      throw fail("crop region does not overlap the DEM");
+    f.ext_min = f.ext_min.cwiseMax(opt.roi_min);
+    f.ext_max = f.ext_max.cwiseMin(opt.roi_max);
+    if (!(f.ext_max.array() > f.ext_min.array()).all())
+      throw dem_error(name, "crop region does not overlap the DEM");
   }
-  const double res = opt.resolution > 0.0 ? opt.resolution : native_res;
-  if (!(res > 0.0) || !std::isfinite(res)) throw fail("cannot determine a resolution");
+  return f;
+}
+
+/// The output grid over the frame's extent at resolution res.
+struct OutputGrid {
+  int cols = 0;
+  int rows = 0;
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+};
+
+OutputGrid output_grid(const LocalFrame& f, double res, const DemImportOptions& opt,
+                       const std::string& name) {
+  const Eigen::Vector2d& ext_min = f.ext_min;
+  const Eigen::Vector2d& ext_max = f.ext_max;
   const double ncols = std::floor((ext_max.x() - ext_min.x()) / res + 1e-9) + 1.0;
   const double nrows = std::floor((ext_max.y() - ext_min.y()) / res + 1e-9) + 1.0;
   if (ncols < 2.0 || nrows < 2.0) {
     std::ostringstream s;
     s << "resolution " << res << " m is coarser than the DEM extent (" << ext_max.x() - ext_min.x()
       << " x " << ext_max.y() - ext_min.y() << " m)";
-    throw fail(s.str());
+    throw dem_error(name, s.str());
   }
   if (ncols * nrows > static_cast<double>(opt.max_cells)) {
     std::ostringstream s;
     s << "resolution " << res << " m would give " << ncols << " x " << nrows << " cells (limit "
       << opt.max_cells << ")";
-    throw fail(s.str());
+    throw dem_error(name, s.str());
   }
-  const int cols = static_cast<int>(ncols);
-  const int rows = static_cast<int>(nrows);
-  const Eigen::Vector2d origin(
-      ext_min.x() + 0.5 * ((ext_max.x() - ext_min.x()) - (cols - 1) * res),
-      ext_min.y() + 0.5 * ((ext_max.y() - ext_min.y()) - (rows - 1) * res));
+  OutputGrid g;
+  g.cols = static_cast<int>(ncols);
+  g.rows = static_cast<int>(nrows);
+  g.origin =
+      Eigen::Vector2d(ext_min.x() + 0.5 * ((ext_max.x() - ext_min.x()) - (g.cols - 1) * res),
+                      ext_min.y() + 0.5 * ((ext_max.y() - ext_min.y()) - (g.rows - 1) * res));
+  return g;
+}
 
-  // Box-prefilter when downsampling by 2x or more (odd width, so the box stays centred on
-  // its pixel), then sample bilinearly.
-  const int f = static_cast<int>(std::floor(res / native_res + 1e-9));
-  const int k = f >= 2 ? 2 * (f / 2) + 1 : 1;
+/// The output grid's heights: the source box-prefiltered when downsampling by 2x or more (odd
+/// width, so the box stays centred on its pixel), then sampled bilinearly.
+std::vector<float> resample(const std::vector<double>& z, int w, int h, const double gt[6],
+                            const LocalFrame& f, const OutputGrid& g, double res,
+                            const std::string& name) {
+  const int cols = g.cols;
+  const int rows = g.rows;
+  const int fk = static_cast<int>(std::floor(res / f.native_res + 1e-9));
+  const int k = fk >= 2 ? 2 * (fk / 2) + 1 : 1;
   const std::vector<double> src = k >= 2 ? box_filter(z, w, h, k) : z;
   std::vector<float> heights(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
   std::vector<double> bx(static_cast<std::size_t>(cols));
   std::vector<double> by(static_cast<std::size_t>(cols));
   for (int r = 0; r < rows; ++r) {
-    const double y = origin.y() + r * res;
+    const double y = g.origin.y() + r * res;
     for (int c = 0; c < cols; ++c) {
-      bx[static_cast<std::size_t>(c)] = origin.x() + c * res;
+      bx[static_cast<std::size_t>(c)] = g.origin.x() + c * res;
       by[static_cast<std::size_t>(c)] = y;
     }
-    if (to_geo) {
-      if (!to_geo->Transform(cols, bx.data(), by.data()))
-        throw fail("cannot map the local grid to the DEM's CRS");
+    if (f.to_geo) {
+      if (!f.to_geo->Transform(cols, bx.data(), by.data()))
+        throw dem_error(name, "cannot map the local grid to the DEM's CRS");
     } else {
       for (int c = 0; c < cols; ++c) {
-        bx[static_cast<std::size_t>(c)] = xc + bx[static_cast<std::size_t>(c)] / unit;
-        by[static_cast<std::size_t>(c)] = yc + by[static_cast<std::size_t>(c)] / unit;
+        bx[static_cast<std::size_t>(c)] = f.xc + bx[static_cast<std::size_t>(c)] / f.unit;
+        by[static_cast<std::size_t>(c)] = f.yc + by[static_cast<std::size_t>(c)] / f.unit;
       }
     }
     for (int c = 0; c < cols; ++c) {
@@ -388,9 +435,42 @@ Terrain DemImporter::import(const std::filesystem::path& path, DemInfo* info_out
               static_cast<std::size_t>(c)] = static_cast<float>(bilinear(src, w, h, px, py));
     }
   }
+  return heights;
+}
+
+}  // namespace
+
+DemImporter::DemImporter(DemImportOptions options) : options_(std::move(options)) {}
+
+Terrain DemImporter::import(const std::filesystem::path& path, DemInfo* info_out) const {
+  const std::string name = path.string();
+  const DemImportOptions& opt = options_;
+  check_options(opt, name);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw dem_error(name, "file not found");
+  if (!std::filesystem::is_regular_file(path, ec)) throw dem_error(name, "not a regular file");
+
+  gdal_init();
+  CPLErrorHandlerPusher quiet(CPLQuietErrorHandler);
+  CPLErrorReset();
+  const Dataset ds = open_raster(name);
+  DemInfo info;
+  info.path = name;
+  double gt[6] = {0, 1, 0, 0, 0, 1};
+  read_geometry(*ds, name, &info, gt);
+  const int w = info.source_cols;
+  const int h = info.source_rows;
+  // Read band 1 as double, apply scale/offset, and mark nodata.
+  const std::vector<double> z = read_elevations(*ds, name, w, h, &info);
+  // CRS and the map from the local metric frame to source pixel coordinates.
+  const LocalFrame frame = local_frame(*ds, gt, w, h, opt, name, &info);
+  const double res = opt.resolution > 0.0 ? opt.resolution : frame.native_res;
+  if (!(res > 0.0) || !std::isfinite(res)) throw dem_error(name, "cannot determine a resolution");
+  const OutputGrid grid = output_grid(frame, res, opt, name);
+  std::vector<float> heights = resample(z, w, h, gt, frame, grid, res, name);
 
   Terrain t;
-  t.heightmap = Heightmap(cols, rows, res, origin, std::move(heights));
+  t.heightmap = Heightmap(grid.cols, grid.rows, res, grid.origin, std::move(heights));
   t.crs = info.crs;
   t.source = name;
   if (info_out) *info_out = info;
