@@ -164,6 +164,191 @@ double crater_profile(const Crater& c, double extent, double r) {
   return c.rim_height * (1.0 / (s * s * s) - tail) / (1.0 - tail);
 }
 
+// The generated grid: cols x rows posts from origin (the south-west post) at res.
+struct Grid {
+  int cols = 0;
+  int rows = 0;
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  double res = 0.0;
+
+  std::size_t index(int c, int r) const {
+    return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+           static_cast<std::size_t>(c);
+  }
+  Eigen::Vector2d post(int c, int r) const { return origin + Eigen::Vector2d(c, r) * res; }
+  // The posts' extent.
+  double x_hi() const { return origin.x() + (cols - 1) * res; }
+  double y_hi() const { return origin.y() + (rows - 1) * res; }
+};
+
+// One fBm octave: its lattice seed, frequency, amplitude and offset in lattice units.
+struct Octave {
+  std::uint64_t seed;
+  double inv_wavelength;
+  double amplitude;
+  Eigen::Vector2d offset;
+};
+
+std::vector<Octave> fbm_octaves(const GeneratorParams& p, engine::Rng& noise_rng) {
+  std::vector<Octave> octaves;
+  double amp = p.fbm_amplitude;
+  double wl = p.fbm_wavelength;
+  for (int i = 0; i < p.fbm_octaves; ++i) {
+    Octave o{noise_rng.next_u64(), 1.0 / wl, amp, Eigen::Vector2d::Zero()};
+    // One draw per statement (DESIGN.md), y first: the order GCC used to pick for the arguments.
+    const double oy = noise_rng.uniform(0.0, 1024.0);
+    const double ox = noise_rng.uniform(0.0, 1024.0);
+    o.offset = Eigen::Vector2d(ox, oy);
+    octaves.push_back(o);
+    amp *= p.fbm_roughness;
+    wl *= 0.5;
+  }
+  return octaves;
+}
+
+// Base heights: fBm + regional plane + dunes.
+std::vector<double> base_heights(const GeneratorParams& p, const Grid& g, std::uint64_t seed) {
+  engine::Rng noise_rng(engine::splitmix64_mix(seed ^ kNoiseSalt));
+  const std::vector<Octave> octaves = fbm_octaves(p, noise_rng);
+  std::vector<LatticeTable> tables;
+  tables.reserve(octaves.size());
+  const Eigen::Vector2d& origin = g.origin;
+  const Eigen::Vector2d far = origin + Eigen::Vector2d(g.cols - 1, g.rows - 1) * g.res;
+  for (const Octave& o : octaves) {
+    tables.push_back(lattice_table(
+        o.seed, origin.x() * o.inv_wavelength + o.offset.x(),
+        far.x() * o.inv_wavelength + o.offset.x(), origin.y() * o.inv_wavelength + o.offset.y(),
+        far.y() * o.inv_wavelength + o.offset.y(), static_cast<std::int64_t>(g.cols) * g.rows));
+  }
+  const double slope = std::tan(p.slope_deg * kDegToRad);
+  // Downhill direction (clockwise from north) in ENU.
+  const Eigen::Vector2d downhill(std::sin(p.slope_azimuth_deg * kDegToRad),
+                                 std::cos(p.slope_azimuth_deg * kDegToRad));
+  const Eigen::Vector2d dune_dir(std::sin(p.dune_azimuth_deg * kDegToRad),
+                                 std::cos(p.dune_azimuth_deg * kDegToRad));
+  const double dune_k = 2.0 * std::numbers::pi / p.dune_wavelength;
+  std::vector<double> z(static_cast<std::size_t>(g.cols) * static_cast<std::size_t>(g.rows), 0.0);
+  for (int r = 0; r < g.rows; ++r) {
+    for (int c = 0; c < g.cols; ++c) {
+      const Eigen::Vector2d xy = g.post(c, r);
+      const Eigen::Vector2d local = xy - p.center;
+      double h = p.base_elevation - slope * downhill.dot(local);
+      for (std::size_t k = 0; k < octaves.size(); ++k) {
+        const Octave& o = octaves[k];
+        h += o.amplitude * value_noise(tables[k], xy.x() * o.inv_wavelength + o.offset.x(),
+                                       xy.y() * o.inv_wavelength + o.offset.y());
+      }
+      if (p.dune_amplitude > 0.0) h += p.dune_amplitude * std::sin(dune_k * dune_dir.dot(local));
+      z[g.index(c, r)] = h;
+    }
+  }
+  return z;
+}
+
+// Craters: Poisson count (of the given mean), uniform centres, truncated power-law diameters by
+// inversion.
+std::vector<Crater> draw_craters(const GeneratorParams& p, const Grid& g, std::uint64_t seed,
+                                 double mean) {
+  engine::Rng crater_rng(engine::splitmix64_mix(seed ^ kCraterSalt));
+  const std::int64_t n_craters = poisson(crater_rng, mean);
+  const double tmin = std::pow(p.crater_min_diameter / p.crater_max_diameter, p.crater_sfd_slope);
+  std::vector<Crater> craters;
+  for (std::int64_t i = 0; i < n_craters; ++i) {
+    Crater cr;
+    const double cy = crater_rng.uniform(g.origin.y(), g.y_hi());  // y first, as the offsets
+    const double cx = crater_rng.uniform(g.origin.x(), g.x_hi());
+    cr.center = Eigen::Vector2d(cx, cy);
+    const double u = crater_rng.uniform();
+    // N(>=D)/N(>=Dmin) = (D/Dmin)^-b, truncated at Dmax: D = Dmin (1 - u (1 - tmin))^(-1/b).
+    cr.diameter =
+        p.crater_min_diameter * std::pow(1.0 - u * (1.0 - tmin), -1.0 / p.crater_sfd_slope);
+    const double fresh = 1.0 - p.crater_degradation * crater_rng.uniform();
+    cr.depth = fresh * p.crater_depth_ratio * cr.diameter;
+    cr.rim_height = fresh * p.crater_rim_ratio * cr.diameter;
+    craters.push_back(cr);
+  }
+  return craters;
+}
+
+// The posts within reach of centre: columns [*c0, *c1], rows [*r0, *r1].
+void posts_within(const Grid& g, const Eigen::Vector2d& centre, double reach, int* c0, int* c1,
+                  int* r0, int* r1) {
+  const Eigen::Vector2d& origin = g.origin;
+  *c0 = std::max(0, static_cast<int>(std::floor((centre.x() - reach - origin.x()) / g.res)));
+  *c1 =
+      std::min(g.cols - 1, static_cast<int>(std::ceil((centre.x() + reach - origin.x()) / g.res)));
+  *r0 = std::max(0, static_cast<int>(std::floor((centre.y() - reach - origin.y()) / g.res)));
+  *r1 =
+      std::min(g.rows - 1, static_cast<int>(std::ceil((centre.y() + reach - origin.y()) / g.res)));
+}
+
+void add_craters(const GeneratorParams& p, const Grid& g, const std::vector<Crater>& craters,
+                 std::vector<double>* z) {
+  for (const Crater& cr : craters) {
+    int c0 = 0;
+    int c1 = 0;
+    int r0 = 0;
+    int r1 = 0;
+    posts_within(g, cr.center, 0.5 * cr.diameter * p.crater_ejecta_extent, &c0, &c1, &r0, &r1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        const Eigen::Vector2d d = g.post(c, r) - cr.center;
+        (*z)[g.index(c, r)] += crater_profile(cr, p.crater_ejecta_extent, d.norm());
+      }
+    }
+  }
+}
+
+// Rocks: Poisson count, uniform positions, Golombek-Rapp diameters, standing on the ground.
+std::vector<Rock> draw_rocks(const GeneratorParams& p, const Grid& g, std::uint64_t seed,
+                             const Heightmap& ground) {
+  engine::Rng rock_rng(engine::splitmix64_mix(seed ^ kRockSalt));
+  const RockTable table = rock_table(p);
+  const std::int64_t n_rocks = poisson(rock_rng, table.cum.back() * p.size_x * p.size_y);
+  std::vector<Rock> rocks;
+  rocks.reserve(static_cast<std::size_t>(n_rocks));
+  for (std::int64_t i = 0; i < n_rocks; ++i) {
+    Rock rk;
+    const double ky = rock_rng.uniform(g.origin.y(), g.y_hi());  // y first, as the offsets
+    const double kx = rock_rng.uniform(g.origin.x(), g.x_hi());
+    rk.center = Eigen::Vector2d(kx, ky);
+    rk.diameter = sample_rock_diameter(table, rock_rng.uniform());
+    rk.height = p.rock_height_ratio * rk.diameter;
+    rk.base_z = ground.height_at(rk.center.x(), rk.center.y());
+    rocks.push_back(rk);
+  }
+  return rocks;
+}
+
+// Each rock a half-ellipsoid z = H sqrt(1 - (r / a)^2), a = D / 2, over the heights; the cell
+// nearest the centre always gets the rock top so that rocks smaller than a cell still show.
+void add_rocks(const Grid& g, const std::vector<Rock>& rocks, std::vector<float>* heights) {
+  std::vector<float>& hs = *heights;
+  for (const Rock& rk : rocks) {
+    const double a = 0.5 * rk.diameter;
+    int c0 = 0;
+    int c1 = 0;
+    int r0 = 0;
+    int r1 = 0;
+    posts_within(g, rk.center, a, &c0, &c1, &r0, &r1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        const double dist = (g.post(c, r) - rk.center).norm();
+        if (dist >= a) continue;
+        const double s = dist / a;
+        const double top = rk.base_z + rk.height * std::sqrt(1.0 - s * s);
+        hs[g.index(c, r)] = std::max(hs[g.index(c, r)], static_cast<float>(top));
+      }
+    }
+    const int cn = std::clamp(static_cast<int>(std::lround((rk.center.x() - g.origin.x()) / g.res)),
+                              0, g.cols - 1);
+    const int rn = std::clamp(static_cast<int>(std::lround((rk.center.y() - g.origin.y()) / g.res)),
+                              0, g.rows - 1);
+    float& cell = hs[g.index(cn, rn)];
+    cell = std::max(cell, static_cast<float>(rk.base_z + rk.height));
+  }
+}
+
 }  // namespace
 
 double rock_cumulative_area(double k, double d) {
@@ -228,168 +413,35 @@ double TerrainGenerator::expected_rock_count() const {
 
 Terrain TerrainGenerator::generate(std::uint64_t seed) const {
   const GeneratorParams& p = params_;
-  const int cols = static_cast<int>(std::llround(p.size_x / p.resolution)) + 1;
-  const int rows = static_cast<int>(std::llround(p.size_y / p.resolution)) + 1;
-  const Eigen::Vector2d origin =
-      p.center - 0.5 * Eigen::Vector2d((cols - 1) * p.resolution, (rows - 1) * p.resolution);
-  std::vector<double> z(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), 0.0);
-  auto at = [&](int c, int r) -> double& {
-    return z[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
-             static_cast<std::size_t>(c)];
-  };
+  Grid g;
+  g.cols = static_cast<int>(std::llround(p.size_x / p.resolution)) + 1;
+  g.rows = static_cast<int>(std::llround(p.size_y / p.resolution)) + 1;
+  g.origin =
+      p.center - 0.5 * Eigen::Vector2d((g.cols - 1) * p.resolution, (g.rows - 1) * p.resolution);
+  g.res = p.resolution;
 
   // 1. Base: fBm + regional plane + dunes.
-  engine::Rng noise_rng(engine::splitmix64_mix(seed ^ kNoiseSalt));
-  struct Octave {
-    std::uint64_t seed;
-    double inv_wavelength;
-    double amplitude;
-    Eigen::Vector2d offset;
-  };
-  std::vector<Octave> octaves;
-  double amp = p.fbm_amplitude;
-  double wl = p.fbm_wavelength;
-  for (int i = 0; i < p.fbm_octaves; ++i) {
-    Octave o{noise_rng.next_u64(), 1.0 / wl, amp, Eigen::Vector2d::Zero()};
-    // One draw per statement (DESIGN.md), y first: the order GCC used to pick for the arguments.
-    const double oy = noise_rng.uniform(0.0, 1024.0);
-    const double ox = noise_rng.uniform(0.0, 1024.0);
-    o.offset = Eigen::Vector2d(ox, oy);
-    octaves.push_back(o);
-    amp *= p.fbm_roughness;
-    wl *= 0.5;
-  }
-  std::vector<LatticeTable> tables;
-  tables.reserve(octaves.size());
-  const Eigen::Vector2d far = origin + Eigen::Vector2d(cols - 1, rows - 1) * p.resolution;
-  for (const Octave& o : octaves) {
-    tables.push_back(lattice_table(
-        o.seed, origin.x() * o.inv_wavelength + o.offset.x(),
-        far.x() * o.inv_wavelength + o.offset.x(), origin.y() * o.inv_wavelength + o.offset.y(),
-        far.y() * o.inv_wavelength + o.offset.y(), static_cast<std::int64_t>(cols) * rows));
-  }
-  const double slope = std::tan(p.slope_deg * kDegToRad);
-  // Downhill direction (clockwise from north) in ENU.
-  const Eigen::Vector2d downhill(std::sin(p.slope_azimuth_deg * kDegToRad),
-                                 std::cos(p.slope_azimuth_deg * kDegToRad));
-  const Eigen::Vector2d dune_dir(std::sin(p.dune_azimuth_deg * kDegToRad),
-                                 std::cos(p.dune_azimuth_deg * kDegToRad));
-  const double dune_k = 2.0 * std::numbers::pi / p.dune_wavelength;
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      const Eigen::Vector2d xy = origin + Eigen::Vector2d(c, r) * p.resolution;
-      const Eigen::Vector2d local = xy - p.center;
-      double h = p.base_elevation - slope * downhill.dot(local);
-      for (std::size_t k = 0; k < octaves.size(); ++k) {
-        const Octave& o = octaves[k];
-        h += o.amplitude * value_noise(tables[k], xy.x() * o.inv_wavelength + o.offset.x(),
-                                       xy.y() * o.inv_wavelength + o.offset.y());
-      }
-      if (p.dune_amplitude > 0.0) h += p.dune_amplitude * std::sin(dune_k * dune_dir.dot(local));
-      at(c, r) = h;
-    }
-  }
+  std::vector<double> z = base_heights(p, g, seed);
 
   Terrain out;
   out.crs = "local ENU (generated)";
   out.source = "generated(seed=" + std::to_string(seed) + ")";
 
-  // 2. Craters: Poisson count, uniform centres, truncated power-law diameters by inversion.
-  engine::Rng crater_rng(engine::splitmix64_mix(seed ^ kCraterSalt));
-  const std::int64_t n_craters = poisson(crater_rng, expected_crater_count());
-  const double lo = origin.x();
-  const double hi = origin.x() + (cols - 1) * p.resolution;
-  const double lo_y = origin.y();
-  const double hi_y = origin.y() + (rows - 1) * p.resolution;
-  const double tmin = std::pow(p.crater_min_diameter / p.crater_max_diameter, p.crater_sfd_slope);
-  for (std::int64_t i = 0; i < n_craters; ++i) {
-    Crater cr;
-    const double cy = crater_rng.uniform(lo_y, hi_y);  // y first, as the offsets above
-    const double cx = crater_rng.uniform(lo, hi);
-    cr.center = Eigen::Vector2d(cx, cy);
-    const double u = crater_rng.uniform();
-    // N(>=D)/N(>=Dmin) = (D/Dmin)^-b, truncated at Dmax: D = Dmin (1 - u (1 - tmin))^(-1/b).
-    cr.diameter =
-        p.crater_min_diameter * std::pow(1.0 - u * (1.0 - tmin), -1.0 / p.crater_sfd_slope);
-    const double fresh = 1.0 - p.crater_degradation * crater_rng.uniform();
-    cr.depth = fresh * p.crater_depth_ratio * cr.diameter;
-    cr.rim_height = fresh * p.crater_rim_ratio * cr.diameter;
-    out.craters.push_back(cr);
-  }
-  for (const Crater& cr : out.craters) {
-    const double reach = 0.5 * cr.diameter * p.crater_ejecta_extent;
-    const int c0 = std::max(
-        0, static_cast<int>(std::floor((cr.center.x() - reach - origin.x()) / p.resolution)));
-    const int c1 = std::min(
-        cols - 1, static_cast<int>(std::ceil((cr.center.x() + reach - origin.x()) / p.resolution)));
-    const int r0 = std::max(
-        0, static_cast<int>(std::floor((cr.center.y() - reach - origin.y()) / p.resolution)));
-    const int r1 = std::min(
-        rows - 1, static_cast<int>(std::ceil((cr.center.y() + reach - origin.y()) / p.resolution)));
-    for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) {
-        const Eigen::Vector2d d = origin + Eigen::Vector2d(c, r) * p.resolution - cr.center;
-        at(c, r) += crater_profile(cr, p.crater_ejecta_extent, d.norm());
-      }
-    }
-  }
+  // 2. Craters.
+  out.craters = draw_craters(p, g, seed, expected_crater_count());
+  add_craters(p, g, out.craters, &z);
 
   std::vector<float> heights(z.size());
   std::transform(z.begin(), z.end(), heights.begin(),
                  [](double v) { return static_cast<float>(v); });
-  Heightmap ground(cols, rows, p.resolution, origin, heights);
+  const Heightmap ground(g.cols, g.rows, p.resolution, g.origin, heights);
 
-  // 3. Rocks: Poisson count, uniform positions, Golombek-Rapp diameters; each a half-ellipsoid
-  // z = H sqrt(1 - (r / a)^2), a = D / 2, standing on the cratered surface. The cell nearest the
-  // centre always gets the rock top so that rocks smaller than a cell still show.
+  // 3. Rocks, standing on the cratered surface.
   if (p.rock_abundance > 0.0) {
-    engine::Rng rock_rng(engine::splitmix64_mix(seed ^ kRockSalt));
-    const RockTable table = rock_table(p);
-    const std::int64_t n_rocks = poisson(rock_rng, table.cum.back() * p.size_x * p.size_y);
-    out.rocks.reserve(static_cast<std::size_t>(n_rocks));
-    for (std::int64_t i = 0; i < n_rocks; ++i) {
-      Rock rk;
-      const double ky = rock_rng.uniform(lo_y, hi_y);  // y first, as the offsets above
-      const double kx = rock_rng.uniform(lo, hi);
-      rk.center = Eigen::Vector2d(kx, ky);
-      rk.diameter = sample_rock_diameter(table, rock_rng.uniform());
-      rk.height = p.rock_height_ratio * rk.diameter;
-      rk.base_z = ground.height_at(rk.center.x(), rk.center.y());
-      out.rocks.push_back(rk);
-    }
-    for (const Rock& rk : out.rocks) {
-      const double a = 0.5 * rk.diameter;
-      const int c0 = std::max(
-          0, static_cast<int>(std::floor((rk.center.x() - a - origin.x()) / p.resolution)));
-      const int c1 = std::min(
-          cols - 1, static_cast<int>(std::ceil((rk.center.x() + a - origin.x()) / p.resolution)));
-      const int r0 = std::max(
-          0, static_cast<int>(std::floor((rk.center.y() - a - origin.y()) / p.resolution)));
-      const int r1 = std::min(
-          rows - 1, static_cast<int>(std::ceil((rk.center.y() + a - origin.y()) / p.resolution)));
-      for (int r = r0; r <= r1; ++r) {
-        for (int c = c0; c <= c1; ++c) {
-          const double dist = (origin + Eigen::Vector2d(c, r) * p.resolution - rk.center).norm();
-          if (dist >= a) continue;
-          const double s = dist / a;
-          const double top = rk.base_z + rk.height * std::sqrt(1.0 - s * s);
-          heights[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
-                  static_cast<std::size_t>(c)] =
-              std::max(heights[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
-                               static_cast<std::size_t>(c)],
-                       static_cast<float>(top));
-        }
-      }
-      const int cn = std::clamp(
-          static_cast<int>(std::lround((rk.center.x() - origin.x()) / p.resolution)), 0, cols - 1);
-      const int rn = std::clamp(
-          static_cast<int>(std::lround((rk.center.y() - origin.y()) / p.resolution)), 0, rows - 1);
-      float& cell = heights[static_cast<std::size_t>(rn) * static_cast<std::size_t>(cols) +
-                            static_cast<std::size_t>(cn)];
-      cell = std::max(cell, static_cast<float>(rk.base_z + rk.height));
-    }
+    out.rocks = draw_rocks(p, g, seed, ground);
+    add_rocks(g, out.rocks, &heights);
   }
-  out.heightmap = Heightmap(cols, rows, p.resolution, origin, std::move(heights));
+  out.heightmap = Heightmap(g.cols, g.rows, p.resolution, g.origin, std::move(heights));
   return out;
 }
 
