@@ -123,6 +123,212 @@ int floor_clamp(double x, int lo, int hi) {
   return static_cast<int>(std::clamp(x, static_cast<double>(lo), static_cast<double>(hi)));
 }
 
+/// A ray's constants of the cell walk in a block (traverse's, for walk_block).
+struct CellWalk {
+  RayConsts rc;
+  const Heightmap* hm;
+  const float* cell_max;  // HeightmapRayCaster::cell_max_
+  int pc;                 // patch columns (the stride of cell_max)
+  double dx, dy;          // unit direction's x, y
+  double ix, iy, iz;      // 1 / the unit direction's components (infinity for a zero one)
+  double ox0, oy0;        // origin from the grid's corner [m]
+  double eps;             // slack of the max-height tests [m]
+  double cdtx, cdty;      // ray parameter across a cell's column, row
+  int sx, sy;             // column and row steps
+  int ex, ey;             // a column is left through its boundary i + ex, a row through j + ey
+  bool down;              // dz < 0
+};
+
+/// The walk's constants of the ray rc whose unit direction is (dx, dy, rc.dz), with the
+/// reciprocals ix, iy, iz of its components (infinity for a zero one).
+CellWalk cell_walk(const RayConsts& rc, const Heightmap& hm, const float* cell_max, double dx,
+                   double dy, double ix, double iy, double iz, double eps) {
+  CellWalk w;
+  w.rc = rc;
+  w.hm = &hm;
+  w.cell_max = cell_max;
+  w.pc = hm.cols() - 1;
+  w.dx = dx;
+  w.dy = dy;
+  w.ix = ix;
+  w.iy = iy;
+  w.iz = iz;
+  w.ox0 = rc.ox - rc.lox;
+  w.oy0 = rc.oy - rc.loy;
+  w.eps = eps;
+  w.cdtx = rc.res * std::abs(ix);
+  w.cdty = rc.res * std::abs(iy);
+  w.sx = dx > 0.0 ? 1 : -1;
+  w.sy = dy > 0.0 ? 1 : -1;
+  w.ex = dx > 0.0 ? 1 : 0;
+  w.ey = dy > 0.0 ? 1 : 0;
+  w.down = rc.dz < 0.0;
+  return w;
+}
+
+/// The cells of the block [c_lo, c_lo + c_n) x [r_lo, r_lo + r_n) along [ta, tb], whose max
+/// height is bmax: the first hit in *t_hit, or false. The ray is above all of them until it
+/// comes down to the block's max: start in the cell it is in then, from where it entered that
+/// cell.
+bool walk_block(const CellWalk& w, int c_lo, int c_n, int r_lo, int r_n, double ta, double tb,
+                double bmax, double* t_hit) {
+  const RayConsts& rc = w.rc;
+  const double res = rc.res;
+  const double ts = w.down ? std::max(ta, (bmax + w.eps - rc.oz) * w.iz) : ta;
+  const double tm = 0.5 * (ts + std::min(tb, ts + 1e-9 * res + 1e-12));
+  int i = floor_clamp((w.ox0 + tm * w.dx) * rc.inv_res, c_lo, c_lo + c_n - 1);
+  int j = floor_clamp((w.oy0 + tm * w.dy) * rc.inv_res, r_lo, r_lo + r_n - 1);
+  const double tx0 = (rc.lox + (i + 1 - w.ex) * res - rc.ox) * w.ix;  // entry of column i
+  const double ty0 = (rc.loy + (j + 1 - w.ey) * res - rc.oy) * w.iy;  // entry of row j
+  double tx = w.dx != 0.0 ? (rc.lox + (i + w.ex) * res - rc.ox) * w.ix : kInf;
+  double ty = w.dy != 0.0 ? (rc.loy + (j + w.ey) * res - rc.oy) * w.iy : kInf;
+  // Without a jump the cell is entered at ta exactly (ta can be the hit: a ray entering
+  // the grid below the surface); after one, the ray is above the surface there.
+  double ca = ta;
+  if (ts > ta) {
+    if (w.dx != 0.0) ca = std::max(ca, tx0);
+    if (w.dy != 0.0) ca = std::max(ca, ty0);
+    ca = std::min(ca, tb);
+  }
+  for (;;) {
+    const double cb = std::max(ca, std::min(std::min(tx, ty), tb));
+    const double zc = rc.oz + rc.dz * (w.down ? cb : ca);
+    if (!(zc > w.eps + w.cell_max[static_cast<std::size_t>(j) * static_cast<std::size_t>(w.pc) +
+                                  static_cast<std::size_t>(i)]) &&
+        solve_patch(*w.hm, i, j, ca, cb, rc, t_hit)) {
+      return true;
+    }
+    if (cb >= tb) return false;
+    ca = cb;
+    if (tx <= ty) {
+      i += w.sx;
+      tx += w.cdtx;
+      if (static_cast<unsigned>(i - c_lo) >= static_cast<unsigned>(c_n)) return false;
+    } else {
+      j += w.sy;
+      ty += w.cdty;
+      if (static_cast<unsigned>(j - r_lo) >= static_cast<unsigned>(r_n)) return false;
+    }
+  }
+}
+
+/// The origin's and the grid's constants of cast_batch's set-up pass.
+struct BatchConsts {
+  double lox, loy;          // grid corner [m]
+  double ox, oy;            // origin [m]
+  double ox0, oy0;          // origin from the grid corner [m]
+  double bs;                // block size [m]
+  double step_c1;           // 1e-9 * bs
+  double max_bi, max_bj;    // last block column, row
+  double slab_lo, slab_hi;  // Origin::slab_lo, slab_hi
+  double t_max;             // max range
+  double inv_block;         // 1 / bs
+};
+
+constexpr std::size_t kChunk = 64;  // even
+
+/// The set-ups of a chunk of rays, one array per quantity.
+struct ChunkSetUp {
+  alignas(16) double len[kChunk];
+  alignas(16) double ux[kChunk];  // unit direction
+  alignas(16) double uy[kChunk];
+  alignas(16) double uz[kChunk];
+  alignas(16) double ix[kChunk];  // its reciprocals, or infinity
+  alignas(16) double iy[kChunk];
+  alignas(16) double iz[kChunk];
+  alignas(16) double ta[kChunk];  // the parameter interval
+  alignas(16) double tb[kChunk];
+  alignas(16) double btxs[kChunk];  // BlockStart
+  alignas(16) double btys[kChunk];
+  int bi[kChunk];
+  int bj[kChunk];
+};
+
+/// clip_rel(slab_lo, slab_hi, dz, t0 = 0, t1 = max_range) of two rays into [*t0v, *t1v]; a zero
+/// dz gets [0, max_range], its slab test is decided in the second pass.
+void slab_pair(const BatchConsts& b, V2 dz, V2* t0v, V2* t1v) {
+  const V2 zero = {0.0, 0.0};
+  const V2 va = V2{b.slab_lo, b.slab_lo} / dz;
+  const V2 vb = V2{b.slab_hi, b.slab_hi} / dz;
+  const auto swap = va > vb;
+  const V2 a2 = swap ? vb : va;
+  const V2 b2 = swap ? va : vb;
+  const V2 tmax = {b.t_max, b.t_max};
+  const V2 v0 = zero < a2 ? a2 : zero;  // std::max(0.0, a2)
+  const V2 v1 = b2 < tmax ? b2 : tmax;  // std::min(t_max, b2)
+  *t0v = dz == zero ? zero : v0;
+  *t1v = dz == zero ? tmax : v1;
+}
+
+/// block_start() of rays k and k + 1, both lanes at once, into s.
+void block_start_pair(const BatchConsts& b, V2 t0v, V2 t1v, V2 dx, V2 dy, V2 vix, V2 viy,
+                      std::size_t k, ChunkSetUp* s) {
+  const V2 zero = {0.0, 0.0};
+  const V2 inf = {kInf, kInf};
+  const V2 near = (t0v + V2{b.step_c1, b.step_c1}) + V2{1e-12, 1e-12};
+  const V2 tm = V2{0.5, 0.5} * (t0v + (near < t1v ? near : t1v));
+  const V2 fx = (V2{b.ox0, b.ox0} + tm * dx) * V2{b.inv_block, b.inv_block};
+  const V2 fy = (V2{b.oy0, b.oy0} + tm * dy) * V2{b.inv_block, b.inv_block};
+  const V2 hx = {b.max_bi, b.max_bi};
+  const V2 hy = {b.max_bj, b.max_bj};
+  // std::clamp(f, 0, h) for every number; the NaN lane of a zero-length or non-finite
+  // direction (dropped below) becomes 0 too, so that the conversion is defined.
+  const V2 cx = fx >= zero ? (hx < fx ? hx : fx) : zero;
+  const V2 cy = fy >= zero ? (hy < fy ? hy : fy) : zero;
+  const V2L vbi = __builtin_convertvector(cx, V2L);  // truncation, as static_cast<int>
+  const V2L vbj = __builtin_convertvector(cy, V2L);
+  const V2L one = {1, 1};
+  const V2L nil = {0, 0};
+  const V2 ex = __builtin_convertvector(vbi + (dx > zero ? one : nil), V2);
+  const V2 ey = __builtin_convertvector(vbj + (dy > zero ? one : nil), V2);
+  const V2 vbs = {b.bs, b.bs};
+  const V2 btx = dx != zero ? ((V2{b.lox, b.lox} + ex * vbs) - V2{b.ox, b.ox}) * vix : inf;
+  const V2 bty = dy != zero ? ((V2{b.loy, b.loy} + ey * vbs) - V2{b.oy, b.oy}) * viy : inf;
+  s->bi[k] = static_cast<int>(vbi[0]);
+  s->bi[k + 1] = static_cast<int>(vbi[1]);
+  s->bj[k] = static_cast<int>(vbj[0]);
+  s->bj[k + 1] = static_cast<int>(vbj[1]);
+  store2(s->btxs + k, btx);
+  store2(s->btys + k, bty);
+}
+
+/// The set-ups of the m rays of dir, two at a time in GCC vector types (SSE2 / NEON lanes: the
+/// same IEEE operations as scalar code, so the same values). The divisions are done whatever
+/// their operands (a zero component gives an infinity or a NaN that the selects drop), where
+/// cast_from divides only when it uses the result. An odd last ray fills both lanes; the arrays
+/// have room for it.
+void set_up_chunk(const BatchConsts& b, const Eigen::Vector3d* dir, std::size_t m, ChunkSetUp* s) {
+  for (std::size_t k = 0; k < m; ++k)
+    s->len[k] = dir[k].norm();
+  for (std::size_t k = 0; k < m; k += 2) {
+    const std::size_t k1 = std::min(k + 1, m - 1);
+    const V2 x = {dir[k].x(), dir[k1].x()};
+    const V2 y = {dir[k].y(), dir[k1].y()};
+    const V2 z = {dir[k].z(), dir[k1].z()};
+    const V2 l = {s->len[k], s->len[k1]};
+    const V2 zero = {0.0, 0.0};
+    const V2 inf = {kInf, kInf};
+    const V2 dx = x / l;
+    const V2 dy = y / l;
+    const V2 dz = z / l;
+    const V2 vix = dx != zero ? l / x : inf;
+    const V2 viy = dy != zero ? l / y : inf;
+    const V2 viz = dz != zero ? l / z : inf;
+    store2(s->ux + k, dx);
+    store2(s->uy + k, dy);
+    store2(s->uz + k, dz);
+    store2(s->ix + k, vix);
+    store2(s->iy + k, viy);
+    store2(s->iz + k, viz);
+    V2 t0v;
+    V2 t1v;
+    slab_pair(b, dz, &t0v, &t1v);
+    store2(s->ta + k, t0v);
+    store2(s->tb + k, t1v);
+    block_start_pair(b, t0v, t1v, dx, dy, vix, viy, k, s);
+  }
+}
+
 }  // namespace
 
 HeightmapRayCaster::HeightmapRayCaster(const Heightmap& heightmap) : heightmap_(heightmap) {
@@ -204,122 +410,41 @@ void HeightmapRayCaster::cast_batch(const Eigen::Vector3d& origin,
   // cast_from — length, unit direction, reciprocals, the slab clip, the first block — in one
   // branch-free pass over a chunk of rays, two rays at a time, whose divisions overlap; then
   // the traversals. The same operations as cast_from, so the same hits (tested).
-  constexpr std::size_t kChunk = 64;  // even
-  alignas(16) double len[kChunk];
-  alignas(16) double ux[kChunk];
-  alignas(16) double uy[kChunk];
-  alignas(16) double uz[kChunk];
-  alignas(16) double ix[kChunk];
-  alignas(16) double iy[kChunk];
-  alignas(16) double iz[kChunk];
-  alignas(16) double ta[kChunk];
-  alignas(16) double tb[kChunk];
-  alignas(16) double btxs[kChunk];
-  alignas(16) double btys[kChunk];
-  int bi[kChunk];
-  int bj[kChunk];
   const Eigen::Vector2d lo = heightmap_.min_xy();
-  const double lox = lo.x();
-  const double loy = lo.y();
-  const double ox = origin.x();
-  const double oy = origin.y();
-  const double ox0 = ox - lox;
-  const double oy0 = oy - loy;
-  const double bs = kBlock * heightmap_.resolution();
-  const double step_c1 = 1e-9 * bs;
-  const auto max_bi = static_cast<double>(block_cols_ - 1);
-  const auto max_bj = static_cast<double>(block_rows_ - 1);
-  const double slab_lo = o.slab_lo;
-  const double slab_hi = o.slab_hi;
-  const double t_max = o.max_range;
+  BatchConsts b;
+  b.lox = lo.x();
+  b.loy = lo.y();
+  b.ox = origin.x();
+  b.oy = origin.y();
+  b.ox0 = b.ox - b.lox;
+  b.oy0 = b.oy - b.loy;
+  b.bs = kBlock * heightmap_.resolution();
+  b.step_c1 = 1e-9 * b.bs;
+  b.max_bi = static_cast<double>(block_cols_ - 1);
+  b.max_bj = static_cast<double>(block_rows_ - 1);
+  b.slab_lo = o.slab_lo;
+  b.slab_hi = o.slab_hi;
+  b.t_max = o.max_range;
+  b.inv_block = inv_block_;
+  ChunkSetUp s;
   for (std::size_t start = 0; start < directions.size(); start += kChunk) {
     const std::size_t m = std::min(kChunk, directions.size() - start);
-    const Eigen::Vector3d* dir = directions.data() + start;
-    for (std::size_t k = 0; k < m; ++k)
-      len[k] = dir[k].norm();
-    // Two rays at a time in GCC vector types (SSE2 / NEON lanes: the same IEEE operations as
-    // scalar code, so the same values). The divisions are done whatever their operands (a zero
-    // component gives an infinity or a NaN that the selects drop), where cast_from divides only
-    // when it uses the result. An odd last ray fills both lanes; the arrays have room for it.
-    for (std::size_t k = 0; k < m; k += 2) {
-      const std::size_t k1 = std::min(k + 1, m - 1);
-      const V2 x = {dir[k].x(), dir[k1].x()};
-      const V2 y = {dir[k].y(), dir[k1].y()};
-      const V2 z = {dir[k].z(), dir[k1].z()};
-      const V2 l = {len[k], len[k1]};
-      const V2 zero = {0.0, 0.0};
-      const V2 inf = {kInf, kInf};
-      const V2 dx = x / l;
-      const V2 dy = y / l;
-      const V2 dz = z / l;
-      const V2 rx = l / x;
-      const V2 ry = l / y;
-      const V2 rz = l / z;
-      const V2 vix = dx != zero ? rx : inf;
-      const V2 viy = dy != zero ? ry : inf;
-      const V2 viz = dz != zero ? rz : inf;
-      // clip_rel(slab_lo, slab_hi, dz, 0, max_range); a zero dz is decided in the second pass.
-      const V2 va = V2{slab_lo, slab_lo} / dz;
-      const V2 vb = V2{slab_hi, slab_hi} / dz;
-      const auto swap = va > vb;
-      const V2 a2 = swap ? vb : va;
-      const V2 b2 = swap ? va : vb;
-      const V2 tmax = {t_max, t_max};
-      const V2 v0 = zero < a2 ? a2 : zero;  // std::max(0.0, a2)
-      const V2 v1 = b2 < tmax ? b2 : tmax;  // std::min(t_max, b2)
-      store2(ux + k, dx);
-      store2(uy + k, dy);
-      store2(uz + k, dz);
-      store2(ix + k, vix);
-      store2(iy + k, viy);
-      store2(iz + k, viz);
-      // A zero dz: the slab test is decided in the second pass, the interval is [0, max_range].
-      const V2 t0v = dz == zero ? zero : v0;
-      const V2 t1v = dz == zero ? tmax : v1;
-      store2(ta + k, t0v);
-      store2(tb + k, t1v);
-      // block_start(), both lanes at once.
-      const V2 near = (t0v + V2{step_c1, step_c1}) + V2{1e-12, 1e-12};
-      const V2 tm = V2{0.5, 0.5} * (t0v + (near < t1v ? near : t1v));
-      const V2 fx = (V2{ox0, ox0} + tm * dx) * V2{inv_block_, inv_block_};
-      const V2 fy = (V2{oy0, oy0} + tm * dy) * V2{inv_block_, inv_block_};
-      const V2 hx = {max_bi, max_bi};
-      const V2 hy = {max_bj, max_bj};
-      // std::clamp(f, 0, h) for every number; the NaN lane of a zero-length or non-finite
-      // direction (dropped below) becomes 0 too, so that the conversion is defined.
-      const V2 cx = fx >= zero ? (hx < fx ? hx : fx) : zero;
-      const V2 cy = fy >= zero ? (hy < fy ? hy : fy) : zero;
-      const V2L vbi = __builtin_convertvector(cx, V2L);  // truncation, as static_cast<int>
-      const V2L vbj = __builtin_convertvector(cy, V2L);
-      const V2L one = {1, 1};
-      const V2L nil = {0, 0};
-      const V2 ex = __builtin_convertvector(vbi + (dx > zero ? one : nil), V2);
-      const V2 ey = __builtin_convertvector(vbj + (dy > zero ? one : nil), V2);
-      const V2 vbs = {bs, bs};
-      const V2 btx = dx != zero ? ((V2{lox, lox} + ex * vbs) - V2{ox, ox}) * vix : inf;
-      const V2 bty = dy != zero ? ((V2{loy, loy} + ey * vbs) - V2{oy, oy}) * viy : inf;
-      bi[k] = static_cast<int>(vbi[0]);
-      bi[k + 1] = static_cast<int>(vbi[1]);
-      bj[k] = static_cast<int>(vbj[0]);
-      bj[k + 1] = static_cast<int>(vbj[1]);
-      store2(btxs + k, btx);
-      store2(btys + k, bty);
-    }
+    set_up_chunk(b, directions.data() + start, m, &s);
     for (std::size_t k = 0; k < m; ++k) {
-      const double l = len[k];
+      const double l = s.len[k];
       RayHit& out = hits[start + k];
       if (!(l > 0.0) || !std::isfinite(l)) {
         out = RayHit{};
         continue;
       }
-      const double t0 = ta[k];
-      const double t1 = tb[k];
-      if (uz[k] == 0.0 ? !(slab_lo <= 0.0 && slab_hi >= 0.0) : !(t0 <= t1)) {
+      const double t0 = s.ta[k];
+      const double t1 = s.tb[k];
+      if (s.uz[k] == 0.0 ? !(b.slab_lo <= 0.0 && b.slab_hi >= 0.0) : !(t0 <= t1)) {
         out = RayHit{};
         continue;
       }
-      out = traverse(o, Eigen::Vector3d(ux[k], uy[k], uz[k]), ix[k], iy[k], iz[k], t0, t1,
-                     BlockStart{bi[k], bj[k], btxs[k], btys[k]});
+      out = traverse(o, Eigen::Vector3d(s.ux[k], s.uy[k], s.uz[k]), s.ix[k], s.iy[k], s.iz[k], t0,
+                     t1, BlockStart{s.bi[k], s.bj[k], s.btxs[k], s.btys[k]});
     }
   }
 }
@@ -386,48 +511,33 @@ RayHit HeightmapRayCaster::traverse(const Origin& org, const Eigen::Vector3d& d,
   const Heightmap& hm = heightmap_;
   const double res = hm.resolution();
   const Eigen::Vector2d lo = hm.min_xy();
-  const double ox = origin.x();
-  const double oy = origin.y();
   const double oz = origin.z();
   const double dx = d.x();
   const double dy = d.y();
   const double dz = d.z();
   const double eps = eps_;
   const bool pow2 = pow2_res_;
-  const RayConsts rc{ox,
-                     oy,
-                     oz,
-                     dz,
-                     pow2 ? dx * inv_res_ : dx / res,
-                     pow2 ? dy * inv_res_ : dy / res,
-                     lo.x(),
-                     lo.y(),
-                     res,
-                     inv_res_,
-                     pow2};
-  const int pc = hm.cols() - 1;
+  // The unit direction's x, y over the cell size (RayConsts).
+  const double du = pow2 ? dx * inv_res_ : dx / res;
+  const double dv = pow2 ? dy * inv_res_ : dy / res;
+  const RayConsts rc{origin.x(), origin.y(), oz, dz, du, dv, lo.x(), lo.y(), res, inv_res_, pow2};
+  const CellWalk walk = cell_walk(rc, hm, cell_max_.data(), dx, dy, ix, iy, iz, eps);
+  const bool down = walk.down;
+  const int sx = walk.sx;
+  const int sy = walk.sy;
+  const int pc = walk.pc;
   const int pr = hm.rows() - 1;
   const int bc = block_cols_;
   const int br = block_rows_;
-  const int sx = dx > 0.0 ? 1 : -1;
-  const int sy = dy > 0.0 ? 1 : -1;
-  const int ex = dx > 0.0 ? 1 : 0;  // a column is left through its boundary i + ex
-  const int ey = dy > 0.0 ? 1 : 0;
-  const bool down = dz < 0.0;
   const double bs = kBlock * res;
-  const double cdtx = res * std::abs(ix);
-  const double cdty = res * std::abs(iy);
   const double bdtx = bs * std::abs(ix);
   const double bdty = bs * std::abs(iy);
-  const double ox0 = ox - lo.x();
-  const double oy0 = oy - lo.y();
 
   // Blocks along [t0, t1], from the start block_start() (or cast_batch's pass) found.
   int bi = start.bi;
   int bj = start.bj;
   double btx = start.btx;
   double bty = start.bty;
-  double tm = 0.0;
   double ta = t0;
   for (;;) {
     const double tb = std::max(ta, std::min(std::min(btx, bty), t1));
@@ -435,49 +545,13 @@ RayHit HeightmapRayCaster::traverse(const Origin& org, const Eigen::Vector3d& d,
     const double zb = oz + dz * (down ? tb : ta);
     const double bmax = block_max_[static_cast<std::size_t>(bj) * static_cast<std::size_t>(bc) +
                                    static_cast<std::size_t>(bi)];
+    double t_hit = 0.0;
     if (!(zb > eps + bmax)) {
-      // The cells of the block over [ta, tb]. The ray is above all of them until it comes down
-      // to the block's max: start in the cell it is in then, from where it entered that cell.
       const int c_lo = bi * kBlock;
-      const int c_n = std::min(kBlock, pc - c_lo);
       const int r_lo = bj * kBlock;
-      const int r_n = std::min(kBlock, pr - r_lo);
-      const double ts = down ? std::max(ta, (bmax + eps - oz) * iz) : ta;
-      tm = 0.5 * (ts + std::min(tb, ts + 1e-9 * res + 1e-12));
-      int i = floor_clamp((ox0 + tm * dx) * inv_res_, c_lo, c_lo + c_n - 1);
-      int j = floor_clamp((oy0 + tm * dy) * inv_res_, r_lo, r_lo + r_n - 1);
-      const double tx0 = (lo.x() + (i + 1 - ex) * res - ox) * ix;  // entry of column i
-      const double ty0 = (lo.y() + (j + 1 - ey) * res - oy) * iy;  // entry of row j
-      double tx = dx != 0.0 ? (lo.x() + (i + ex) * res - ox) * ix : kInf;
-      double ty = dy != 0.0 ? (lo.y() + (j + ey) * res - oy) * iy : kInf;
-      // Without a jump the cell is entered at ta exactly (ta can be the hit: a ray entering
-      // the grid below the surface); after one, the ray is above the surface there.
-      double ca = ta;
-      if (ts > ta) {
-        if (dx != 0.0) ca = std::max(ca, tx0);
-        if (dy != 0.0) ca = std::max(ca, ty0);
-        ca = std::min(ca, tb);
-      }
-      for (;;) {
-        const double cb = std::max(ca, std::min(std::min(tx, ty), tb));
-        const double zc = oz + dz * (down ? cb : ca);
-        double t_hit = 0.0;
-        if (!(zc > eps + cell_max_[static_cast<std::size_t>(j) * static_cast<std::size_t>(pc) +
-                                   static_cast<std::size_t>(i)]) &&
-            solve_patch(hm, i, j, ca, cb, rc, &t_hit)) {
-          return RayHit{origin + t_hit * d, t_hit, true};
-        }
-        if (cb >= tb) break;
-        ca = cb;
-        if (tx <= ty) {
-          i += sx;
-          tx += cdtx;
-          if (static_cast<unsigned>(i - c_lo) >= static_cast<unsigned>(c_n)) break;
-        } else {
-          j += sy;
-          ty += cdty;
-          if (static_cast<unsigned>(j - r_lo) >= static_cast<unsigned>(r_n)) break;
-        }
+      if (walk_block(walk, c_lo, std::min(kBlock, pc - c_lo), r_lo, std::min(kBlock, pr - r_lo), ta,
+                     tb, bmax, &t_hit)) {
+        return RayHit{origin + t_hit * d, t_hit, true};
       }
     }
     if (tb >= t1) return none;
