@@ -228,6 +228,11 @@ void HealthguardConfig::declare_parameters(ParameterServer* params) {
                   "floor of |commanded| in the relative rotor speed error [rad/s]");
   params->declare("healthguard.actuator.time_constant", c.actuator_time_constant, 0.0, 10.0,
                   "first-order motor lag the measured rotor speed is compared against [s]");
+  params->declare(
+      "healthguard.actuator.error_time_constant", c.actuator_error_time_constant, 0.0, 10.0,
+      "low-pass of each rotor's relative speed error before it is judged (0: none) [s]");
+  params->declare("healthguard.actuator.min_agl", c.actuator_min_agl, 0.0, 1000.0,
+                  "rotor speeds are not judged with the range finder below this height [m]");
   params->declare("healthguard.actuator.asymmetry_time_constant", c.asymmetry_time_constant, 0.0,
                   60.0, "low-pass of the rotor commands the asymmetry is computed on [s]");
   params->declare("healthguard.actuator.asymmetry_alternating_spin", c.asymmetry_alternating_spin,
@@ -263,6 +268,8 @@ HealthguardConfig HealthguardConfig::from_params(const ParameterServer& params) 
   c.battery_capacity_ah = params.get<double>("healthguard.battery.capacity_ah");
   c.actuator_min_command = params.get<double>("healthguard.actuator.min_command");
   c.actuator_time_constant = params.get<double>("healthguard.actuator.time_constant");
+  c.actuator_error_time_constant = params.get<double>("healthguard.actuator.error_time_constant");
+  c.actuator_min_agl = params.get<double>("healthguard.actuator.min_agl");
   c.asymmetry_time_constant = params.get<double>("healthguard.actuator.asymmetry_time_constant");
   c.asymmetry_settle_s = params.get<double>("healthguard.actuator.asymmetry_settle_s");
   c.asymmetry_alternating_spin =
@@ -298,6 +305,7 @@ void Healthguard::reset() {
   }
   detections_.clear();
   expected_speed_.fill(0.0);
+  speed_error_.fill(0.0);
   smoothed_command_.fill(0.0);
   have_smoothed_ = false;
   airborne_s_ = 0.0;
@@ -496,18 +504,33 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   for (int r = 0; r < n; ++r)
     fastest = std::max(fastest, tm.actuators.measured[static_cast<std::size_t>(r)]);
   constexpr double kCeilingBand = 0.02;  // within 2 % of the fastest rotor [-]
+  // The error is averaged over actuator.error_time_constant before it is judged: the
+  // telemetry samples a command the attitude loop changes many times between two samples, and
+  // the lag filter above, fed with those samples, differs from what the motor really followed
+  // by as much as the command moved; the difference averages out, a stopped motor does not.
+  const double tau_e = config_.actuator_error_time_constant;
+  const double beta = (tau_e <= 0.0 || dt <= 0.0) ? 1.0 : 1.0 - std::exp(-dt / tau_e);
+  // On the ground, or with the range finder within actuator.min_agl of it, the gear's contact
+  // drives the attitude loop into saturation before the land detector has said so: no rotor
+  // is judged there (the spin-up test of PreChecks judges them before a takeoff).
+  const bool near_ground = tm.landed == LandedState::kOnGround ||
+                           (tm.range.valid && tm.range.agl < config_.actuator_min_agl);
   double worst = 0.0;
   for (int r = 0; r < n; ++r) {
     const auto ri = static_cast<std::size_t>(r);
     expected_speed_[ri] += alpha * (tm.actuators.commanded[ri] - expected_speed_[ri]);
-    if (n > 1 && tm.actuators.measured[ri] >= (1.0 - kCeilingBand) * fastest) continue;
-    // Only a shortfall counts: a rotor that cannot reach its (lagged) command is losing thrust;
-    // one still turning faster than a falling command (spool-down at touchdown, a commanded
-    // deceleration) is not a failure.
+    // Signed: a rotor turning faster than a falling command (spool-down at touchdown, a
+    // commanded deceleration) offsets, down to -1, a sample that read it short.
     const double cmd = expected_speed_[ri];
-    const double err = std::max(0.0, cmd - tm.actuators.measured[ri]) /
-                       std::max(std::abs(cmd), config_.actuator_min_command);
-    worst = std::isnan(err) ? std::numeric_limits<double>::infinity() : std::max(worst, err);
+    const bool at_ceiling = n > 1 && tm.actuators.measured[ri] >= (1.0 - kCeilingBand) * fastest;
+    const double err =
+        at_ceiling ? 0.0
+                   : std::max(-1.0, (cmd - tm.actuators.measured[ri]) /
+                                        std::max(std::abs(cmd), config_.actuator_min_command));
+    speed_error_[ri] = near_ground ? 0.0 : speed_error_[ri] + beta * (err - speed_error_[ri]);
+    // Only a shortfall counts: a rotor that cannot reach its (lagged) command is losing thrust.
+    worst = std::isnan(speed_error_[ri]) ? std::numeric_limits<double>::infinity()
+                                         : std::max(worst, speed_error_[ri]);
   }
   update(MonitorId::kActuatorSpeedError, now, n > 0, worst, out);
   bool asym_valid = false;

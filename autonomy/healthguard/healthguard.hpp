@@ -30,8 +30,10 @@
 //   estimator.confidence     confidence below (invalid = 0)  StateEstimatorFailure
 //   estimator.innovation     normalised innovation above     StateEstimatorFailure
 //   actuator.speed_error     worst rotor shortfall (cmd-meas)/max(|cmd|, min_command) above,
-//                            rotors within 2 % of the fastest excused (a shared voltage
-//                            ceiling, not a failure)           ActuatorFailure
+//                            low-passed over actuator.error_time_constant, rotors within 2 %
+//                            of the fastest excused (a shared voltage ceiling, not a
+//                            failure), not judged on the ground or below actuator.min_agl
+//                                                              ActuatorFailure
 //   actuator.asymmetry       worst rotor's lagged command above the mean of the others,
 //                            relative, in the air (see below)  ActuatorFailure
 //   link.heartbeat_age       heartbeat age above (disconnected = +inf age)  LinkLost
@@ -144,6 +146,12 @@ struct HealthguardConfig {
   // command passed through a first-order lag of this time constant (0: the raw command), so a
   // healthy motor that is still spinning up is not an actuator failure [s].
   double actuator_time_constant = 0.0;
+  // Low-pass of each rotor's signed relative speed error before the shortfall is judged [s]:
+  // 10 telemetry samples at 20 Hz, so a command that changed between samples averages out.
+  double actuator_error_time_constant = 0.5;
+  // Below this range-finder height (and on the ground) rotor speeds are not judged: the gear's
+  // contact saturates the attitude loop before touchdown is detected [m].
+  double actuator_min_agl = 1.0;
   double asymmetry_time_constant = 2.0;  // low-pass of the rotor commands for asymmetry [s]
   double asymmetry_settle_s = 3.0;       // airborne this long before asymmetry counts [s]
   // Rotors alternate spin direction by index (the MSH hexacopter preset): each rotor is compared
@@ -244,6 +252,7 @@ class Healthguard {
   std::size_t alt_count_ = 0;                                // samples stored (<= kAltimeterSlots)
   std::size_t alt_head_ = 0;                                 // index of the newest sample
   std::array<double, config::kMaxRotors> expected_speed_{};  // lagged commands [rad/s]
+  std::array<double, config::kMaxRotors> speed_error_{};     // low-passed relative errors [-]
   std::array<double, config::kMaxRotors> smoothed_command_{};  // for asymmetry [rad/s]
   bool have_smoothed_ = false;
   std::optional<double> map_ground_z_;

@@ -227,12 +227,17 @@ TEST(SeededDefects, HealthguardDebounceZeroIsFalseAlarms) {
   v.name = "debounce_zero";
   for (const char* k :
        {"battery.soc_low", "battery.soc_critical", "battery.soc_emergency", "battery.voltage",
-        "battery.current", "estimator.sigma", "estimator.confidence", "estimator.innovation",
-        "actuator.speed_error", "actuator.asymmetry", "link.heartbeat_age", "altimeter.residual",
-        "altimeter.map_residual"}) {
+        "battery.current", "battery.soc_deficit", "estimator.sigma", "estimator.confidence",
+        "estimator.innovation", "actuator.speed_error", "actuator.asymmetry", "link.heartbeat_age",
+        "altimeter.residual", "altimeter.map_residual"}) {
     v.extra_params += std::string("    healthguard.") + k + ".debounce_s: 0\n";
   }
-  const std::vector<TrialOverrides> nominal(3);
+  // Plans of 12 waypoints in 330 m: a turn every 30 m, the heading changes that make the
+  // rotor commands differ for seconds (actuator.asymmetry's debounce is for those).
+  TrialOverrides turns;
+  turns.waypoints = 12;
+  turns.mission_length_m = 330.0;
+  const std::vector<TrialOverrides> nominal(3, turns);
   const auto [c, d] = control_and_defect(v, nominal);
   EXPECT_EQ(c.false_alarms, 0) << c.detail;
   EXPECT_EQ(c.unsafe, 0) << c.detail;

@@ -381,8 +381,9 @@ TEST(Healthguard, ActuatorRotorSlowdown) {
   });
   const auto a = named(ev, events::kActuatorFailure);
   ASSERT_EQ(a.size(), 1U);
-  // The error passes 0.2 at 50 rad/s down, t = 1.5 s; + 0.3 s debounce.
-  EXPECT_NEAR(static_cast<double>(a[0].stamp) / 1e9, 1.8, 0.02);
+  // The error 0.4 (t - 1) passes 0.2 at t = 1.5 s; low-passed over 0.5 s, 0.4 (s - 0.5 (1 -
+  // e^(-2 s))) passes it at s = 0.92 s, t = 1.92 s; + 0.3 s debounce.
+  EXPECT_NEAR(static_cast<double>(a[0].stamp) / 1e9, 2.22, 0.02);
   EXPECT_GT(a[0].measurement, 0.2);
   EXPECT_LT(a[0].measurement, 0.35);
 }
@@ -413,7 +414,9 @@ TEST(Healthguard, ActuatorLagOfAHealthyMotorIsNotAFailure) {
       tm->actuators.measured[i] = t < 1.0 ? 250.0 : 400.0 - 150.0 * std::exp(-(t - 1.0) / tau);
     }
   };
-  Healthguard raw;
+  HealthguardConfig unfiltered = HealthguardConfig::defaults();
+  unfiltered.actuator_error_time_constant = 0.0;
+  Healthguard raw(unfiltered);
   EXPECT_EQ(named(run(&raw, 3.0, slow_motor), events::kActuatorFailure).size(), 1U);
   HealthguardConfig slow = HealthguardConfig::defaults();
   slow.actuator_time_constant = 0.8;
@@ -428,6 +431,40 @@ TEST(Healthguard, ActuatorLagOfAHealthyMotorIsNotAFailure) {
   EXPECT_EQ(named(ev, events::kActuatorFailure).size(), 1U);
 }
 
+// The attitude loop swings a rotor's command between 0 and full speed faster than the telemetry
+// samples it (as it does fighting the ground before touchdown): a 52.5 ms square wave seen every
+// 50 ms reads as a slow beat, the samples high for a second while the healthy motor turns at
+// the mean. The lag filter fed with those samples is not what the motor followed, so the rotor
+// reads short for many samples in a row. Averaged over 0.5 s the difference is gone;
+// unfiltered it was an ActuatorFailure (5 false alarms in the shipped campaigns, at touchdown).
+TEST(Healthguard, ACommandChangingBetweenSamplesIsNoFailure) {
+  const auto fly = [](Healthguard* hg) {
+    std::vector<Event> out;
+    double cmd = 250.0;
+    double speed = 250.0;
+    const double alpha = 1.0 - std::exp(-0.0025 / 0.1);  // the motor, 0.1 s, at 400 Hz
+    for (int k = 0; k < 400 * 4; ++k) {
+      cmd = (k % 21) < 10 ? 320.0 : 0.0;  // 52.5 ms period
+      speed += alpha * (cmd - speed);
+      if (k % 20 != 0) continue;  // telemetry at 20 Hz
+      VehicleTelemetry tm = nominal();
+      tm.actuators.commanded[0] = cmd;
+      tm.actuators.measured[0] = speed;
+      const TimeNs now = static_cast<TimeNs>(k) * 2'500'000;
+      tm.stamp = now;
+      hg->step(now, tm, &out);
+    }
+    return named(out, events::kActuatorFailure);
+  };
+  HealthguardConfig cfg = HealthguardConfig::defaults();
+  cfg.actuator_time_constant = 0.1;
+  Healthguard averaged(cfg);
+  EXPECT_TRUE(fly(&averaged).empty());
+  cfg.actuator_error_time_constant = 0.0;
+  Healthguard sample_by_sample(cfg);
+  EXPECT_FALSE(fly(&sample_by_sample).empty());
+}
+
 TEST(Healthguard, ActuatorIdleRotorsOnTheGroundAreFine) {
   Healthguard hg;
   const auto ev = run(&hg, 2.0, [](double, VehicleTelemetry* tm) {
@@ -437,6 +474,22 @@ TEST(Healthguard, ActuatorIdleRotorsOnTheGroundAreFine) {
       m = 3.0;  // noise below min_command
   });
   EXPECT_TRUE(ev.empty());
+}
+
+// Within actuator.min_agl (1 m) of the ground the gear's contact saturates the attitude loop
+// before the land detector says "landed": a rotor reading short there is not judged. The same
+// rotor at 1.5 m is a failure.
+TEST(Healthguard, RotorsAreNotJudgedOnTheGear) {
+  const auto short_rotor = [](double agl) {
+    return [agl](double, VehicleTelemetry* tm) {
+      tm->range.agl = agl;
+      tm->actuators.measured[2] = 100.0;  // commanded 250
+    };
+  };
+  Healthguard on_gear;
+  EXPECT_TRUE(named(run(&on_gear, 3.0, short_rotor(0.4)), events::kActuatorFailure).empty());
+  Healthguard airborne;
+  EXPECT_EQ(named(run(&airborne, 3.0, short_rotor(1.5)), events::kActuatorFailure).size(), 1U);
 }
 
 TEST(Healthguard, LinkLostOnHeartbeatAgeAndDisconnect) {
