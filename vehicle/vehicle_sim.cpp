@@ -104,6 +104,19 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
       allow_rest_(config.allow_rest) {
   params_.validate(params_.name);
   ensure_ode_for_this_thread();
+  create_world();
+  const double lowest_foot = add_collision_shapes();
+  const Eigen::Vector3d p = place_at_start(config, lowest_foot);
+  contact_.in_contact = config.start_on_ground;
+  airborne_time_ = config.start_on_ground ? 0.0 : 1e9;
+
+  rho_ = mars_air(p.z() + params_.site_elevation).density;
+  fc_ = std::make_unique<FlightController>(params_, rho_);
+  read_truth();
+  estimator_.step(truth_, faults_);
+}
+
+void VehicleSim::create_world() {
   ode_ = std::make_unique<Ode>();
   Ode& o = *ode_;
   o.world = dWorldCreate();
@@ -121,8 +134,11 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
   dMassSetParameters(&m, params_.mass, 0, 0, 0, params_.inertia.x(), params_.inertia.y(),
                      params_.inertia.z(), 0, 0, 0);
   dBodySetMass(o.body, &m);
+}
 
+double VehicleSim::add_collision_shapes() {
   // Collision shapes: feet (spheres), the body box, and a thin disc per rotor.
+  Ode& o = *ode_;
   const auto& g = params_.gear;
   auto add_shape = [&](dGeomID geom, const Eigen::Vector3d& offset, GeomKind kind) {
     dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::intptr_t>(kind)));
@@ -154,14 +170,17 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
     o.ground_plane = dCreatePlane(o.space, 0.0, 0.0, 1.0, ground_z_);
     dGeomSetData(o.ground_plane, reinterpret_cast<void*>(static_cast<std::intptr_t>(kGround)));
   }
+  return lowest_foot;
+}
 
+Eigen::Vector3d VehicleSim::place_at_start(const VehicleSimConfig& config, double lowest_foot) {
   // Initial pose: resting on the feet, or where asked.
   Eigen::Vector3d p = config.start_p_W;
   if (config.start_on_ground) {
     double h = ground_z_;
     if (terrain_ != nullptr) {
       h = -1e300;
-      for (const auto& f : g.feet_B) {
+      for (const auto& f : params_.gear.feet_B) {
         const Eigen::Vector2d xy = p.head<2>() + Eigen::Rotation2Dd(config.start_yaw) * f.head<2>();
         h = std::max(h, terrain_->surface_at(xy.x(), xy.y()));
       }
@@ -173,16 +192,10 @@ VehicleSim::VehicleSim(const VehicleSimConfig& config)
     q = q * Eigen::AngleAxisd(config.start_pitch, Eigen::Vector3d::UnitY()) *
         Eigen::AngleAxisd(config.start_roll, Eigen::Vector3d::UnitX());
   }
-  dBodySetPosition(o.body, p.x(), p.y(), p.z());
+  dBodySetPosition(ode_->body, p.x(), p.y(), p.z());
   const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
-  dBodySetQuaternion(o.body, dq);
-  contact_.in_contact = config.start_on_ground;
-  airborne_time_ = config.start_on_ground ? 0.0 : 1e9;
-
-  rho_ = mars_air(p.z() + params_.site_elevation).density;
-  fc_ = std::make_unique<FlightController>(params_, rho_);
-  read_truth();
-  estimator_.step(truth_, faults_);
+  dBodySetQuaternion(ode_->body, dq);
+  return p;
 }
 
 VehicleSim::~VehicleSim() = default;

@@ -135,6 +135,11 @@ class VehicleSim {
 
  private:
   struct Ode;
+  // Construction: the ODE world and body, the collision shapes (returns the lowest foot's
+  // height in the body frame [m]), and the start pose (returns the start position).
+  void create_world();
+  double add_collision_shapes();
+  Eigen::Vector3d place_at_start(const VehicleSimConfig& config, double lowest_foot);
   void apply_forces(double dt);
   /// Places the (body-less) collision shapes where the body's pose puts them.
   void pose_geoms();
