@@ -133,6 +133,19 @@ struct Factory::Impl {
   [[nodiscard]] TreeNode* build_subtree(const XMLElement* e, const TreeDef& def,
                                         const std::shared_ptr<Blackboard>& bb,
                                         const std::string& parent_path, Build& b) const;
+  /// The NodeConfig every node built from `e` starts with (it takes the next uid).
+  [[nodiscard]] static NodeConfig node_config(const XMLElement* e, const TreeDef& def,
+                                              const std::shared_ptr<Blackboard>& bb,
+                                              const std::string& registration_id,
+                                              const std::string& path, Build& b);
+  /// The builder of `reg`, or the one a substitution rule puts in its place (which also
+  /// replaces config->outcomes).
+  [[nodiscard]] const NodeBuilder* pick_builder(const XMLElement* e, const TreeDef& def,
+                                                const Registration& reg, const std::string& id,
+                                                const std::string& name, NodeConfig* config) const;
+  void build_children(const XMLElement* e, const TreeDef& def,
+                      const std::shared_ptr<Blackboard>& bb, const std::string& id,
+                      const std::string& path, TreeNode* parent, Build& b) const;
   void bind_ports(const XMLElement* e, const TreeDef& def, const NodeManifest& m,
                   const std::string& id, const std::shared_ptr<Blackboard>& bb,
                   NodeConfig* config) const;
@@ -307,15 +320,7 @@ TreeNode* Factory::Impl::build_subtree(const XMLElement* e, const TreeDef& def,
   }
   const char* name_attr = e->Attribute("name");
   const std::string name = name_attr != nullptr ? name_attr : sid;
-  NodeConfig config;
-  config.blackboard = scope;
-  config.uid = b.next_uid++;
-  config.registration_id = "SubTree";
-  config.path = parent_path + "/" + name;
-  config.tree_id = def.id;
-  config.file = def.file;
-  config.line = e->GetLineNum();
-  config.context = b.parts.context.get();
+  NodeConfig config = node_config(e, def, scope, "SubTree", parent_path + "/" + name, b);
   auto node = std::make_unique<SubTreeNode>(name, config);
   node->set_subtree_id(sid);
   SubTreeNode* raw = node.get();
@@ -327,30 +332,26 @@ TreeNode* Factory::Impl::build_subtree(const XMLElement* e, const TreeDef& def,
   return raw;
 }
 
-TreeNode* Factory::Impl::build_node(const XMLElement* e, const TreeDef& def,
-                                    const std::shared_ptr<Blackboard>& bb,
-                                    const std::string& parent_path, Build& b) const {
-  const std::string tag = e->Name();
-  if (tag == "SubTree") return build_subtree(e, def, bb, parent_path, b);
-  std::string id = tag;
-  const auto explicit_cat = explicit_category(tag);
-  if (explicit_cat) {
-    const char* idattr = e->Attribute("ID");
-    if (idattr == nullptr) error_at(def.file, e, "<" + tag + "> needs an ID attribute");
-    id = idattr;
-  }
-  const auto reg_it = registry.find(id);
-  if (reg_it == registry.end() || reg_it->second.manifest.category == NodeCategory::kSubTree) {
-    error_at(def.file, e, "unknown node ID '" + id + "'");
-  }
-  const Registration& reg = reg_it->second;
-  const NodeManifest& m = reg.manifest;
-  if (explicit_cat && *explicit_cat != m.category) {
-    error_at(def.file, e,
-             "node '" + id + "' is registered as " + std::string(to_string(m.category)) + ", not " +
-                 tag);
-  }
-  const int n = count_children(e);
+NodeConfig Factory::Impl::node_config(const XMLElement* e, const TreeDef& def,
+                                      const std::shared_ptr<Blackboard>& bb,
+                                      const std::string& registration_id, const std::string& path,
+                                      Build& b) {
+  NodeConfig config;
+  config.blackboard = bb;
+  config.uid = b.next_uid++;
+  config.registration_id = registration_id;
+  config.path = path;
+  config.tree_id = def.id;
+  config.file = def.file;
+  config.line = e->GetLineNum();
+  config.context = b.parts.context.get();
+  return config;
+}
+
+namespace {
+/// The number of children `e` has must suit the node's category and manifest.
+void check_child_count(const XMLElement* e, const TreeDef& def, const std::string& id,
+                       const NodeManifest& m, int n) {
   switch (m.category) {
     case NodeCategory::kAction:
     case NodeCategory::kCondition:
@@ -377,56 +378,80 @@ TreeNode* Factory::Impl::build_node(const XMLElement* e, const TreeDef& def,
              "node '" + id + "' must have " + std::to_string(m.min_children) + " to " +
                  std::to_string(m.max_children) + " children, has " + std::to_string(n));
   }
+}
+}  // namespace
+
+const NodeBuilder* Factory::Impl::pick_builder(const XMLElement* e, const TreeDef& def,
+                                               const Registration& reg, const std::string& id,
+                                               const std::string& name, NodeConfig* config) const {
+  const Rule* r = find_rule(id, name, config->path);
+  if (r == nullptr) return &reg.builder;
+  if (r->replacement_id.empty()) return &r->builder;
+  const auto rep = registry.find(r->replacement_id);
+  if (rep == registry.end()) {
+    error_at(
+        def.file, e,
+        "substitution rule '" + r->pattern + "' names unknown node ID '" + r->replacement_id + "'");
+  }
+  config->outcomes = rep->second.manifest.outcomes;
+  return &rep->second.builder;
+}
+
+void Factory::Impl::build_children(const XMLElement* e, const TreeDef& def,
+                                   const std::shared_ptr<Blackboard>& bb, const std::string& id,
+                                   const std::string& path, TreeNode* parent, Build& b) const {
+  auto* control = dynamic_cast<ControlNode*>(parent);
+  auto* decorator = dynamic_cast<DecoratorNode*>(parent);
+  if (control == nullptr && decorator == nullptr) {
+    error_at(def.file, e, "node '" + id + "' was built as a leaf but has children");
+  }
+  for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    TreeNode* child = build_node(c, def, bb, path, b);
+    if (control != nullptr) {
+      control->add_child(child);
+    } else {
+      decorator->set_child(child);
+    }
+  }
+}
+
+TreeNode* Factory::Impl::build_node(const XMLElement* e, const TreeDef& def,
+                                    const std::shared_ptr<Blackboard>& bb,
+                                    const std::string& parent_path, Build& b) const {
+  const std::string tag = e->Name();
+  if (tag == "SubTree") return build_subtree(e, def, bb, parent_path, b);
+  std::string id = tag;
+  const auto explicit_cat = explicit_category(tag);
+  if (explicit_cat) {
+    const char* idattr = e->Attribute("ID");
+    if (idattr == nullptr) error_at(def.file, e, "<" + tag + "> needs an ID attribute");
+    id = idattr;
+  }
+  const auto reg_it = registry.find(id);
+  if (reg_it == registry.end() || reg_it->second.manifest.category == NodeCategory::kSubTree) {
+    error_at(def.file, e, "unknown node ID '" + id + "'");
+  }
+  const Registration& reg = reg_it->second;
+  const NodeManifest& m = reg.manifest;
+  if (explicit_cat && *explicit_cat != m.category) {
+    error_at(def.file, e,
+             "node '" + id + "' is registered as " + std::string(to_string(m.category)) + ", not " +
+                 tag);
+  }
+  const int n = count_children(e);
+  check_child_count(e, def, id, m, n);
   const char* name_attr = e->Attribute("name");
   const std::string name = name_attr != nullptr ? name_attr : id;
 
-  NodeConfig config;
-  config.blackboard = bb;
-  config.uid = b.next_uid++;
-  config.registration_id = id;
-  config.path = parent_path + "/" + name;
-  config.tree_id = def.id;
-  config.file = def.file;
-  config.line = e->GetLineNum();
-  config.context = b.parts.context.get();
+  NodeConfig config = node_config(e, def, bb, id, parent_path + "/" + name, b);
   config.outcomes = m.outcomes;
   bind_ports(e, def, m, id, bb, &config);
-
-  const NodeBuilder* builder = &reg.builder;
-  if (const Rule* r = find_rule(id, name, config.path)) {
-    if (r->replacement_id.empty()) {
-      builder = &r->builder;
-    } else {
-      const auto rep = registry.find(r->replacement_id);
-      if (rep == registry.end()) {
-        error_at(def.file, e,
-                 "substitution rule '" + r->pattern + "' names unknown node ID '" +
-                     r->replacement_id + "'");
-      }
-      builder = &rep->second.builder;
-      config.outcomes = rep->second.manifest.outcomes;
-    }
-  }
+  const NodeBuilder* builder = pick_builder(e, def, reg, id, name, &config);
   std::unique_ptr<TreeNode> node = (*builder)(name, config);
   if (!node) error_at(def.file, e, "the builder of '" + id + "' returned no node");
   TreeNode* raw = node.get();
   b.parts.owned.push_back(std::move(node));
-
-  if (n > 0) {
-    auto* control = dynamic_cast<ControlNode*>(raw);
-    auto* decorator = dynamic_cast<DecoratorNode*>(raw);
-    if (control == nullptr && decorator == nullptr) {
-      error_at(def.file, e, "node '" + id + "' was built as a leaf but has children");
-    }
-    for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
-      TreeNode* child = build_node(c, def, bb, config.path, b);
-      if (control != nullptr) {
-        control->add_child(child);
-      } else {
-        decorator->set_child(child);
-      }
-    }
-  }
+  if (n > 0) build_children(e, def, bb, id, config.path, raw, b);
   return raw;
 }
 
@@ -554,7 +579,9 @@ void Factory::register_behavior_tree_from_file(const std::filesystem::path& file
   impl_->loaded_files.emplace(canonical, main_tree_);
 }
 
-void Factory::register_behavior_tree_from_text(std::string_view xml, const std::string& name) {
+namespace {
+/// Parses `xml` (named `name` in errors) and checks its document element, <root>.
+std::unique_ptr<XMLDocument> parse_document(std::string_view xml, const std::string& name) {
   auto doc = std::make_unique<XMLDocument>();
   if (doc->Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     // ErrorStr(): "Error=<ID> ErrorID=<n> (0x..) Line number=<l>: <detail>"; keep the detail.
@@ -577,8 +604,13 @@ void Factory::register_behavior_tree_from_text(std::string_view xml, const std::
     error_at(name, root,
              "unsupported BTCPP_format \"" + std::string(fmt) + "\" (only \"4\" is supported)");
   }
-  std::vector<TreeDef> defs;
-  std::vector<std::filesystem::path> includes;
+  return doc;
+}
+
+/// The children of <root>: its <BehaviorTree>s into `defs`, the files it includes into
+/// `includes` (relative to the document's directory).
+void read_root(const XMLElement* root, const std::string& name, std::vector<TreeDef>* defs,
+               std::vector<std::filesystem::path>* includes) {
   for (const XMLElement* c = root->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
     const std::string_view tag = c->Name();
     if (tag == "TreeNodesModel") continue;  // Groot2's node palette: not needed to build
@@ -587,7 +619,7 @@ void Factory::register_behavior_tree_from_text(std::string_view xml, const std::
       if (path == nullptr) error_at(name, c, "<include> needs a path attribute");
       std::filesystem::path p(path);
       if (p.is_relative()) p = std::filesystem::path(name).parent_path() / p;
-      includes.push_back(p);
+      includes->push_back(p);
       continue;
     }
     if (tag != "BehaviorTree") {
@@ -595,7 +627,7 @@ void Factory::register_behavior_tree_from_text(std::string_view xml, const std::
     }
     const char* id = c->Attribute("ID");
     if (id == nullptr || *id == '\0') error_at(name, c, "<BehaviorTree> needs an ID attribute");
-    for (const TreeDef& d : defs) {
+    for (const TreeDef& d : *defs) {
       if (d.id == id) {
         error_at(name, c,
                  "BehaviorTree '" + std::string(id) + "' is defined twice (first at line " +
@@ -607,8 +639,17 @@ void Factory::register_behavior_tree_from_text(std::string_view xml, const std::
                "<BehaviorTree ID=\"" + std::string(id) + "\"> must have exactly 1 child, has " +
                    std::to_string(n));
     }
-    defs.push_back(TreeDef{id, name, c});
+    defs->push_back(TreeDef{id, name, c});
   }
+}
+}  // namespace
+
+void Factory::register_behavior_tree_from_text(std::string_view xml, const std::string& name) {
+  std::unique_ptr<XMLDocument> doc = parse_document(xml, name);
+  const XMLElement* root = doc->RootElement();
+  std::vector<TreeDef> defs;
+  std::vector<std::filesystem::path> includes;
+  read_root(root, name, &defs, &includes);
   for (const auto& p : includes)
     register_behavior_tree_from_file(p);
   for (const TreeDef& d : defs) {
