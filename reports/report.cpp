@@ -148,9 +148,10 @@ std::string jopt(const std::optional<double>& v, int decimals) {
 
 // ------------------------------------------------------------------------------ sections
 
-std::string section_summary(const CampaignData& d, const CampaignMetrics& m) {
+/// The summary's cards and its outcome badges.
+std::string summary_cards(const CampaignData& d, const CampaignMetrics& m) {
   const Summary& s = d.summary;
-  std::string h = "<section id=\"summary\"><h2>Campaign summary</h2><div class=\"cards\">";
+  std::string h = "<div class=\"cards\">";
   h += card("Trials", std::to_string(d.trials.size()), "card-trials");
   h += card("Campaign seed", s.seed.empty() ? "—" : s.seed, "card-seed");
   h += card("Threads", s.threads ? std::to_string(*s.threads) : "—", "card-threads");
@@ -164,27 +165,33 @@ std::string section_summary(const CampaignData& d, const CampaignMetrics& m) {
          "\" data-outcome=\"" + st.key + "\" data-count=\"" + std::to_string(n) + "\">" + st.label +
          " <b>" + std::to_string(n) + "</b></span>";
   }
-  h += "</div>";
-  // A strip showing the outcome mix.
-  if (!d.trials.empty()) {
-    h += "<svg class=\"outcome-strip\" id=\"outcome-strip\" viewBox=\"0 0 1000 14\" "
-         "preserveAspectRatio=\"none\" width=\"100%\" height=\"14\">";
-    double x = 0;
-    for (const auto& st : kOutcomeStyles) {
-      const auto n = static_cast<double>(m.count(st.key));
-      if (n == 0) continue;
-      const double w = 1000.0 * n / static_cast<double>(d.trials.size());
-      h += "<rect x=\"" + svg_num(x) + "\" y=\"0\" width=\"" + svg_num(w) +
-           "\" height=\"14\" fill=\"" + st.color + "\"><title>" + st.label + ": " +
-           fmt_fixed(n, 0) + "</title></rect>";
-      x += w;
-    }
-    h += "</svg>";
+  return h + "</div>";
+}
+
+/// A strip showing the outcome mix ("" without trials).
+std::string outcome_strip(const CampaignData& d, const CampaignMetrics& m) {
+  if (d.trials.empty()) return "";
+  std::string h =
+      "<svg class=\"outcome-strip\" id=\"outcome-strip\" viewBox=\"0 0 1000 14\" "
+      "preserveAspectRatio=\"none\" width=\"100%\" height=\"14\">";
+  double x = 0;
+  for (const auto& st : kOutcomeStyles) {
+    const auto n = static_cast<double>(m.count(st.key));
+    if (n == 0) continue;
+    const double w = 1000.0 * n / static_cast<double>(d.trials.size());
+    h += "<rect x=\"" + svg_num(x) + "\" y=\"0\" width=\"" + svg_num(w) +
+         "\" height=\"14\" fill=\"" + st.color + "\"><title>" + st.label + ": " + fmt_fixed(n, 0) +
+         "</title></rect>";
+    x += w;
   }
-  // The paper's claims, checked on this campaign.
+  return h + "</svg>";
+}
+
+/// The paper's claims, checked on this campaign.
+std::string claim_checks(const CampaignMetrics& m) {
   const std::int64_t transitions = m.transitions;
   const std::int64_t incorrect = m.incorrect_transitions;
-  h += "<ul class=\"checks\">";
+  std::string h = "<ul class=\"checks\">";
   h += check(
       incorrect == 0,
       "State transitions correct: " + std::to_string(transitions - incorrect) + " of " +
@@ -215,8 +222,13 @@ std::string section_summary(const CampaignData& d, const CampaignMetrics& m) {
   }
   h += check(m.failed() == 0, "Trials that errored or hung: " + std::to_string(m.failed()),
              "check-errors");
-  h += "</ul>";
-  // Consistency notes.
+  return h + "</ul>";
+}
+
+/// Where summary.json and the CSV files disagree, and summary.json's totals.
+std::string consistency_notes(const CampaignData& d, const CampaignMetrics& m) {
+  const Summary& s = d.summary;
+  std::string h;
   if (s.trials && *s.trials != static_cast<std::int64_t>(d.trials.size())) {
     h += "<p class=\"warn\">summary.json says " + std::to_string(*s.trials) +
          " trials, trials.csv has " + std::to_string(d.trials.size()) +
@@ -240,8 +252,12 @@ std::string section_summary(const CampaignData& d, const CampaignMetrics& m) {
       h += "<tr><th>" + esc(k) + "</th><td>" + esc(v) + "</td></tr>";
     h += "</table></details>";
   }
-  h += "</section>";
   return h;
+}
+
+std::string section_summary(const CampaignData& d, const CampaignMetrics& m) {
+  return "<section id=\"summary\"><h2>Campaign summary</h2>" + summary_cards(d, m) +
+         outcome_strip(d, m) + claim_checks(m) + consistency_notes(d, m) + "</section>";
 }
 
 /// A tiny stacked bar of an outcome mix (inline SVG, 64×8).
@@ -740,18 +756,10 @@ std::vector<std::size_t> decimate(std::size_t n, std::size_t max_points) {
 
 constexpr std::size_t kMaxSeriesPoints = 300;
 
-/// The embedded data for the per-trial views (compact JSON, built by hand for byte-stable
-/// number formatting).
-std::string trial_json(const CampaignData& d) {
-  std::map<std::int64_t, std::vector<const EventRow*>> events;
-  if (d.events)
-    for (const auto& e : *d.events)
-      events[e.trial].push_back(&e);
-  std::map<std::int64_t, std::vector<const TransitionRow*>> trans;
-  if (d.transitions)
-    for (const auto& t : *d.transitions)
-      trans[t.trial].push_back(&t);
-  std::string j = "{\"outcomes\":{";
+/// The per-trial views' constants: outcome styles, state order, terrain bounds, which CSV
+/// files there are, and the trials' order.
+std::string views_json(const CampaignData& d) {
+  std::string j = "\"outcomes\":{";
   for (std::size_t i = 0; i < std::size(kOutcomeStyles); ++i) {
     j += (i ? "," : "") + jstr(kOutcomeStyles[i].key) + ":[" + jstr(kOutcomeStyles[i].label) + "," +
          jstr(kOutcomeStyles[i].color) + "]";
@@ -771,62 +779,83 @@ std::string trial_json(const CampaignData& d) {
   j += ",\"order\":[";
   for (std::size_t i = 0; i < d.trials.size(); ++i)
     j += (i ? "," : "") + std::to_string(d.trials[i].index);
-  j += "],\"trials\":{";
+  return j + "]";
+}
+
+/// A trial's series, decimated, and its FSM state segments: ",\"s\":{...},\"seg\":[...],...".
+std::string series_json(const Series& s) {
+  const auto idx = decimate(s.t.size(), kMaxSeriesPoints);
+  auto arr = [&](const char* name, const std::vector<double>& v, int dec) {
+    std::string a = std::string(",\"") + name + "\":[";
+    for (std::size_t k = 0; k < idx.size(); ++k)
+      a += (k ? "," : "") + jnum(v[idx[k]], dec);
+    return a + "]";
+  };
+  std::string j = ",\"s\":{\"n\":" + std::to_string(s.t.size());
+  // Resolution well below a pixel of the views: 0.1 s, 0.1 m, 0.1% SoC.
+  j += arr("t", s.t, 1) + arr("x", s.x, 1) + arr("y", s.y, 1) + arr("ex", s.est_x, 1) +
+       arr("ey", s.est_y, 1) + arr("agl", s.agl, 1) + arr("soc", s.soc, 3) + "}";
+  // FSM state segments from the full-rate series (run-length encoded).
+  j += ",\"seg\":[";
+  std::string prev;
+  bool any = false;
+  for (std::size_t k = 0; k < s.t.size(); ++k) {
+    if (k == 0 || s.state[k] != prev) {
+      j += (any ? ",[" : "[") + jnum(s.t[k], 2) + "," + jstr(s.state[k]) + "]";
+      prev = s.state[k];
+      any = true;
+    }
+  }
+  return j + "],\"tend\":" + jnum(s.t.back(), 2);
+}
+
+/// One trial's object, its key included: "\"<index>\":{...}".
+std::string trial_entry_json(const CampaignData& d, const TrialRow& t,
+                             const std::vector<const EventRow*>& evs,
+                             const std::vector<const TransitionRow*>& trs) {
+  std::string j = "\"" + std::to_string(t.index) + "\":{\"outcome\":" + jstr(t.outcome);
+  j += ",\"lx\":" + jopt(t.landing_x, 2) + ",\"ly\":" + jopt(t.landing_y, 2);
+  j += ",\"ti\":" + jopt(t.injected_time_s, 2) + ",\"tf\":" + jopt(t.fault_onset_s, 2);
+  j += ",\"kv\":[";
+  bool first = true;
+  for (const auto& [k, v] : t.cells) {
+    if (v.empty()) continue;
+    j += (first ? "[" : ",[") + jstr(k) + "," + jstr(v) + "]";
+    first = false;
+  }
+  j += "]";
+  auto it = d.series.find(t.index);
+  if (it != d.series.end() && !it->second.t.empty()) j += series_json(it->second);
+  j += ",\"ev\":[";
+  for (std::size_t k = 0; k < evs.size(); ++k) {
+    const EventRow& e = *evs[k];
+    j += (k ? ",[" : "[") + jnum(e.time_s, 3) + "," + jstr(e.source) + "," + jstr(e.name) + "," +
+         jstr(e.state) + "," + jstr(e.detail) + "]";
+  }
+  j += "],\"tr\":[";
+  for (std::size_t k = 0; k < trs.size(); ++k) {
+    const TransitionRow& r = *trs[k];
+    j += (k ? ",[" : "[") + jnum(r.time_s, 3) + "," + jstr(r.from) + "," + jstr(r.to) + "," +
+         jstr(r.event) + "," + (r.correct ? "1" : "0") + "]";
+  }
+  return j + "]}";
+}
+
+/// The embedded data for the per-trial views (compact JSON, built by hand for byte-stable
+/// number formatting).
+std::string trial_json(const CampaignData& d) {
+  std::map<std::int64_t, std::vector<const EventRow*>> events;
+  if (d.events)
+    for (const auto& e : *d.events)
+      events[e.trial].push_back(&e);
+  std::map<std::int64_t, std::vector<const TransitionRow*>> trans;
+  if (d.transitions)
+    for (const auto& t : *d.transitions)
+      trans[t.trial].push_back(&t);
+  std::string j = "{" + views_json(d) + ",\"trials\":{";
   for (std::size_t i = 0; i < d.trials.size(); ++i) {
     const TrialRow& t = d.trials[i];
-    j += (i ? ",\"" : "\"") + std::to_string(t.index) + "\":{\"outcome\":" + jstr(t.outcome);
-    j += ",\"lx\":" + jopt(t.landing_x, 2) + ",\"ly\":" + jopt(t.landing_y, 2);
-    j += ",\"ti\":" + jopt(t.injected_time_s, 2) + ",\"tf\":" + jopt(t.fault_onset_s, 2);
-    j += ",\"kv\":[";
-    bool first = true;
-    for (const auto& [k, v] : t.cells) {
-      if (v.empty()) continue;
-      j += (first ? "[" : ",[") + jstr(k) + "," + jstr(v) + "]";
-      first = false;
-    }
-    j += "]";
-    auto it = d.series.find(t.index);
-    if (it != d.series.end() && !it->second.t.empty()) {
-      const Series& s = it->second;
-      const auto idx = decimate(s.t.size(), kMaxSeriesPoints);
-      auto arr = [&](const char* name, const std::vector<double>& v, int dec) {
-        std::string a = std::string(",\"") + name + "\":[";
-        for (std::size_t k = 0; k < idx.size(); ++k)
-          a += (k ? "," : "") + jnum(v[idx[k]], dec);
-        return a + "]";
-      };
-      j += ",\"s\":{\"n\":" + std::to_string(s.t.size());
-      // Resolution well below a pixel of the views: 0.1 s, 0.1 m, 0.1% SoC.
-      j += arr("t", s.t, 1) + arr("x", s.x, 1) + arr("y", s.y, 1) + arr("ex", s.est_x, 1) +
-           arr("ey", s.est_y, 1) + arr("agl", s.agl, 1) + arr("soc", s.soc, 3) + "}";
-      // FSM state segments from the full-rate series (run-length encoded).
-      j += ",\"seg\":[";
-      std::string prev;
-      bool any = false;
-      for (std::size_t k = 0; k < s.t.size(); ++k) {
-        if (k == 0 || s.state[k] != prev) {
-          j += (any ? ",[" : "[") + jnum(s.t[k], 2) + "," + jstr(s.state[k]) + "]";
-          prev = s.state[k];
-          any = true;
-        }
-      }
-      j += "],\"tend\":" + jnum(s.t.back(), 2);
-    }
-    j += ",\"ev\":[";
-    const auto& evs = events[t.index];
-    for (std::size_t k = 0; k < evs.size(); ++k) {
-      const EventRow& e = *evs[k];
-      j += (k ? ",[" : "[") + jnum(e.time_s, 3) + "," + jstr(e.source) + "," + jstr(e.name) + "," +
-           jstr(e.state) + "," + jstr(e.detail) + "]";
-    }
-    j += "],\"tr\":[";
-    const auto& trs = trans[t.index];
-    for (std::size_t k = 0; k < trs.size(); ++k) {
-      const TransitionRow& r = *trs[k];
-      j += (k ? ",[" : "[") + jnum(r.time_s, 3) + "," + jstr(r.from) + "," + jstr(r.to) + "," +
-           jstr(r.event) + "," + (r.correct ? "1" : "0") + "]";
-    }
-    j += "]}";
+    j += (i ? "," : "") + trial_entry_json(d, t, events[t.index], trans[t.index]);
   }
   j += "}}";
   return script_safe_json(j);
