@@ -71,6 +71,115 @@ std::vector<std::uint64_t> shard_indices(std::uint64_t trials, int shard, int sh
   return out;
 }
 
+namespace {
+
+// What run_trials' workers and its emitting thread share: the workers take the next position
+// in `indices`, run it and leave its record in `ready`; the emitting thread passes the records
+// on in order.
+class TrialPool {
+ public:
+  TrialPool(const CampaignSpec& spec, const std::vector<std::uint64_t>& indices,
+            const TrialFn& trial, const RunOptions& options, int threads)
+      : spec_(spec), indices_(indices), trial_(trial), options_(options), running_(threads) {}
+
+  // One worker thread's loop.
+  void work() {
+    for (;;) {
+      if (cancelled()) break;
+      const std::size_t pos = next_.fetch_add(1);
+      if (pos >= indices_.size()) break;
+      scenarios::TrialRecord rec = run(plan_trial(spec_, indices_[pos]));
+      if (options_.finish) {
+        try {
+          options_.finish(rec);
+        } catch (...) {
+          fail(std::current_exception());
+          cv_.notify_one();
+          break;
+        }
+      }
+      {
+        std::lock_guard lock(mu_);
+        ready_.emplace(pos, std::move(rec));
+      }
+      cv_.notify_one();
+    }
+    {
+      std::lock_guard lock(mu_);
+      --running_;
+    }
+    cv_.notify_one();
+  }
+
+  // Passes the records to `sink` in the order of `indices` until all are done, a failure, or a
+  // gap that no worker will fill (cancelled); returns how many it passed on.
+  std::size_t emit_in_order(const RecordSink& sink) {
+    Progress progress(options_.progress, indices_.size());
+    std::size_t emit = 0;
+    for (;;) {
+      std::unique_lock lock(mu_);
+      cv_.wait(lock, [&] { return ready_.count(emit) != 0 || running_ == 0 || failure_; });
+      if (failure_ || ready_.count(emit) == 0) break;  // failed, or all done and nothing in order
+      auto node = ready_.extract(emit);
+      lock.unlock();
+      progress.update(node.mapped(), emit + 1);
+      try {
+        sink(std::move(node.mapped()));
+      } catch (...) {
+        fail(std::current_exception());
+        break;
+      }
+      ++emit;
+    }
+    return emit;
+  }
+
+  // Call once the workers have stopped.
+  void rethrow_failure() const {
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+ private:
+  bool cancelled() const {
+    return failed_.load() || (options_.cancel != nullptr && options_.cancel->load());
+  }
+
+  void fail(std::exception_ptr e) {
+    std::lock_guard lock(mu_);
+    if (!failure_) failure_ = std::move(e);
+    failed_ = true;
+  }
+
+  // One trial; an exception becomes an error record.
+  scenarios::TrialRecord run(const TrialPlan& plan) const {
+    scenarios::TrialRecord rec;
+    const auto t0 = Clock::now();
+    try {
+      rec = trial_(plan);
+    } catch (const std::exception& e) {
+      rec = error_record(plan, e.what());
+    } catch (...) {
+      rec = error_record(plan, "unknown exception");
+    }
+    rec.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    return rec;
+  }
+
+  const CampaignSpec& spec_;
+  const std::vector<std::uint64_t>& indices_;
+  const TrialFn& trial_;
+  const RunOptions& options_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::map<std::size_t, scenarios::TrialRecord> ready_;  // position in `indices` -> record
+  std::atomic<std::size_t> next_{0};
+  int running_;                 // guarded by mu_
+  std::exception_ptr failure_;  // of a finish hook or the sink; guarded by mu_
+  std::atomic<bool> failed_{false};
+};
+
+}  // namespace
+
 RunStats run_trials(const CampaignSpec& spec, const std::vector<std::uint64_t>& indices,
                     const TrialFn& trial, const RecordSink& sink, const RunOptions& options) {
   const auto start = Clock::now();
@@ -80,88 +189,18 @@ RunStats run_trials(const CampaignSpec& spec, const std::vector<std::uint64_t>& 
   threads = std::max(
       1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(1, indices.size()))));
 
-  std::mutex mu;
-  std::condition_variable cv;
-  std::map<std::size_t, scenarios::TrialRecord> ready;  // position in `indices` -> record
-  std::atomic<std::size_t> next{0};
-  int running = threads;       // guarded by mu
-  std::exception_ptr failure;  // of a finish hook or the sink; guarded by mu
-  std::atomic<bool> failed{false};
-  auto cancelled = [&] {
-    return failed.load() || (options.cancel != nullptr && options.cancel->load());
-  };
-  auto fail = [&](std::exception_ptr e) {
-    std::lock_guard lock(mu);
-    if (!failure) failure = std::move(e);
-    failed = true;
-  };
-
-  auto worker = [&] {
-    for (;;) {
-      if (cancelled()) break;
-      const std::size_t pos = next.fetch_add(1);
-      if (pos >= indices.size()) break;
-      const TrialPlan plan = plan_trial(spec, indices[pos]);
-      scenarios::TrialRecord rec;
-      const auto t0 = Clock::now();
-      try {
-        rec = trial(plan);
-      } catch (const std::exception& e) {
-        rec = error_record(plan, e.what());
-      } catch (...) {
-        rec = error_record(plan, "unknown exception");
-      }
-      rec.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (options.finish) {
-        try {
-          options.finish(rec);
-        } catch (...) {
-          fail(std::current_exception());
-          cv.notify_one();
-          break;
-        }
-      }
-      {
-        std::lock_guard lock(mu);
-        ready.emplace(pos, std::move(rec));
-      }
-      cv.notify_one();
-    }
-    {
-      std::lock_guard lock(mu);
-      --running;
-    }
-    cv.notify_one();
-  };
-
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(threads));
+  TrialPool pool(spec, indices, trial, options, threads);
+  std::vector<std::thread> workers;
+  workers.reserve(static_cast<std::size_t>(threads));
   for (int i = 0; i < threads; ++i)
-    pool.emplace_back(worker);
-
+    workers.emplace_back([&pool] { pool.work(); });
   RunStats stats;
-  Progress progress(options.progress, indices.size());
-  std::size_t emit = 0;
-  for (;;) {
-    std::unique_lock lock(mu);
-    cv.wait(lock, [&] { return ready.count(emit) != 0 || running == 0 || failure; });
-    if (failure || ready.count(emit) == 0) break;  // failed, or all done and nothing in order
-    auto node = ready.extract(emit);
-    lock.unlock();
-    progress.update(node.mapped(), emit + 1);
-    try {
-      sink(std::move(node.mapped()));
-    } catch (...) {
-      fail(std::current_exception());
-      break;
-    }
-    ++stats.ran;
-    ++emit;
-  }
-  for (auto& t : pool)
+  const std::size_t emitted = pool.emit_in_order(sink);
+  for (auto& t : workers)
     t.join();
-  if (failure) std::rethrow_exception(failure);
-  stats.interrupted = emit < indices.size();
+  pool.rethrow_failure();
+  stats.ran = emitted;
+  stats.interrupted = emitted < indices.size();
   stats.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return stats;
 }
