@@ -33,39 +33,39 @@ struct TerrainOptions {
   terrain::HazardLimits limits;
 };
 
-int run_terrain(const TerrainOptions& o) {
-  if (o.dem.empty() == !o.generate)
-    throw BadInput("msh terrain: give exactly one of --dem FILE or --generate");
-  terrain::Terrain t;
-  std::string extra;
+/// Generates or imports the terrain; `extra` gets a line on the import ("" when generated).
+terrain::Terrain load_terrain(const TerrainOptions& o, std::string* extra) {
   try {
     if (o.generate) {
       terrain::GeneratorParams p;
       p.size_x = o.size;
       p.size_y = o.size;
       p.resolution = o.resolution > 0.0 ? o.resolution : 0.25;
-      t = terrain::TerrainGenerator(p).generate(o.seed);
-    } else {
-      terrain::DemImportOptions io;
-      io.resolution = o.resolution;
-      if (!o.crop.empty()) {
-        if (o.crop.size() != 4)
-          throw BadInput("msh terrain: --crop takes xmin,ymin,xmax,ymax (metres)");
-        io.crop = true;
-        io.roi_min = Eigen::Vector2d(o.crop[0], o.crop[1]);
-        io.roi_max = Eigen::Vector2d(o.crop[2], o.crop[3]);
-      }
-      terrain::DemInfo info;
-      t = terrain::DemImporter(io).import(o.dem, &info);
-      extra = "driver " + info.driver + ", source " + std::to_string(info.source_cols) + " x " +
-              std::to_string(info.source_rows) + " px, nodata cells filled " +
-              std::to_string(info.nodata_filled);
+      return terrain::TerrainGenerator(p).generate(o.seed);
     }
+    terrain::DemImportOptions io;
+    io.resolution = o.resolution;
+    if (!o.crop.empty()) {
+      if (o.crop.size() != 4)
+        throw BadInput("msh terrain: --crop takes xmin,ymin,xmax,ymax (metres)");
+      io.crop = true;
+      io.roi_min = Eigen::Vector2d(o.crop[0], o.crop[1]);
+      io.roi_max = Eigen::Vector2d(o.crop[2], o.crop[3]);
+    }
+    terrain::DemInfo info;
+    terrain::Terrain t = terrain::DemImporter(io).import(o.dem, &info);
+    *extra = "driver " + info.driver + ", source " + std::to_string(info.source_cols) + " x " +
+             std::to_string(info.source_rows) + " px, nodata cells filled " +
+             std::to_string(info.nodata_filled);
+    return t;
   } catch (const terrain::DemError& e) {
     throw BadInput(e.what());
   } catch (const std::invalid_argument& e) {
     throw BadInput(std::string("msh terrain: ") + e.what());
   }
+}
+
+void print_terrain(const terrain::Terrain& t, const std::string& extra, bool generated) {
   const terrain::Heightmap& hm = t.heightmap;
   const Eigen::Vector2d ext = hm.max_xy() - hm.min_xy();
   const Eigen::Vector2d zr = hm.height_range();
@@ -77,28 +77,13 @@ int run_terrain(const TerrainOptions& o) {
   std::printf("extent      %.2f m x %.2f m (x %.2f .. %.2f, y %.2f .. %.2f)\n", ext.x(), ext.y(),
               hm.min_xy().x(), hm.max_xy().x(), hm.min_xy().y(), hm.max_xy().y());
   std::printf("elevation   %.3f .. %.3f m (relief %.3f m)\n", zr.x(), zr.y(), zr.y() - zr.x());
-  if (o.generate)
+  if (generated)
     std::printf("features    %zu craters, %zu rocks\n", t.craters.size(), t.rocks.size());
+}
 
-  terrain::HazardMap hazard = [&] {
-    try {
-      return terrain::HazardMap(t, o.limits);
-    } catch (const std::invalid_argument& e) {
-      throw BadInput(std::string("msh terrain: ") + e.what());
-    }
-  }();
-  std::printf(
-      "safe        %.1f %% of cells (slope <= %.1f deg, roughness <= %.2f m, rocks <= %.2f m, "
-      "footprint r %.2f m)\n",
-      100.0 * hazard.safe_fraction(), o.limits.max_slope_deg, o.limits.max_roughness,
-      o.limits.clearance, o.limits.footprint_radius);
-
-  if (o.out.empty()) return kExitOk;
-  const std::filesystem::path dir(o.out);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec)
-    throw BadInput("msh terrain: cannot create --out directory " + o.out + ": " + ec.message());
+/// Writes terrain.bt (unless --no-octree) and the PNGs into `dir`.
+void write_terrain_files(const TerrainOptions& o, const terrain::Heightmap& hm,
+                         const terrain::HazardMap& hazard, const std::filesystem::path& dir) {
   if (!o.no_octree) {
     const terrain::OctreeParams op{o.voxel > 0.0 ? o.voxel : hm.resolution(), 1};
     bool cached = false;
@@ -119,6 +104,35 @@ int run_terrain(const TerrainOptions& o) {
   terrain::write_png(terrain::hazard_image(hazard), dir / "hazard.png");
   std::printf("images      %s, %s, %s\n", (dir / "hillshade.png").string().c_str(),
               (dir / "slope.png").string().c_str(), (dir / "hazard.png").string().c_str());
+}
+
+int run_terrain(const TerrainOptions& o) {
+  if (o.dem.empty() == !o.generate)
+    throw BadInput("msh terrain: give exactly one of --dem FILE or --generate");
+  std::string extra;
+  const terrain::Terrain t = load_terrain(o, &extra);
+  print_terrain(t, extra, o.generate);
+
+  terrain::HazardMap hazard = [&] {
+    try {
+      return terrain::HazardMap(t, o.limits);
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(std::string("msh terrain: ") + e.what());
+    }
+  }();
+  std::printf(
+      "safe        %.1f %% of cells (slope <= %.1f deg, roughness <= %.2f m, rocks <= %.2f m, "
+      "footprint r %.2f m)\n",
+      100.0 * hazard.safe_fraction(), o.limits.max_slope_deg, o.limits.max_roughness,
+      o.limits.clearance, o.limits.footprint_radius);
+
+  if (o.out.empty()) return kExitOk;
+  const std::filesystem::path dir(o.out);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    throw BadInput("msh terrain: cannot create --out directory " + o.out + ": " + ec.message());
+  write_terrain_files(o, t.heightmap, hazard, dir);
   return kExitOk;
 }
 
