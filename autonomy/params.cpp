@@ -5,21 +5,13 @@
 #include <set>
 #include <utility>
 
+#include "config/join_lines.hpp"
 #include "config/quote.hpp"
 #include "config/reader.hpp"
 
 namespace msh::autonomy {
 
 namespace {
-
-std::string join_lines(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const auto& l : lines) {
-    if (!out.empty()) out += '\n';
-    out += l;
-  }
-  return out;
-}
 
 bool valid_name(std::string_view name) {
   if (name.empty() || name.front() == '.' || name.back() == '.') return false;
@@ -156,7 +148,7 @@ const char* param_type_name(ParamType type) {
 }
 
 ParamError::ParamError(std::vector<std::string> errors)
-    : msh::config::InputError(join_lines(errors)), errors_(std::move(errors)) {}
+    : msh::config::InputError(config::join_lines(errors)), errors_(std::move(errors)) {}
 
 std::size_t ParameterServer::add(std::string_view name, ParamType type, ParamValue value,
                                  bool has_range, double min, double max, std::string_view doc) {

@@ -6,6 +6,7 @@
 #include "autonomy/mission/plan_format_msh.hpp"
 #include "autonomy/mission/plan_writer.hpp"
 #include "autonomy/mission/qgc_plan_import.hpp"
+#include "config/join_lines.hpp"
 #include "config/reader.hpp"
 
 namespace msh::autonomy {
@@ -13,15 +14,6 @@ namespace msh::autonomy {
 namespace {
 
 using plan_detail::PlanDocument;
-
-std::string join_lines(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const auto& l : lines) {
-    if (!out.empty()) out += '\n';
-    out += l;
-  }
-  return out;
-}
 
 std::string read_file(const std::string& path) {
   try {
@@ -34,7 +26,7 @@ std::string read_file(const std::string& path) {
 }  // namespace
 
 MissionError::MissionError(std::vector<std::string> errors)
-    : msh::config::InputError(join_lines(errors)), errors_(std::move(errors)) {}
+    : msh::config::InputError(config::join_lines(errors)), errors_(std::move(errors)) {}
 
 MissionPlan MissionParser::parse_yaml(std::string_view text, std::string_view source) {
   PlanDocument doc;
