@@ -313,65 +313,57 @@ void FlightController::update(const FcInputs& inputs) {
   control(dt);
 }
 
-void FlightController::control(double dt) {
-  const StateEstimate& e = in_.estimate;
-  const Eigen::Vector3d& p = e.p_W;
-  const Eigen::Vector3d& v = e.v_W;
-
-  // 1. Setpoints of this mode: which axes are position-controlled, and feed-forwards.
-  Eigen::Vector3d p_sp = hold_p_W_;
-  Eigen::Vector3d v_ff = Eigen::Vector3d::Zero();
-  bool pos_xy = true;
-  bool pos_z = true;
-  double yaw_sp = hold_yaw_;
-  double max_up = c_.max_vel_up;
+FlightController::ModeSetpoint FlightController::mode_setpoint() const {
+  ModeSetpoint sp{hold_p_W_, Eigen::Vector3d::Zero(), true, true, hold_yaw_, c_.max_vel_up};
   switch (mode_) {
     case FlightMode::kOffboard:
-      yaw_sp = offboard_sp_.yaw;
+      sp.yaw_sp = offboard_sp_.yaw;
       switch (offboard_sp_.type) {
         case Setpoint::Type::kPosition:
-          p_sp = offboard_sp_.p_W;
+          sp.p_sp = offboard_sp_.p_W;
           break;
         case Setpoint::Type::kVelocity:
-          pos_xy = pos_z = false;
-          v_ff = offboard_sp_.v_W;
+          sp.pos_xy = sp.pos_z = false;
+          sp.v_ff = offboard_sp_.v_W;
           break;
         case Setpoint::Type::kPositionXyVelocityZ:
-          p_sp = offboard_sp_.p_W;
-          pos_z = false;
-          v_ff.z() = offboard_sp_.v_W.z();
+          sp.p_sp = offboard_sp_.p_W;
+          sp.pos_z = false;
+          sp.v_ff.z() = offboard_sp_.v_W.z();
           break;
       }
       break;
     case FlightMode::kAutoLand:
-      pos_z = false;
-      v_ff.z() = -c_.land_speed;
+      sp.pos_z = false;
+      sp.v_ff.z() = -c_.land_speed;
       break;
     case FlightMode::kAutoTakeoff:
-      max_up = c_.takeoff_speed;
+      sp.max_up = c_.takeoff_speed;
       break;
     default:
       break;
   }
+  return sp;
+}
 
-  // 2. On the ground: idle until the setpoint asks to climb (PX4's takeoff handling); in
-  //    AUTO.LAND, cut to idle as soon as the land detector says maybe-landed.
-  if (land_.landed() || (mode_ == FlightMode::kAutoLand && land_.maybe_landed())) {
-    const bool climb = mode_ != FlightMode::kAutoLand &&
-                       ((pos_z && p_sp.z() > p.z() + 0.3) || (!pos_z && v_ff.z() > 0.2));
-    if (!climb) {
-      idle(true);
-      reset_integrators();
-      prev_v_ = v;
-      prev_omega_ = e.omega_B;
-      return;
-    }
-  }
+bool FlightController::idle_on_ground(const ModeSetpoint& sp) {
+  if (!land_.landed() && !(mode_ == FlightMode::kAutoLand && land_.maybe_landed())) return false;
+  const Eigen::Vector3d& p = in_.estimate.p_W;
+  const bool climb = mode_ != FlightMode::kAutoLand &&
+                     ((sp.pos_z && sp.p_sp.z() > p.z() + 0.3) || (!sp.pos_z && sp.v_ff.z() > 0.2));
+  if (climb) return false;
+  idle(true);
+  reset_integrators();
+  prev_v_ = in_.estimate.v_W;
+  prev_omega_ = in_.estimate.omega_B;
+  return true;
+}
 
-  // 3. Position P -> velocity setpoint, limited (MPC_XY_VEL_MAX, MPC_Z_VEL_MAX_UP/DN).
-  Eigen::Vector3d v_sp = v_ff;
-  if (pos_xy) v_sp.head<2>() += c_.pos_p_xy * (p_sp.head<2>() - p.head<2>());
-  if (pos_z) v_sp.z() += c_.pos_p_z * (p_sp.z() - p.z());
+Eigen::Vector3d FlightController::velocity_setpoint(const ModeSetpoint& sp) {
+  const Eigen::Vector3d& p = in_.estimate.p_W;
+  Eigen::Vector3d v_sp = sp.v_ff;
+  if (sp.pos_xy) v_sp.head<2>() += c_.pos_p_xy * (sp.p_sp.head<2>() - p.head<2>());
+  if (sp.pos_z) v_sp.z() += c_.pos_p_z * (sp.p_sp.z() - p.z());
   // Braking-distance limit: never ask for more speed than the tilt-limited deceleration can
   // stop within the remaining distance (half the available acceleration, for margin). PX4
   // gets the same effect from its jerk-limited trajectory generator.
@@ -383,16 +375,18 @@ void FlightController::control(double dt) {
   }
   const double a_xy_max = kMarsGravity * tan_max_tilt_;
   double vxy_max = c_.max_vel_xy;
-  if (pos_xy) {
-    const double dist = (p_sp.head<2>() - p.head<2>()).norm();
-    vxy_max = std::min(vxy_max, std::sqrt(2.0 * 0.5 * a_xy_max * dist) + v_ff.head<2>().norm());
+  if (sp.pos_xy) {
+    const double dist = (sp.p_sp.head<2>() - p.head<2>()).norm();
+    vxy_max = std::min(vxy_max, std::sqrt(2.0 * 0.5 * a_xy_max * dist) + sp.v_ff.head<2>().norm());
   }
   const double vxy = v_sp.head<2>().norm();
   if (vxy > vxy_max) v_sp.head<2>() *= vxy_max / vxy;
-  v_sp.z() = std::clamp(v_sp.z(), -c_.max_vel_down, max_up);
+  v_sp.z() = std::clamp(v_sp.z(), -c_.max_vel_down, sp.max_up);
+  return v_sp;
+}
 
-  // 4. Velocity PID -> acceleration setpoint; integrator clamped (anti-windup).
-  const Eigen::Vector3d ev = v_sp - v;
+Eigen::Vector3d FlightController::acceleration_setpoint(const Eigen::Vector3d& ev, double dt) {
+  const Eigen::Vector3d& v = in_.estimate.v_W;
   // Velocity derivative through a first-order low-pass at MPC_VELD_LP = 5 Hz (PX4's default):
   // differentiating the estimate's velocity noise at the 200 Hz loop rate otherwise makes the
   // acceleration setpoint, the attitude and the rotor commands chatter end to end.
@@ -411,8 +405,11 @@ void FlightController::control(double dt) {
   Eigen::Vector3d a_sp;
   a_sp.head<2>() = c_.vel_p_xy * ev.head<2>() + vel_int_.head<2>() - c_.vel_d_xy * dv.head<2>();
   a_sp.z() = c_.vel_p_z * ev.z() + vel_int_.z() - c_.vel_d_z * dv.z();
+  return a_sp;
+}
 
-  // 5. Thrust vector with the tilt limit (MPC_TILTMAX_AIR); vertical has priority.
+Eigen::Vector3d FlightController::thrust_vector(const Eigen::Vector3d& a_sp,
+                                                const Eigen::Vector3d& ev, double dt) {
   Eigen::Vector3d f_W = params_.mass * (a_sp + Eigen::Vector3d(0.0, 0.0, kMarsGravity));
   f_W.z() = std::max(f_W.z(), 0.1 * hover_thrust_);
   const double fxy = f_W.head<2>().norm();
@@ -426,8 +423,10 @@ void FlightController::control(double dt) {
   const double int_xy = vel_int_.head<2>().norm();
   if (int_xy > 2.0) vel_int_.head<2>() *= 2.0 / int_xy;
   vel_int_.z() = std::clamp(vel_int_.z(), -kMarsGravity, kMarsGravity);
+  return f_W;
+}
 
-  // 6. Attitude setpoint from the thrust direction and the yaw setpoint.
+Eigen::Quaterniond FlightController::attitude_setpoint(const Eigen::Vector3d& f_W, double yaw_sp) {
   const Eigen::Vector3d b3 = f_W.normalized();
   if (yaw_sp != cached_yaw_) {
     cached_yaw_ = yaw_sp;
@@ -441,21 +440,22 @@ void FlightController::control(double dt) {
   r_sp.col(0) = b2.cross(b3);
   r_sp.col(1) = b2;
   r_sp.col(2) = b3;
-  const Eigen::Quaterniond q_sp(r_sp);
-  const Eigen::Matrix3d r = e.q_WB.toRotationMatrix();
-  const double thrust = std::max(0.0, f_W.dot(r.col(2)));
+  return Eigen::Quaterniond(r_sp);
+}
 
-  // 7. Attitude P on the quaternion error -> body rate setpoint (MC_*_P, MC_*RATE_MAX).
-  Eigen::Quaterniond qe = e.q_WB.conjugate() * q_sp;
+Eigen::Vector3d FlightController::rate_setpoint(const Eigen::Quaterniond& q_sp) const {
+  Eigen::Quaterniond qe = in_.estimate.q_WB.conjugate() * q_sp;
   if (qe.w() < 0.0) qe.coeffs() = -qe.coeffs();
   Eigen::Vector3d rate_sp(2.0 * c_.att_p * qe.x(), 2.0 * c_.att_p * qe.y(),
                           2.0 * c_.att_p_yaw * qe.z());
   const double rxy = rate_sp.head<2>().norm();
   if (rxy > c_.max_rate_xy) rate_sp.head<2>() *= c_.max_rate_xy / rxy;
   rate_sp.z() = std::clamp(rate_sp.z(), -c_.max_rate_yaw, c_.max_rate_yaw);
+  return rate_sp;
+}
 
-  // 8. Rate PID -> angular acceleration -> torque (J alpha + omega x J omega).
-  const Eigen::Vector3d& w = e.omega_B;
+Eigen::Vector3d FlightController::torque_setpoint(const Eigen::Vector3d& rate_sp, double dt) {
+  const Eigen::Vector3d& w = in_.estimate.omega_B;
   const Eigen::Vector3d ew = rate_sp - w;
   const Eigen::Vector3d dw =
       dt > 0.0 ? Eigen::Vector3d((w - prev_omega_) / dt) : Eigen::Vector3d::Zero();
@@ -467,9 +467,32 @@ void FlightController::control(double dt) {
   rate_int_.z() += c_.rate_i_yaw * ew.z() * dt;
   rate_int_ = rate_int_.cwiseMax(-2.0).cwiseMin(2.0);
   const Eigen::Vector3d jw = params_.inertia.cwiseProduct(w);
-  const Eigen::Vector3d torque = params_.inertia.cwiseProduct(alpha) + w.cross(jw);
+  return params_.inertia.cwiseProduct(alpha) + w.cross(jw);
+}
 
-  status_.p_sp_W = p_sp;
+void FlightController::control(double dt) {
+  // 1. Setpoints of this mode: which axes are position-controlled, and feed-forwards.
+  const ModeSetpoint sp = mode_setpoint();
+  // 2. On the ground: idle until the setpoint asks to climb (PX4's takeoff handling); in
+  //    AUTO.LAND, cut to idle as soon as the land detector says maybe-landed.
+  if (idle_on_ground(sp)) return;
+  // 3. Position P -> velocity setpoint, limited (MPC_XY_VEL_MAX, MPC_Z_VEL_MAX_UP/DN).
+  const Eigen::Vector3d v_sp = velocity_setpoint(sp);
+  // 4. Velocity PID -> acceleration setpoint; integrator clamped (anti-windup).
+  const Eigen::Vector3d ev = v_sp - in_.estimate.v_W;
+  const Eigen::Vector3d a_sp = acceleration_setpoint(ev, dt);
+  // 5. Thrust vector with the tilt limit (MPC_TILTMAX_AIR); vertical has priority.
+  const Eigen::Vector3d f_W = thrust_vector(a_sp, ev, dt);
+  // 6. Attitude setpoint from the thrust direction and the yaw setpoint.
+  const Eigen::Quaterniond q_sp = attitude_setpoint(f_W, sp.yaw_sp);
+  const Eigen::Matrix3d r = in_.estimate.q_WB.toRotationMatrix();
+  const double thrust = std::max(0.0, f_W.dot(r.col(2)));
+  // 7. Attitude P on the quaternion error -> body rate setpoint (MC_*_P, MC_*RATE_MAX).
+  const Eigen::Vector3d rate_sp = rate_setpoint(q_sp);
+  // 8. Rate PID -> angular acceleration -> torque (J alpha + omega x J omega).
+  const Eigen::Vector3d torque = torque_setpoint(rate_sp, dt);
+
+  status_.p_sp_W = sp.p_sp;
   status_.v_sp_W = v_sp;
   status_.a_sp_W = a_sp;
   status_.rate_sp_B = rate_sp;

@@ -108,7 +108,29 @@ class FlightController {
   [[nodiscard]] bool offboard_stream_ok() const;
   [[nodiscard]] bool reject(RejectReason reason, const std::string& why);
   void mode_logic();
+  /// What the mode asks of control(): the position target, which axes hold it, the velocity
+  /// feed-forward, the yaw and the climb-rate limit.
+  struct ModeSetpoint {
+    Eigen::Vector3d p_sp;
+    Eigen::Vector3d v_ff;
+    bool pos_xy;
+    bool pos_z;
+    double yaw_sp;
+    double max_up;
+  };
+  /// The cascade, one stage a function in the order control() runs them.
   void control(double dt);
+  [[nodiscard]] ModeSetpoint mode_setpoint() const;
+  /// On the ground and not asked to climb: idles the rotors and returns true.
+  [[nodiscard]] bool idle_on_ground(const ModeSetpoint& sp);
+  [[nodiscard]] Eigen::Vector3d velocity_setpoint(const ModeSetpoint& sp);
+  [[nodiscard]] Eigen::Vector3d acceleration_setpoint(const Eigen::Vector3d& ev, double dt);
+  /// The tilt-limited thrust vector; advances the velocity integrator.
+  [[nodiscard]] Eigen::Vector3d thrust_vector(const Eigen::Vector3d& a_sp,
+                                              const Eigen::Vector3d& ev, double dt);
+  [[nodiscard]] Eigen::Quaterniond attitude_setpoint(const Eigen::Vector3d& f_W, double yaw_sp);
+  [[nodiscard]] Eigen::Vector3d rate_setpoint(const Eigen::Quaterniond& q_sp) const;
+  [[nodiscard]] Eigen::Vector3d torque_setpoint(const Eigen::Vector3d& rate_sp, double dt);
   void idle(bool spinning);
   void reset_integrators();
   void mix(double thrust, const Eigen::Vector3d& torque_B, double rho);
