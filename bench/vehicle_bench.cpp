@@ -45,11 +45,14 @@ std::unique_ptr<VehicleSim> hovering(double agl, const OdeTerrain* terrain,
   auto sim = std::make_unique<VehicleSim>(c);
   Setpoint sp;
   sp.p_W = sim->truth().p_W + Eigen::Vector3d(0, 0, agl);
+  bool armed = false;
   for (int i = 0; i < 400 * 20; ++i) {
     sim->step_physics(SimTime::from_ns(kStepNs));
     if (i % 20 == 0) sim->fc().send_setpoint(sp);
     sim->step_controller(sim->now());
-    if (i == 200) {
+    // After a second of setpoints, once the estimator has initialised (its init_time).
+    if (!armed && i >= 400 && sim->estimate().valid) {
+      armed = true;
       sim->fc().request_mode(FlightMode::kOffboard);
       sim->fc().arm();
     }

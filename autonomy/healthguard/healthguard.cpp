@@ -462,23 +462,21 @@ double Healthguard::soc_deficit(const BatteryStatus& b, bool* valid) {
   return soc_reference_ - (b.consumed_ah - consumed_reference_) / capacity - b.state_of_charge;
 }
 
-void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
-  // Battery.
-  const bool bat = tm.battery.valid;
-  const double soc = tm.battery.state_of_charge;
+void Healthguard::step_battery(TimeNs now, const BatteryStatus& b, std::vector<Event>* out) {
+  const bool bat = b.valid;
+  const double soc = b.state_of_charge;
   update(MonitorId::kBatterySocLow, now, bat && std::isfinite(soc), soc, out);
   update(MonitorId::kBatterySocCritical, now, bat && std::isfinite(soc), soc, out);
   update(MonitorId::kBatterySocEmergency, now, bat && std::isfinite(soc), soc, out);
-  update(MonitorId::kBatteryVoltage, now, bat && std::isfinite(tm.battery.voltage),
-         tm.battery.voltage, out);
-  update(MonitorId::kBatteryCurrent, now, bat && std::isfinite(tm.battery.current),
-         tm.battery.current, out);
+  update(MonitorId::kBatteryVoltage, now, bat && std::isfinite(b.voltage), b.voltage, out);
+  update(MonitorId::kBatteryCurrent, now, bat && std::isfinite(b.current), b.current, out);
   bool deficit_valid = false;
-  const double deficit = soc_deficit(tm.battery, &deficit_valid);
+  const double deficit = soc_deficit(b, &deficit_valid);
   update(MonitorId::kBatterySocDeficit, now, deficit_valid, deficit, out);
+}
 
-  // Estimator: an invalid estimate counts as zero confidence; sigma/innovation need a valid one.
-  const PoseEstimate& est = tm.estimate;
+void Healthguard::step_estimator(TimeNs now, const PoseEstimate& est, std::vector<Event>* out) {
+  // An invalid estimate counts as zero confidence; sigma/innovation need a valid one.
   const double sigma = est.position_sigma;
   const double innov = est.innovation;
   update(MonitorId::kEstimatorSigma, now, est.valid && !std::isnan(sigma), sigma, out);
@@ -488,8 +486,10 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   seen_estimate_ = seen_estimate_ || est.valid;
   update(MonitorId::kEstimatorConfidence, now, seen_estimate_, conf, out);
   update(MonitorId::kEstimatorInnovation, now, est.valid && !std::isnan(innov), innov, out);
+}
 
-  // Actuators: worst relative speed error over the rotors, against the command passed through
+void Healthguard::step_actuators(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
+  // Worst relative speed error over the rotors, against the command passed through
   // the motor's first-order lag (exact discretisation, alpha = 1 - exp(-dt / tau)).
   const int n = std::clamp(tm.actuators.rotor_count, 0, config::kMaxRotors);
   const double dt = have_actuator_ ? static_cast<double>(now - last_actuator_) * 1e-9 : 0.0;
@@ -536,6 +536,12 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   bool asym_valid = false;
   const double asymmetry = rotor_asymmetry(tm, dt, &asym_valid);
   update(MonitorId::kActuatorAsymmetry, now, asym_valid, asymmetry, out);
+}
+
+void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
+  step_battery(now, tm.battery, out);
+  step_estimator(now, tm.estimate, out);
+  step_actuators(now, tm, out);
 
   // Link.
   const double age =
@@ -549,7 +555,7 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   const double residual = altimeter_residual(now, tm, &alt_valid);
   update(MonitorId::kAltimeterResidual, now, alt_valid, residual, out);
 
-  // Altimeter against the landing-site map's ground under the vehicle.
+  // Altimeter against the landing-site map's ground where the range finder's beam met it.
   const bool map_valid = map_ground_z_.has_value() && tm.estimate.valid && tm.range.valid &&
                          std::isfinite(tm.range.agl) && tm.range.agl >= config_.altimeter_min_agl;
   const double map_residual =

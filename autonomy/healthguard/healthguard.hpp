@@ -243,6 +243,9 @@ class Healthguard {
   [[nodiscard]] double altimeter_residual(TimeNs now, const VehicleTelemetry& tm, bool* valid);
   [[nodiscard]] double rotor_asymmetry(const VehicleTelemetry& tm, double dt, bool* valid);
   [[nodiscard]] double soc_deficit(const BatteryStatus& b, bool* valid);
+  void step_battery(TimeNs now, const BatteryStatus& b, std::vector<Event>* out);
+  void step_estimator(TimeNs now, const PoseEstimate& est, std::vector<Event>* out);
+  void step_actuators(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out);
 
   HealthguardConfig config_;
   std::array<MonitorStatus, kMonitorCount> status_{};
