@@ -461,11 +461,9 @@ void Px4MavlinkConnector::on_distance(const mavlink::DistanceSensor& ds) {
   tm_.range.valid = ds.current_distance > 0 && ds.current_distance >= ds.min_distance &&
                     ds.current_distance <= ds.max_distance && cos_tilt > 0.0;
   tm_.range.agl = tm_.range.valid ? d * cos_tilt : 0.0;
-  // The beam runs along body -z: its horizontal part is minus the x, y elements of the body z
-  // axis in world axes (elements (0,2) and (1,2) of the rotation matrix).
+  // The beam runs along body -z: its horizontal run to the ground it met.
   tm_.range.ground_offset_W = tm_.range.valid
-                                  ? Eigen::Vector2d(-2.0 * d * (q.x() * q.z() + q.w() * q.y()),
-                                                    -2.0 * d * (q.y() * q.z() - q.w() * q.x()))
+                                  ? Eigen::Vector2d(-d * (q * Eigen::Vector3d::UnitZ()).head<2>())
                                   : Eigen::Vector2d::Zero();
 }
 

@@ -33,9 +33,10 @@ struct MonitorDef {
 //    19.8 V, keeps a margin above the 2.5 V discharge cut-off of Sony 18650 Li-ion cells
 //    (Sony US18650VTC4 datasheet). Debounced 2 s because manoeuvres sag the pack briefly.
 //  - Current 40 A: above the pack's continuous rating a landing is due; 2 s debounce.
-//  - SoC deficit 7 points for 5 s: above the healthy packs' largest deficit (5 points, from the
-//    gauge's 0.1 % voltage gain error on the flat middle of the curve), below what a 30 %
-//    capacity loss opens (9 points after a fifth of the charge, on top of the jump).
+//  - SoC deficit 7 points for 5 s: above the healthy packs' largest deficit (3.8 points in
+//    paper-health, 5 in 40 synthetic flights of the gauge: its voltage gain error on the flat
+//    middle of the curve), below what a 30 % capacity loss opens (9 points after a fifth of
+//    the charge, on top of the jump).
 //  - Estimator: 2 m 1-sigma position, confidence 0.3, 5-sigma normalised innovation.
 //  - Actuator: 20 % relative speed shortfall for 0.3 s (a failing or stuck rotor); 7 %
 //    command asymmetry within a spin group for 2 s over a 2 s low-pass: a thrust loss of 13 %
