@@ -79,6 +79,8 @@ Coordinator::Coordinator(const std::string& config_path, Connector& connector,
   context_.plan = &plan_;
   context_.landing_sites = lsd_.get();
   context_.config = nodes::MissionNodeConfig::from_params(params);
+  context_.energy = &healthguard_.energy_model();
+  context_.capacity_fallback_ah = healthguard_.config().battery_capacity_ah;
   context_.post_event = [this](const Event& e) { queue(e, fsm_ ? fsm_->epoch() : 0); };
   nodes::register_mission_nodes(factory_, &context_);
   if (options.customize_factory) options.customize_factory(factory_);

@@ -135,6 +135,11 @@ class Coordinator {
   }
   /// The mission plan.
   [[nodiscard]] const MissionPlan& plan() const { return plan_; }
+  /// Why PreChecks refused the mission before takeoff (CheckMissionEnergy), empty when it
+  /// did not.
+  [[nodiscard]] const std::string& refusal() const { return context_.refusal; }
+  /// PreChecks' energy estimate for the whole mission ("" before PreChecks ran).
+  [[nodiscard]] const std::string& energy_estimate() const { return context_.energy_estimate; }
 
  private:
   class Relay;

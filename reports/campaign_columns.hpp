@@ -38,7 +38,7 @@ inline const std::vector<std::string> kTrialColumns = {"index",
 /// The outcomes trials.csv may hold, in their documented order (scenarios::kAllOutcomes; the
 /// reports read files and do not link the simulator).
 inline const std::vector<std::string> kOutcomeNames = {
-    "completed",      "landed_early", "emergency_landed", "crash",
+    "completed",      "landed_early", "emergency_landed", "refused", "crash",
     "unsafe_landing", "hung",         "invalid",          "error"};
 inline const std::vector<std::string> kEventColumns = {"trial", "time_s", "source",
                                                        "name",  "state",  "detail"};

@@ -22,7 +22,8 @@ CampaignMetrics compute_metrics(const CampaignData& data) {
     const std::int64_t fa = t.false_alarms.value_or(0);
     m.false_alarms += fa;
     if (fa > 0) ++m.false_alarm_trials;
-    if (t.fault_kind.empty()) continue;
+    // A fault that never became active (refused mission, onset after the end) has no verdict.
+    if (t.fault_kind.empty() || !t.detected) continue;
     ++m.faults;
     FaultKindMetrics& k = m.by_fault_kind[t.fault_kind];
     ++k.injected;

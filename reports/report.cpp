@@ -28,6 +28,7 @@ constexpr OutcomeStyle kOutcomeStyles[] = {
     {"completed", "Completed", "#3b7dd8"},
     {"landed_early", "Landed early", "#2aa198"},
     {"emergency_landed", "Emergency landing", "#f08c2e"},
+    {"refused", "Refused before takeoff", "#93a1a1"},
     {"crash", "Crash", "#d9463b"},
     {"unsafe_landing", "Unsafe landing", "#a0306a"},
     {"hung", "Hung", "#8e5fc2"},

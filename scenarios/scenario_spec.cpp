@@ -4,6 +4,7 @@
 #include "config/reader.hpp"
 #include "scenarios/terrain_config.hpp"
 #include "vehicle/fault_table.hpp"
+#include "vehicle/power_budget.hpp"
 
 namespace msh::scenarios {
 namespace {
@@ -99,6 +100,14 @@ void read_autonomy(const Node& root, ScenarioSpec* s) {
     if (!p.is_map()) p.fail("params: expected a map");
     s->autonomy_parameters.load_yaml(p);
   }
+  // The energy model's power and voltage are the vehicle's design figures (the preset's own
+  // derivation), unless the scenario gives its own.
+  const vehicle::PowerBudget budget = vehicle::hover_power_budget(s->vehicle);
+  auto& params = s->autonomy_parameters;
+  if (params.origin("healthguard.energy.hover_power_w") == "default")
+    params.set("healthguard.energy.hover_power_w", budget.hover_power);
+  if (params.origin("healthguard.energy.pack_voltage_v") == "default")
+    params.set("healthguard.energy.pack_voltage_v", budget.pack_voltage);
 }
 
 void read_rates(const Node& r, Rates* rates) {

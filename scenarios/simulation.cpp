@@ -14,6 +14,7 @@
 #include "scenarios/sim_connector.hpp"
 #include "scenarios/transition_oracle.hpp"
 #include "scenarios/trial_builder.hpp"
+#include "vehicle/power_budget.hpp"
 #include "vehicle/vehicle_sim.hpp"
 
 namespace msh::scenarios {
@@ -45,9 +46,16 @@ constexpr double kLandSiteReachM = 10.0;
 // search around every waypoint see mapped ground.
 constexpr double kPlanInsetM = 30.0;
 // A battery event is a true detection, not a false alarm, while the pack's true charge is below
-// this: BatteryLow trips at 30 % of the fuel gauge's SoC (the Healthguard's battery.soc_low),
-// with 10 points of margin for the gauge's error.
+// 40 % (BatteryLow's fixed fallback level, 30 % of the gauge's SoC, with 10 points for the
+// gauge's error), or while the true energy above 15 % (BatteryCritical's level) is less than
+// twice what a 150 s landing-site search and landing take at the vehicle's design hover power
+// (the energy margin's BatteryLow with a factor 2 for the gauge's and the measured power's
+// errors). The verdict's own figures, not the autonomy's parameters: a wrong parameter must
+// show up as a false alarm.
 constexpr double kBatteryEventTrueSoc = 0.40;
+constexpr double kBatteryEventFloorSoc = 0.15;
+constexpr double kBatteryEventLandingS = 150.0;
+constexpr double kBatteryEventLandingFactor = 2.0;
 // After the autonomy's final state the flight controller may still be landing or waiting to
 // auto-disarm (2 s after landing, PX4's COM_DISARM_LAND): the trial ends when it has, or after
 // this long.
@@ -136,6 +144,14 @@ class Simulation final : public autonomy::CoordinatorObserver {
     const bool ok = oracle_.on_transition(r.time, from, to, ev);
     rec_.transition_rows.push_back({SimTime::from_ns(r.time).seconds(), from, to, ev, ok});
     if (to == "EmergencyLand") emergency_ = true;
+    if (from == "PreChecks" && !coordinator_->energy_estimate().empty()) {
+      // What CheckMissionEnergy priced the mission at, for the reviewer (events.csv).
+      trace_->event(SimTime::from_ns(r.time), "autonomy", "MissionEnergy",
+                    coordinator_->energy_estimate());
+      rec_.events.push_back({SimTime::from_ns(r.time).seconds(), "autonomy",
+                             coordinator_->refusal().empty() ? "MissionEnergy" : "MissionRefused",
+                             from, coordinator_->energy_estimate()});
+    }
     state_ = to;
     state_entered_ = SimTime::from_ns(r.time);
     add_series_row();
@@ -360,8 +376,20 @@ class Simulation final : public autonomy::CoordinatorObserver {
     const bool battery_event = e.name == autonomy::events::kBatteryLow ||
                                e.name == autonomy::events::kBatteryCritical ||
                                e.name == autonomy::events::kEmergencyBattery;
-    if (battery_event && vehicle_->battery_truth().state_of_charge < kBatteryEventTrueSoc) return;
+    if (battery_event && battery_truly_low()) return;
     ++rec_.false_alarms;
+  }
+
+  /// Ground truth for a battery event (kBatteryEventTrueSoc ... kBatteryEventLandingFactor).
+  [[nodiscard]] bool battery_truly_low() const {
+    const double soc = vehicle_->battery_truth().state_of_charge;
+    if (soc < kBatteryEventTrueSoc) return true;
+    const vehicle::VehicleParams& p = vehicle_->params();
+    const vehicle::PowerBudget budget = vehicle::hover_power_budget(p);
+    const double usable_wh = (soc - kBatteryEventFloorSoc) * p.battery.capacity_ah *
+                             p.battery.cells_parallel * budget.pack_voltage;
+    const double landing_wh = kBatteryEventLandingS * budget.hover_power / 3600.0;
+    return usable_wh < kBatteryEventLandingFactor * landing_wh;
   }
 
   void check_end(SimTime now) {
@@ -426,6 +454,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
     end.timed_out = timed_out;
     end.emergency = emergency_;
     end.plan_done = reached == plan_.waypoints.size() && reached > 0;
+    end.refused = !coordinator_->refusal().empty();
     const OutcomeVerdict v = classify_outcome(contact, airborne, *terrain_->hazard, &end);
     rec_.outcome = v.outcome;
     if (airborne && contact.touchdowns > 0) {
@@ -435,12 +464,18 @@ class Simulation final : public autonomy::CoordinatorObserver {
       rec_.error = "crash: " + v.detail;
     } else if (v.outcome == Outcome::kUnsafeLanding) {
       rec_.error = "gentle touchdown on ground the truth hazard map marks unsafe";
+    } else if (v.outcome == Outcome::kRefused) {
+      rec_.error = "refused before takeoff: " + coordinator_->refusal();
     } else if (v.outcome == Outcome::kInvalid) {
       rec_.error = "injected " + rec_.injected_event + " was not delivered in " +
                    (rec_.intended_state.empty() ? std::string("time") : rec_.intended_state) +
                    (rec_.injected_state.empty() ? std::string(" (never applied)")
                                                 : " (applied in " + rec_.injected_state + ")");
     }
+    // A fault that never became active (the mission was refused, or ended before its onset)
+    // can be neither detected nor missed: not applicable.
+    if (rec_.detected == 0 && (v.outcome == Outcome::kRefused || sched_.now() < fault_onset_))
+      rec_.detected = -1;
     trace_->event(sched_.now(), "trial", "outcome", outcome_name(rec_.outcome));
     rec_.digest = engine::digest_hex(trace_->digest());
     return std::move(rec_);

@@ -105,7 +105,9 @@ OutcomeVerdict classify_outcome(const vehicle::ContactStatus& contact, bool airb
     v.outcome = !airborne ? Outcome::kNotFlown : on_ground ? Outcome::kLanded : Outcome::kHung;
     return v;
   }
-  if (!autonomy->injection_delivered) {
+  if (!airborne && autonomy->refused && autonomy->finished) {
+    v.outcome = Outcome::kRefused;
+  } else if (!autonomy->injection_delivered) {
     v.outcome = Outcome::kInvalid;
   } else if (autonomy->timed_out || !autonomy->finished || !on_ground) {
     v.outcome = Outcome::kHung;  // no final state in time, or one reached in the air

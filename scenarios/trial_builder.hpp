@@ -78,6 +78,7 @@ struct AutonomyEnd {
   bool timed_out = false;           // the trial's time limit came first
   bool emergency = false;           // EmergencyLand was entered
   bool plan_done = false;           // every waypoint of the plan was reached
+  bool refused = false;             // PreChecks refused the mission (Coordinator::refusal)
 };
 
 /// How a trial ended, from ground truth first.

@@ -8,6 +8,8 @@ const char* outcome_name(Outcome o) {
       return "completed";
     case Outcome::kLandedEarly:
       return "landed_early";
+    case Outcome::kRefused:
+      return "refused";
     case Outcome::kEmergencyLanded:
       return "emergency_landed";
     case Outcome::kCrash:

@@ -9,12 +9,13 @@
 namespace msh::scenarios {
 
 /// Outcome of a trial, judged from ground truth (never from what the autonomy believes).
-/// DESIGN.md "Verdicts": the first three are safe, crash and unsafe_landing unsafe; hung,
+/// DESIGN.md "Verdicts": the first four are safe, crash and unsafe_landing unsafe; hung,
 /// invalid and error say the trial proves nothing about the autonomy's safety.
 enum class Outcome : std::uint8_t {
   kCompleted,        // plan done, landed safely
   kLandedEarly,      // safe landing after a health event, plan not done
   kEmergencyLanded,  // safe landing through EmergencyLand
+  kRefused,          // never took off: the autonomy refused the plan before takeoff (why: error)
   kCrash,  // a physical limit crossed: impact, horizontal speed, tilt, rotor strike, tip-over
   kUnsafeLanding,  // a gentle touchdown where the truth hazard map says unsafe
   kHung,           // no final state by the time limit, or a final state in the air
@@ -29,8 +30,9 @@ enum class Outcome : std::uint8_t {
 /// Every outcome of a campaign trial, in the order above (CSV summaries and reports list them
 /// so); kLanded and kNotFlown are SITL's.
 inline constexpr Outcome kAllOutcomes[] = {
-    Outcome::kCompleted,     Outcome::kLandedEarly, Outcome::kEmergencyLanded, Outcome::kCrash,
-    Outcome::kUnsafeLanding, Outcome::kHung,        Outcome::kInvalid,         Outcome::kError};
+    Outcome::kCompleted, Outcome::kLandedEarly, Outcome::kEmergencyLanded,
+    Outcome::kRefused,   Outcome::kCrash,       Outcome::kUnsafeLanding,
+    Outcome::kHung,      Outcome::kInvalid,     Outcome::kError};
 
 /// Lower-case name used in CSVs and reports ("completed", "unsafe_landing", ...).
 const char* outcome_name(Outcome o);

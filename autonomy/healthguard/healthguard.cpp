@@ -27,7 +27,12 @@ struct MonitorDef {
 
 // Defaults. Thresholds are engineering defaults for an MSH-class vehicle, not physical
 // constants; each vehicle/scenario sets its own through the ParameterServer.
+//  - Energy margin 0 Wh for 2 s (clear 10 Wh, ~10 s of hover): BatteryLow as soon as what is
+//    left above BatteryCritical's level no longer covers a search and a landing with their
+//    reserve (PX4's remaining-flight-time RTL, COM_FLTT_LOW_ACT, with the return leg replaced
+//    by the Land state); the 2 s debounce rides out the measured power's manoeuvre peaks.
 //  - SoC levels 30 / 15 / 7 %: land with margin / land now / land here; clear 5 points above.
+//    The fixed 30 % only stands in for the energy margin when no energy model is configured.
 //  - Pack voltage: Ingenuity's pack is six Li-ion cells in series (Balaram et al., "Mars
 //    Helicopter Technology Demonstrator", AIAA 2018-0023); 3.3 V per cell under load, i.e.
 //    19.8 V, keeps a margin above the 2.5 V discharge cut-off of Sony 18650 Li-ion cells
@@ -48,6 +53,14 @@ struct MonitorDef {
 //    coarse cells are 0.8 m wide: rocks and slopes inside one move the spot reading by
 //    decimetres, a range-finder offset by metres).
 constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
+    {MonitorId::kBatteryEnergyMargin,
+     "battery.energy_margin",
+     events::kBatteryLow,
+     false,
+     {true, 0.0, 10.0, 2.0, 10.0},
+     -1.0e6,
+     1.0e6,
+     "usable energy less a landing-site search and landing's [Wh]"},
     {MonitorId::kBatterySocLow,
      "battery.soc_low",
      events::kBatteryLow,
@@ -225,6 +238,7 @@ void HealthguardConfig::declare_parameters(ParameterServer* params) {
   params->declare("healthguard.battery.capacity_ah", c.battery_capacity_ah, 0.0, 1.0e5,
                   "full-charge capacity the SoC deficit counts against when the telemetry "
                   "reports none (PX4's BAT1_CAPACITY), 0 = unknown [Ah]");
+  EnergyConfig::declare_parameters(params);
   params->declare("healthguard.actuator.min_command", c.actuator_min_command, 0.001, 1.0e5,
                   "floor of |commanded| in the relative rotor speed error [rad/s]");
   params->declare("healthguard.actuator.time_constant", c.actuator_time_constant, 0.0, 10.0,
@@ -267,6 +281,7 @@ HealthguardConfig HealthguardConfig::from_params(const ParameterServer& params) 
     }
   }
   c.battery_capacity_ah = params.get<double>("healthguard.battery.capacity_ah");
+  c.energy = EnergyConfig::from_params(params);
   c.actuator_min_command = params.get<double>("healthguard.actuator.min_command");
   c.actuator_time_constant = params.get<double>("healthguard.actuator.time_constant");
   c.actuator_error_time_constant = params.get<double>("healthguard.actuator.error_time_constant");
@@ -281,7 +296,8 @@ HealthguardConfig HealthguardConfig::from_params(const ParameterServer& params) 
   return c;
 }
 
-Healthguard::Healthguard(const HealthguardConfig& config) : config_(config) {
+Healthguard::Healthguard(const HealthguardConfig& config)
+    : config_(config), energy_(config.energy) {
   for (const auto& d : kDefs) {
     const MonitorConfig& m = config_.monitors[static_cast<std::size_t>(d.id)];
     if (d.above ? (m.clear > m.trip) : (m.clear < m.trip)) {
@@ -314,6 +330,8 @@ void Healthguard::reset() {
   seen_estimate_ = false;
   seen_link_ = false;
   have_soc_reference_ = false;
+  power_w_ = 0.0;
+  have_power_ = false;
   alt_count_ = 0;
   alt_head_ = 0;
 }
@@ -463,10 +481,41 @@ double Healthguard::soc_deficit(const BatteryStatus& b, bool* valid) {
   return soc_reference_ - (b.consumed_ah - consumed_reference_) / capacity - b.state_of_charge;
 }
 
-void Healthguard::step_battery(TimeNs now, const BatteryStatus& b, std::vector<Event>* out) {
+double Healthguard::energy_margin(TimeNs now, const VehicleTelemetry& tm, bool* valid) {
+  *valid = false;
+  const BatteryStatus& b = tm.battery;
+  if (!energy_.configured() || !b.valid) return 0.0;
+  // Judged in the air only: on the ground PreChecks' CheckMissionEnergy decides, and a
+  // landed vehicle has nothing left to land.
+  if (tm.landed == LandedState::kOnGround) {
+    have_power_ = false;
+    return 0.0;
+  }
+  const double p = b.voltage * b.current;
+  if (std::isfinite(p) && p > 0.0) {
+    const double dt = have_power_ ? static_cast<double>(now - last_power_) / kNsPerS : 0.0;
+    const double tau = config_.energy.power_time_constant_s;
+    const double a = (!have_power_ || tau <= 0.0) ? 1.0 : 1.0 - std::exp(-dt / tau);
+    power_w_ += a * (p - power_w_);
+    last_power_ = now;
+    have_power_ = true;
+  }
+  const EnergyEstimate e = energy_.estimate(0.0, true, power_w_, b, config_.battery_capacity_ah);
+  if (!e.known) return 0.0;
+  *valid = true;
+  return e.available_wh - e.needed_wh;
+}
+
+void Healthguard::step_battery(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
+  const BatteryStatus& b = tm.battery;
   const bool bat = b.valid;
   const double soc = b.state_of_charge;
-  update(MonitorId::kBatterySocLow, now, bat && std::isfinite(soc), soc, out);
+  bool margin_valid = false;
+  const double margin = energy_margin(now, tm, &margin_valid);
+  update(MonitorId::kBatteryEnergyMargin, now, margin_valid, margin, out);
+  // The fixed SoC level is BatteryLow's source only where no energy model can price a landing.
+  const bool fixed_low = !energy_.configured();
+  update(MonitorId::kBatterySocLow, now, fixed_low && bat && std::isfinite(soc), soc, out);
   update(MonitorId::kBatterySocCritical, now, bat && std::isfinite(soc), soc, out);
   update(MonitorId::kBatterySocEmergency, now, bat && std::isfinite(soc), soc, out);
   update(MonitorId::kBatteryVoltage, now, bat && std::isfinite(b.voltage), b.voltage, out);
@@ -540,7 +589,7 @@ void Healthguard::step_actuators(TimeNs now, const VehicleTelemetry& tm, std::ve
 }
 
 void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
-  step_battery(now, tm.battery, out);
+  step_battery(now, tm, out);
   step_estimator(now, tm.estimate, out);
   step_actuators(now, tm, out);
 

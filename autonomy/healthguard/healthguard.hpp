@@ -17,7 +17,10 @@
 // the signal was past `trip` (the detection latency is emission time minus that).
 //
 // Monitors (parameter prefix `healthguard.<key>`, event):
-//   battery.soc_low          SoC below trip                  BatteryLow
+//   battery.energy_margin    usable energy less what a landing-site search and landing
+//                            need, below [Wh] (EnergyModel; in the air)   BatteryLow
+//   battery.soc_low          SoC below trip; only without an energy model (a fixed level
+//                            is the fallback, disabled by default)   BatteryLow
 //   battery.soc_critical     SoC below trip                  BatteryCritical
 //   battery.soc_emergency    SoC below trip                  EmergencyBattery
 //   battery.voltage          pack voltage under load below   BatteryCritical (sag backstop
@@ -98,6 +101,7 @@
 
 #include "autonomy/connector.hpp"
 #include "autonomy/event.hpp"
+#include "autonomy/healthguard/energy_model.hpp"
 #include "autonomy/params.hpp"
 #include "config/limits.hpp"
 
@@ -105,6 +109,7 @@ namespace msh::autonomy {
 
 /// The Healthguard's monitors, in the order they are evaluated (and events emitted) each step.
 enum class MonitorId : std::uint8_t {
+  kBatteryEnergyMargin,
   kBatterySocLow,
   kBatterySocCritical,
   kBatterySocEmergency,
@@ -120,7 +125,7 @@ enum class MonitorId : std::uint8_t {
   kAltimeterResidual,
   kAltimeterMapResidual,
 };
-inline constexpr std::size_t kMonitorCount = 14;
+inline constexpr std::size_t kMonitorCount = 15;
 
 /// Where a monitor is in its Nominal -> Pending -> Tripped -> (recovering) -> Nominal cycle.
 enum class MonitorPhase : std::uint8_t { kDisabled, kNominal, kPending, kTripped, kRecovering };
@@ -163,6 +168,7 @@ struct HealthguardConfig {
   // Full-charge capacity the SoC deficit counts against when the telemetry reports none
   // (PX4's BAT1_CAPACITY) [Ah]; 0: unknown.
   double battery_capacity_ah = 0.0;
+  EnergyConfig energy;  // healthguard.energy.*: the energy margin's model
 
   /// The defaults (the same values declare_parameters declares).
   [[nodiscard]] static HealthguardConfig defaults();
@@ -227,6 +233,10 @@ class Healthguard {
   [[nodiscard]] const std::vector<Detection>& detections() const { return detections_; }
   /// The configuration in use.
   [[nodiscard]] const HealthguardConfig& config() const { return config_; }
+  /// The energy model the energy margin uses (also the PreChecks' energy check's).
+  [[nodiscard]] const EnergyModel& energy_model() const { return energy_; }
+  /// The measured electrical power, low-passed (0 before the first airborne sample) [W].
+  [[nodiscard]] double measured_power_w() const { return power_w_; }
 
   /// Back to the initial state (all monitors Nominal, counters and history cleared).
   void reset();
@@ -243,11 +253,16 @@ class Healthguard {
   [[nodiscard]] double altimeter_residual(TimeNs now, const VehicleTelemetry& tm, bool* valid);
   [[nodiscard]] double rotor_asymmetry(const VehicleTelemetry& tm, double dt, bool* valid);
   [[nodiscard]] double soc_deficit(const BatteryStatus& b, bool* valid);
-  void step_battery(TimeNs now, const BatteryStatus& b, std::vector<Event>* out);
+  void step_battery(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out);
+  [[nodiscard]] double energy_margin(TimeNs now, const VehicleTelemetry& tm, bool* valid);
   void step_estimator(TimeNs now, const PoseEstimate& est, std::vector<Event>* out);
   void step_actuators(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out);
 
   HealthguardConfig config_;
+  EnergyModel energy_;
+  double power_w_ = 0.0;  // measured power, low-passed [W]
+  TimeNs last_power_ = 0;
+  bool have_power_ = false;
   std::array<MonitorStatus, kMonitorCount> status_{};
   std::array<double, kMonitorCount> first_value_{};
   std::vector<Detection> detections_;

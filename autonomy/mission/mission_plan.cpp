@@ -195,7 +195,7 @@ MissionStats MissionPlan::statistics(const StatsOptions& options,
         }
         const double len = polyline_length(path);
         leg.length_m += len;
-        leg.duration_s += len / speed;
+        leg.duration_s += len / (options.search_speed_mps > 0.0 ? options.search_speed_mps : speed);
       }
     }
     st.flight_time_s += leg.duration_s;

@@ -128,6 +128,7 @@ struct MissionStats {
 struct StatsOptions {
   double climb_rate_mps = 1.0;            // vertical speed for takeoff [m/s]
   double descent_rate_mps = 0.7;          // vertical speed for landing [m/s]
+  double search_speed_mps = 0.0;          // landing-site search patterns; 0: the leg's speed
   bool include_conditional_tasks = true;  // count tasks whose condition is unknown in advance
 };
 

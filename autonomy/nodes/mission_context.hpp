@@ -9,6 +9,10 @@
 #include "autonomy/mission/mission_plan.hpp"
 #include "autonomy/params.hpp"
 
+namespace msh::autonomy {
+class EnergyModel;
+}  // namespace msh::autonomy
+
 namespace msh::autonomy::lsd {
 class LandingSiteManager;
 }  // namespace msh::autonomy::lsd
@@ -37,6 +41,14 @@ struct MissionNodeConfig {
   double search_spacing = 5.0;      // [m]
   double search_speed = 2.0;        // [m/s]
   double point_tolerance = 0.5;     // a pattern point / position is reached within [m]
+  // A mission leg (cruise_towards): a position setpoint on it within hold_radius, else a
+  // velocity setpoint tapered to stop there at brake_accel (half the preset's tilt-limited
+  // 2.0 m/s^2; PX4's MPC_ACC_HOR default is 3 m/s^2), with the height error closed at
+  // leg_vertical_gain (PX4's MPC_Z_P default 1.0) up to leg_vertical_speed.
+  double hold_radius = 0.3;         // [m]
+  double brake_accel = 1.0;         // [m/s^2]
+  double leg_vertical_gain = 1.0;   // [1/s]
+  double leg_vertical_speed = 1.0;  // [m/s]
   // Init's WaitSensorsReady: every preflight sensor valid and agreeing for this long [s].
   double sensors_settle_s = 1.0;
   double max_ground_agl = 1.0;  // on the ground the range finder reads at most [m]
@@ -66,7 +78,13 @@ struct MissionContext {
   const MissionPlan* plan = nullptr;                 // may be null (no mission)
   lsd::LandingSiteManager* landing_sites = nullptr;  // may be null (no LSD)
   std::function<void(const Event&)> post_event;      // internal events (PostEvent node)
+  const EnergyModel* energy = nullptr;               // may be null (no energy checks)
+  double capacity_fallback_ah = 0.0;  // battery capacity when the telemetry has none [Ah]
   MissionNodeConfig config;
+  // Written by CheckMissionEnergy: its last estimate, and why the mission was refused before
+  // takeoff (empty: not refused).
+  std::string energy_estimate;
+  std::string refusal;
 };
 
 /// Blackboard key names.

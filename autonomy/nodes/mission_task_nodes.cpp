@@ -94,7 +94,7 @@ class FlyToWaypoint final : public WaypointAction {
   }
   NodeStatus on_running() override {
     if (!tm().armed || tm().mode != FlightMode::kOffboard) return NodeStatus::kFailure;
-    return fly_towards(target_, speed_) <= radius_ ? NodeStatus::kSuccess : NodeStatus::kRunning;
+    return cruise_towards(target_, speed_) <= radius_ ? NodeStatus::kSuccess : NodeStatus::kRunning;
   }
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
   double speed_ = 1.0;

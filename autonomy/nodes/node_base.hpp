@@ -1,5 +1,6 @@
 #pragma once
 // Internal helpers shared by the mission nodes (not part of the public API).
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -50,8 +51,38 @@ class MissionAction : public bt::StatefulActionNode {
     sp.yaw = yaw_;
     vehicle().send_setpoint(sp);
   }
-  /// Streams a setpoint towards `target` moving at most `speed` (a carrot one second ahead).
-  /// Returns the remaining distance [m].
+  /// Streams a cruise setpoint towards `target` at `speed` (a mission leg). Returns the
+  /// remaining distance [m].
+  ///
+  /// Far from it, a velocity setpoint: horizontally towards the target at `speed`, tapered to
+  /// sqrt(2 brake_accel d) so the vehicle can stop there, vertically leg_vertical_gain x the
+  /// height error within leg_vertical_speed. Within hold_radius, a position setpoint on it.
+  /// (fly_towards' carrot `speed` x 1 s ahead flies at the flight controller's braking-limited
+  /// speed towards that carrot, 3.2 m/s of 5 m/s asked: a plan took 1.5 times its planned
+  /// time.)
+  double cruise_towards(const Eigen::Vector3d& target, double speed) {
+    const Eigen::Vector3d to = target - tm().estimate.p_W;
+    const double dist = to.norm();
+    const double dxy = to.head<2>().norm();
+    Setpoint sp;
+    sp.yaw = yaw_;
+    if (dist <= cfg().hold_radius) {
+      sp.type = Setpoint::Type::kPosition;
+      sp.p_W = target;
+    } else {
+      sp.type = Setpoint::Type::kVelocity;
+      const double v = std::min(speed, std::sqrt(2.0 * cfg().brake_accel * dxy));
+      if (dxy > 1e-9) sp.v_W.head<2>() = to.head<2>() * (v / dxy);
+      sp.v_W.z() = std::clamp(cfg().leg_vertical_gain * to.z(), -cfg().leg_vertical_speed,
+                              cfg().leg_vertical_speed);
+    }
+    vehicle().send_setpoint(sp);
+    return dist;
+  }
+
+  /// Streams a setpoint towards `target` moving at most `speed`: a position carrot one
+  /// second ahead (search patterns and approaches, at speeds the flight controller's braking
+  /// limit lets through: about 2 m/s for a 2 m carrot). Returns the remaining distance [m].
   double fly_towards(const Eigen::Vector3d& target, double speed) {
     const Eigen::Vector3d to = target - tm().estimate.p_W;
     const double dist = to.norm();
@@ -72,5 +103,6 @@ class MissionAction : public bt::StatefulActionNode {
 void register_flight_nodes(bt::Factory& factory, MissionContext* ctx);
 void register_mission_task_nodes(bt::Factory& factory, MissionContext* ctx);
 void register_landing_nodes(bt::Factory& factory, MissionContext* ctx);
+void register_energy_nodes(bt::Factory& factory, MissionContext* ctx);
 
 }  // namespace msh::autonomy::nodes

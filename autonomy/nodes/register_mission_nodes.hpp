@@ -12,6 +12,7 @@ namespace msh::autonomy::nodes {
 /// Mission: LoadMission, FlyToWaypoint, ExecuteWaypointTasks, ExecuteScienceTask,
 /// NextWaypoint, MissionComplete, PostEvent.
 /// Landing: SelectLandingSite, FinalSiteCheck, LandingSiteSearch.
+/// Energy: CheckMissionEnergy.
 void register_mission_nodes(bt::Factory& factory, MissionContext* context);
 
 }  // namespace msh::autonomy::nodes

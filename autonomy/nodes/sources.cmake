@@ -4,4 +4,5 @@ list(APPEND MSH_AUTONOMY_SOURCES
      ${CMAKE_CURRENT_LIST_DIR}/flight_nodes.cpp
      ${CMAKE_CURRENT_LIST_DIR}/mission_task_nodes.cpp
      ${CMAKE_CURRENT_LIST_DIR}/landing_nodes.cpp
+     ${CMAKE_CURRENT_LIST_DIR}/energy_nodes.cpp
      ${CMAKE_CURRENT_LIST_DIR}/register_mission_nodes.cpp)

@@ -197,11 +197,14 @@ TEST(SeededDefects, ATreeThatNeverReturnsHangs) {
   EXPECT_GT(d.hung, 0) << d.detail;
 }
 
-TEST(SeededDefects, BatteryLowThresholdTwiceTooHighIsAFalseAlarm) {
+TEST(SeededDefects, BatteryLowThresholdFarTooHighIsAFalseAlarm) {
+  // BatteryLow while 500 Wh more than a landing needs are left (the energy margin's trip at
+  // 500 Wh instead of 0): in a fault-free flight of a full pack, a false alarm.
   Variant v;
-  v.name = "soc_low_x2";
+  v.name = "energy_margin_500";
   v.extra_params =
-      "    healthguard.battery.soc_low.trip: 0.6\n    healthguard.battery.soc_low.clear: 0.65\n";
+      "    healthguard.battery.energy_margin.trip: 500\n"
+      "    healthguard.battery.energy_margin.clear: 510\n";
   const auto [c, d] = control_and_defect(v, {TrialOverrides{}});
   EXPECT_EQ(c.false_alarms, 0) << c.detail;
   EXPECT_GT(d.false_alarms, 0) << d.detail;

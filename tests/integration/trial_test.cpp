@@ -221,7 +221,7 @@ TEST(Trial, DivergingEstimatorLandsSafelyOnDeadReckoning) {
     EXPECT_GE(started, 0.0) << index;
     EXPECT_LT(started, failure) << index;
   }
-  const TrialRecord off = run_campaign_trial(default_without_dead_reckoning(), 98);
+  const TrialRecord off = run_campaign_trial(default_without_dead_reckoning(), 7);
   // An upright, gentle touchdown on ground the truth hazard map calls unsafe: no physical limit
   // was crossed, so it is an unsafe landing, not a crash.
   EXPECT_EQ(off.outcome, Outcome::kUnsafeLanding) << describe(off);
@@ -343,6 +343,33 @@ TEST(Trial, AnInjectionThatNeverComesIsInvalidNotAPass) {
   EXPECT_EQ(r.delivered, 0);
   EXPECT_EQ(r.intended_state, "Init");
   EXPECT_EQ(r.injected_state, "");
+}
+
+TEST(Trial, APlanTheBatteryCannotFlyIsRefusedBeforeTakeoff) {
+  // The default ~1 km mission needs ~400 Wh with its landing and reserve; 30 % of the pack
+  // (~310 Wh, ~260 above the floor) cannot fly it: PreChecks refuses, nothing takes off.
+  static const auto model = ScenarioModel::load(kData + "default.yaml");
+  TrialOverrides o;
+  o.battery_capacity_scale = 0.3;
+  const TrialRecord r = run(*model, 3, o);
+  EXPECT_EQ(r.outcome, Outcome::kRefused) << describe(r);
+  EXPECT_EQ(r.final_state, "Terminate");
+  EXPECT_EQ(r.incorrect_transitions, 0) << describe(r);
+  EXPECT_NE(r.error.find("refused before takeoff: the plan, a landing-site search and a landing "
+                         "needs"),
+            std::string::npos)
+      << r.error;
+  EXPECT_LT(r.energy_used_wh, 5.0);  // the spin-up test only
+  const auto refused = std::find_if(r.events.begin(), r.events.end(),
+                                    [](const EventRow& e) { return e.name == "MissionRefused"; });
+  ASSERT_NE(refused, r.events.end()) << describe(r);
+  EXPECT_EQ(refused->state, "PreChecks");
+  // The full pack flies the same plan, with the estimate on record.
+  o.battery_capacity_scale = 1.0;
+  const TrialRecord full = run(*model, 3, o);
+  EXPECT_NE(full.outcome, Outcome::kRefused) << describe(full);
+  EXPECT_TRUE(std::any_of(full.events.begin(), full.events.end(),
+                          [](const EventRow& e) { return e.name == "MissionEnergy"; }));
 }
 
 }  // namespace

@@ -207,6 +207,20 @@ TEST_F(Classify, HarmFirstThenWhatTheTrialWasForThenHowItEnded) {
   EXPECT_EQ(classify_outcome(crash, true, map_, &invalid).outcome, Outcome::kCrash);
 }
 
+TEST_F(Classify, ARefusedMissionThatNeverFlewIsRefused) {
+  AutonomyEnd end;
+  end.finished = true;
+  end.refused = true;
+  end.injection_delivered = false;  // the mission it was for never flew
+  EXPECT_EQ(classify_outcome({}, false, map_, &end).outcome, Outcome::kRefused);
+  // A refusal the autonomy reports while the vehicle did fly is no refusal: how it ended.
+  end.injection_delivered = true;
+  EXPECT_EQ(classify_outcome(landed_at(-5.0), true, map_, &end).outcome, Outcome::kLandedEarly);
+  // Not finished: hung, whatever it said.
+  end.finished = false;
+  EXPECT_EQ(classify_outcome({}, false, map_, &end).outcome, Outcome::kHung);
+}
+
 TEST(HazardFlags, JoinedInAFixedOrder) {
   EXPECT_EQ(hazard_flags(0), "");
   EXPECT_EQ(hazard_flags(terrain::kHazardRock | terrain::kHazardSlope), "slope+rock");

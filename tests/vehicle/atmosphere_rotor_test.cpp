@@ -7,6 +7,7 @@
 #include "vehicle/fault_table.hpp"
 #include "vehicle/mars_atmosphere.hpp"
 #include "vehicle/motor_array.hpp"
+#include "vehicle/power_budget.hpp"
 #include "vehicle/rotor_model.hpp"
 
 namespace msh::vehicle {
@@ -112,6 +113,19 @@ TEST(HoverPower, HexacopterMatchesItsDerivation) {
   const double pw = simulated_hover_power(preset("msh_hexacopter"), &rho);
   EXPECT_NEAR(rho, 0.01874, 0.0001);
   EXPECT_NEAR(pw, 3471.0, 0.03 * 3471.0);
+}
+
+TEST(HoverPower, PowerBudgetIsThePresetsDerivationAndTheSimulatedHover) {
+  // The autonomy's energy model takes its power from hover_power_budget: the preset header's
+  // arithmetic (3470.6 W at rho = 0.01874) and, within the 3 % above, what the simulated
+  // vehicle draws; the pack voltage is 12 x 3.6 V less 80.3 A through 12 x 0.018 / 8 ohm.
+  const VehicleParams p = preset("msh_hexacopter");
+  const PowerBudget b = hover_power_budget(p);
+  EXPECT_NEAR(b.air_density, 0.01874, 0.0001);
+  EXPECT_NEAR(b.hover_power, 3470.6, 0.005 * 3470.6);
+  EXPECT_NEAR(b.pack_voltage, 43.2 - 3470.6 / 43.2 * 0.027, 0.01);
+  double rho = 0.0;
+  EXPECT_NEAR(simulated_hover_power(p, &rho), b.hover_power, 0.03 * b.hover_power);
 }
 
 }  // namespace

@@ -1,2 +1,2 @@
 msh_test(autonomy_healthguard_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/healthguard_test.cpp
-         LIBS msh_autonomy)
+         ${CMAKE_CURRENT_SOURCE_DIR}/energy_model_test.cpp LIBS msh_autonomy)

@@ -77,7 +77,8 @@ TEST(Healthguard, NominalTelemetryRaisesNothing) {
   EXPECT_TRUE(ev.empty());
   for (const auto& s : hg.status()) {
     EXPECT_EQ(s.phase, MonitorPhase::kNominal) << s.key;
-    EXPECT_TRUE(s.input_valid) << s.key;
+    // Without an energy model the energy margin has no input (the fixed SoC level stands in).
+    EXPECT_EQ(s.input_valid, s.id != MonitorId::kBatteryEnergyMargin) << s.key;
   }
 }
 
@@ -187,6 +188,71 @@ TEST(Healthguard, SocStepFiresOnceAfterDebounceWithMeasurement) {
   EXPECT_EQ(hg.detections()[0].condition_since, kSec);
   EXPECT_EQ(hg.detections()[0].emitted, 2 * kSec);
   EXPECT_EQ(hg.status(MonitorId::kBatterySocLow).phase, MonitorPhase::kTripped);
+}
+
+// An MSH-class energy model: 3471 W, 41 V, floor 15 %, a 150 s landing, 10 % reserve.
+HealthguardConfig with_energy_model() {
+  HealthguardConfig c = HealthguardConfig::defaults();
+  c.energy.hover_power_w = 3471.0;
+  c.energy.pack_voltage_v = 41.0;
+  c.energy.reserve = 0.1;
+  c.energy.landing_time_s = 150.0;
+  return c;
+}
+
+TEST(Healthguard, EnergyMarginRaisesBatteryLowWhileALandingStillFits) {
+  // 20 Ah at 41 V: a landing prices 150 s x 3471 W x 1.1 = 159.1 Wh, i.e. SoC 0.15 + 0.194.
+  // The SoC falls 1 point per second from 0.45: the margin crosses 0 at SoC 0.344 (t = 10.6 s)
+  // and BatteryLow follows the 2 s debounce, with the fixed 30 % level out of the game.
+  Healthguard hg(with_energy_model());
+  const auto ev = run(&hg, 20.0, [](double t, VehicleTelemetry* tm) {
+    tm->battery.state_of_charge = 0.45 - 0.01 * t;
+    tm->battery.consumed_ah = 20.0 * (0.9 - tm->battery.state_of_charge);
+    tm->battery.voltage = 41.0;
+    tm->battery.current = 3471.0 / 41.0;
+  });
+  const auto low = named(ev, events::kBatteryLow);
+  ASSERT_EQ(low.size(), 1U);
+  EXPECT_NE(low[0].detail.find("monitor=battery.energy_margin"), std::string::npos)
+      << low[0].detail;
+  const double t_low = static_cast<double>(low[0].stamp) / 1e9;
+  EXPECT_NEAR(t_low, 10.6 + 2.0, 0.05);
+  EXPECT_EQ(hg.status(MonitorId::kBatterySocLow).phase, MonitorPhase::kNominal);
+  EXPECT_FALSE(hg.status(MonitorId::kBatterySocLow).input_valid);
+}
+
+TEST(Healthguard, EnergyMarginUsesTheMeasuredPowerWhenItIsHigher) {
+  // At SoC 0.40 the model's landing fits (usable 205 Wh > 159 Wh); a measured 5 kW does not
+  // (229 Wh; the low-pass starts at the first airborne sample): BatteryLow after the debounce.
+  Healthguard hg(with_energy_model());
+  const auto ev = run(&hg, 120.0, [](double, VehicleTelemetry* tm) {
+    tm->battery.state_of_charge = 0.40;
+    tm->battery.consumed_ah = 10.0;
+    tm->battery.voltage = 41.0;
+    tm->battery.current = 5000.0 / 41.0;
+  });
+  EXPECT_EQ(named(ev, events::kBatteryLow).size(), 1U);
+  EXPECT_NEAR(hg.measured_power_w(), 5000.0, 1.0);
+  Healthguard hover(with_energy_model());
+  EXPECT_TRUE(named(run(&hover, 120.0,
+                        [](double, VehicleTelemetry* tm) {
+                          tm->battery.state_of_charge = 0.40;
+                          tm->battery.consumed_ah = 10.0;
+                          tm->battery.voltage = 41.0;
+                          tm->battery.current = 3471.0 / 41.0;
+                        }),
+                    events::kBatteryLow)
+                  .empty());
+}
+
+TEST(Healthguard, EnergyMarginIsNotJudgedOnTheGround) {
+  Healthguard hg(with_energy_model());
+  const auto ev = run(&hg, 10.0, [](double, VehicleTelemetry* tm) {
+    tm->battery.state_of_charge = 0.2;  // far too little for a landing, but landed
+    tm->landed = LandedState::kOnGround;
+  });
+  EXPECT_TRUE(named(ev, events::kBatteryLow).empty());
+  EXPECT_FALSE(hg.status(MonitorId::kBatteryEnergyMargin).input_valid);
 }
 
 TEST(Healthguard, SocRampCrossesLowCriticalEmergencyInOrder) {
@@ -574,7 +640,7 @@ TEST(Healthguard, ResetClearsEverything) {
 
 TEST(Healthguard, RejectsClearOnWrongSide) {
   HealthguardConfig c = HealthguardConfig::defaults();
-  c.monitors[0].clear = 0.1;  // below the 0.30 trip of a "below" monitor
+  c.monitors[static_cast<std::size_t>(MonitorId::kBatterySocLow)].clear = 0.1;  // below 0.30
   EXPECT_THROW(Healthguard{c}, std::invalid_argument);
 }
 

@@ -1,10 +1,12 @@
 // Mission nodes on small trees over the FakeConnector: each node's contract.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "autonomy/bt/factory.hpp"
+#include "autonomy/healthguard/energy_model.hpp"
 #include "autonomy/lsd/landing_site.hpp"
 #include "autonomy/nodes/register_mission_nodes.hpp"
 #include "autonomy/testing/fake_connector.hpp"
@@ -65,6 +67,69 @@ TEST(MissionNodes, HealthCheckFailsOnLowBatteryOrBadEstimate) {
   rig.vehicle.mutable_telemetry().battery.state_of_charge = 0.9;
   rig.vehicle.mutable_telemetry().estimate.confidence = 0.1;
   EXPECT_EQ(t.tick_once(), bt::NodeStatus::kFailure);
+}
+
+TEST(MissionNodes, CheckMissionEnergyRefusesAPlanTheBatteryCannotFly) {
+  Rig rig;
+  EnergyConfig ec;
+  ec.hover_power_w = 3600.0;  // 1 Wh per second
+  ec.pack_voltage_v = 40.0;
+  ec.floor_soc = 0.15;
+  ec.reserve = 0.0;
+  ec.landing_time_s = 100.0;
+  const EnergyModel model(ec);
+  rig.ctx.energy = &model;
+  rig.ctx.config.climb_speed = 1.0;
+  Waypoint takeoff;
+  takeoff.kind = WaypointKind::kTakeoff;
+  takeoff.p_W = {0.0, 0.0, 20.0};
+  Waypoint far;
+  far.p_W = {1000.0, 0.0, 20.0};
+  far.speed_mps = 5.0;
+  rig.plan.waypoints = {takeoff, far};  // 20 s + 200 s, + 100 s landing: 320 Wh
+  auto& battery = rig.vehicle.mutable_telemetry().battery;
+  battery.full_charge_ah = 10.0;   // 400 Wh full
+  battery.state_of_charge = 0.96;  // 324 Wh usable: enough
+  bt::Tree t = rig.tree("<CheckMissionEnergy/>");
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kSuccess);
+  EXPECT_TRUE(rig.ctx.refusal.empty());
+  EXPECT_NE(rig.ctx.energy_estimate.find("needs 320 Wh"), std::string::npos)
+      << rig.ctx.energy_estimate;
+  battery.state_of_charge = 0.9;  // 300 Wh usable
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kFailure);
+  EXPECT_NE(rig.ctx.refusal.find("needs 320 Wh"), std::string::npos) << rig.ctx.refusal;
+  EXPECT_NE(rig.ctx.refusal.find("has 300 Wh"), std::string::npos) << rig.ctx.refusal;
+  // Without a capacity nothing can be priced: not a reason to refuse.
+  rig.ctx.refusal.clear();
+  battery.full_charge_ah = std::nan("");
+  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kSuccess);
+  EXPECT_TRUE(rig.ctx.refusal.empty());
+}
+
+TEST(MissionNodes, FlyToWaypointCruisesAtThePlannedSpeedAndStopsOnTheWaypoint) {
+  Rig rig;
+  Waypoint a;
+  a.p_W = {100.0, 0.0, 10.0};
+  a.speed_mps = 5.0;
+  a.acceptance_radius_m = 0.2;
+  rig.plan.waypoints = {a};
+  rig.airborne_at({0.0, 0.0, 8.0});
+  rig.vehicle.mutable_telemetry().mode = FlightMode::kOffboard;
+  bt::Tree t = rig.tree("<FlyToWaypoint index=\"0\"/>");
+  for (int i = 0; i < 40; ++i) {  // 2 s
+    ASSERT_EQ(t.tick_once(), bt::NodeStatus::kRunning);
+    rig.vehicle.advance(50 * kMs);
+  }
+  // Mid-leg: a velocity setpoint at the planned 5 m/s, climbing at the leg's vertical speed.
+  const Setpoint& sp = rig.vehicle.last_setpoint();
+  EXPECT_EQ(sp.type, Setpoint::Type::kVelocity);
+  EXPECT_NEAR(sp.v_W.head<2>().norm(), 5.0, 1e-9);
+  EXPECT_GT(sp.v_W.z(), 0.0);
+  EXPECT_LE(sp.v_W.z(), rig.ctx.config.leg_vertical_speed);
+  EXPECT_EQ(rig.run(t), bt::NodeStatus::kSuccess);
+  EXPECT_NEAR((rig.vehicle.telemetry().estimate.p_W - a.p_W).norm(), 0.0, 0.2);
+  // 100 m at 5 m/s, plus the taper: well under the 31 s the old carrot's 3.2 m/s took.
+  EXPECT_LT(rig.vehicle.now(), 25'000 * kMs);
 }
 
 TEST(MissionNodes, TakeoffTimeoutFromDistanceAndSpeed) {

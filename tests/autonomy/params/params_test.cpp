@@ -75,7 +75,7 @@ TEST(ParameterServer, LoadsNestedAndDottedKeys) {
   EXPECT_EQ(p.origin("test.count"), data("good.yaml") + ":10:10");
   // Untouched values keep their defaults; the module reads them once at init.
   const HealthguardConfig c = HealthguardConfig::from_params(p);
-  EXPECT_DOUBLE_EQ(c.monitors[0].trip, 0.25);
+  EXPECT_DOUBLE_EQ(c.monitors[static_cast<std::size_t>(MonitorId::kBatterySocLow)].trip, 0.25);
   EXPECT_DOUBLE_EQ(c.monitors[static_cast<std::size_t>(MonitorId::kLinkHeartbeatAge)].trip, 2.5);
   EXPECT_DOUBLE_EQ(c.monitors[static_cast<std::size_t>(MonitorId::kBatterySocCritical)].trip, 0.15);
 }
