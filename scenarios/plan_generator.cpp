@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
 
 namespace msh::scenarios {
 
@@ -78,6 +81,69 @@ autonomy::MissionPlan generate_plan(const autonomy::MissionPlan& base, const Pla
   land.acceptance_radius_m = plan.default_acceptance_radius_m;
   plan.waypoints.push_back(land);
   return plan;
+}
+
+namespace {
+
+/// Distance of `p` outside the box (0 inside) [m].
+double outside_by(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  const Eigen::Vector2d below = (lo - p).cwiseMax(0.0);
+  const Eigen::Vector2d above = (p - hi).cwiseMax(0.0);
+  return (below + above).norm();
+}
+
+std::string quoted(const std::string& id) {
+  return "'" + id + "'";
+}
+
+}  // namespace
+
+std::optional<LegOutside> first_leg_outside(const autonomy::MissionPlan& plan,
+                                            const Eigen::Vector2d& min_xy,
+                                            const Eigen::Vector2d& max_xy) {
+  using autonomy::WaypointKind;
+  std::optional<LegOutside> first;
+  int count = 0;
+  // One stretch: its points (in order) and a name; recorded when any point is outside.
+  auto check = [&](std::size_t wp, const std::string& what, const Eigen::Vector2d* pts,
+                   std::size_t n) {
+    double worst = 0.0;
+    Eigen::Vector2d at = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double d = outside_by(pts[i], min_xy, max_xy);
+      if (d > worst) {
+        worst = d;
+        at = pts[i];
+      }
+    }
+    if (!(worst > 0.0)) return;
+    ++count;
+    if (!first) first = LegOutside{wp, what, at, worst, 0};
+  };
+  Eigen::Vector2d cur = Eigen::Vector2d::Zero();  // home
+  std::string from = "home";
+  for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
+    const autonomy::Waypoint& w = plan.waypoints[i];
+    Eigen::Vector2d to = cur;  // takeoff climbs where the vehicle is
+    if (w.kind == WaypointKind::kWaypoint || w.kind == WaypointKind::kLand) to = w.p_W.head<2>();
+    if (w.kind == WaypointKind::kReturnToLaunch) to = Eigen::Vector2d::Zero();
+    const Eigen::Vector2d leg[2] = {cur, to};
+    check(i, "leg from " + from + " to " + quoted(w.id), leg, 2);
+    cur = to;
+    from = quoted(w.id);
+    for (const autonomy::Task& t : w.tasks) {
+      const auto* s = std::get_if<autonomy::LandingSiteSearchTask>(&t.payload);
+      if (s == nullptr) continue;
+      std::vector<Eigen::Vector2d> pts;
+      for (const Eigen::Vector3d& q :
+           autonomy::search_pattern(*s, Eigen::Vector3d(cur.x(), cur.y(), 0.0)))
+        pts.emplace_back(q.head<2>());
+      check(i, "landing_site_search " + quoted(t.id) + " at " + quoted(w.id), pts.data(),
+            pts.size());
+    }
+  }
+  if (first) first->legs_outside = count;
+  return first;
 }
 
 }  // namespace msh::scenarios

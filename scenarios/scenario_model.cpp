@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "autonomy/mission/mission_parser.hpp"
+#include "config/input_error.hpp"
 #include "engine/rng.hpp"
+#include "scenarios/plan_generator.hpp"
 #include "terrain/dem_importer.hpp"
 #include "vehicle/ode_terrain.hpp"
 
@@ -65,6 +69,37 @@ Eigen::Vector3d safe_home(const terrain::Heightmap& hm, const terrain::HazardMap
   throw std::runtime_error("terrain: no safe takeoff spot within 60 m of the origin");
 }
 
+std::string metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+// Refuses a plan that flies beyond the terrain: outside it the range finder and the camera see
+// nothing, the physics has no ground, and the verdicts have no truth. Names the first stretch
+// that leaves it, at the waypoint's place in the plan file, and how far.
+void check_plan_over_terrain(const std::string& scenario_path, const std::string& plan_path,
+                             const autonomy::MissionPlan& plan, const TerrainAssets& a) {
+  const terrain::Heightmap& hm = a.terrain.heightmap;
+  const Eigen::Vector2d home = a.home_W.head<2>();
+  const Eigen::Vector2d lo = hm.min_xy() - home;
+  const Eigen::Vector2d hi = hm.max_xy() - home;
+  const std::optional<LegOutside> out = first_leg_outside(plan, lo, hi);
+  if (!out) return;
+  const autonomy::Waypoint& w = plan.waypoints[out->waypoint];
+  const std::string place = w.source_place.empty()
+                                ? plan_path + ": waypoints[" + std::to_string(out->waypoint) + "]"
+                                : w.source_place;
+  std::string msg = place + ": " + out->what + " leaves the terrain by " + metres(out->distance_m) +
+                    " m, at (" + metres(out->p_xy.x()) + ", " + metres(out->p_xy.y()) +
+                    ") m from home; the terrain spans x [" + metres(lo.x()) + ", " +
+                    metres(hi.x()) + "], y [" + metres(lo.y()) + ", " + metres(hi.y()) +
+                    "] m from home";
+  if (out->legs_outside > 1)
+    msg += " (" + std::to_string(out->legs_outside) + " stretches of the plan leave it)";
+  throw config::InputError(msg + " (scenario " + scenario_path + ")");
+}
+
 }  // namespace
 
 std::shared_ptr<const ScenarioModel> ScenarioModel::load(const std::string& scenario_path) {
@@ -76,7 +111,7 @@ std::shared_ptr<const ScenarioModel> ScenarioModel::load(const std::string& scen
   m->terrain_seed_ =
       engine::derive_seed(m->spec_.seed, 0, static_cast<std::uint64_t>(engine::Stream::kTerrain));
   // Build the scenario's own terrain eagerly: bad DEMs fail at load, and campaigns share it.
-  (void)m->terrain();
+  check_plan_over_terrain(scenario_path, m->spec_.mission_plan, m->plan_, *m->terrain());
   return m;
 }
 

@@ -335,7 +335,11 @@ class Simulation final : public autonomy::CoordinatorObserver {
           reached = p_home.z() >= w.p_W.z() - tol;
           break;
         case autonomy::WaypointKind::kWaypoint:
-          reached = (p_home - w.p_W).norm() <= tol;
+          // A terrain-referenced waypoint's z is a height above the (true) ground.
+          reached = w.altitude_ref == autonomy::AltitudeReference::kTerrain
+                        ? std::hypot((p_home - w.p_W).head<2>().norm(),
+                                     truth_.agl(t.p_W) - w.p_W.z()) <= tol
+                        : (p_home - w.p_W).norm() <= tol;
           break;
         case autonomy::WaypointKind::kLand:
         case autonomy::WaypointKind::kReturnToLaunch:

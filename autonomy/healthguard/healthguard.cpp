@@ -47,6 +47,11 @@ struct MonitorDef {
 //  - Altimeter residual 2 m over a 2 s window; against the map's ground 2 m for 1 s (the map's
 //    coarse cells are 0.8 m wide: rocks and slopes inside one move the spot reading by
 //    decimetres, a range-finder offset by metres).
+//  - Ground clearance 3 m for 0.3 s, clear at 5 m: the MSH hexacopter's rotor tips reach
+//    2.5 m from its centre (a tilted vehicle's lowest tip is about that far below it in a
+//    hard manoeuvre), and at 5 m/s into a 20 % grade the ground closes 1 m/s, so the 0.3 s
+//    debounce still leaves 2.7 m; EmergencyLand's lowest search height (3 m) is reached by a
+//    descent, which disarms the monitor (healthguard.hpp).
 constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
     {MonitorId::kBatterySocLow,
      "battery.soc_low",
@@ -160,6 +165,14 @@ constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
      0.0,
      1000.0,
      "|height - range-finder AGL - map ground| [m]"},
+    {MonitorId::kGroundClearance,
+     "ground.clearance",
+     events::kAltimeterInconsistent,
+     false,
+     {true, 3.0, 5.0, 0.3, 2.0},
+     0.0,
+     1000.0,
+     "range-finder height above ground in flight [m] (see healthguard.hpp)"},
 }};
 
 // kDefs is indexed by MonitorId.
@@ -178,6 +191,19 @@ std::string fmt(double v) {
 
 std::string prefix(const MonitorDef& d) {
   return std::string("healthguard.") + d.key;
+}
+
+/// The ground-clearance settings besides the monitor's own (healthguard.ground.*).
+void declare_ground_parameters(const HealthguardConfig& c, ParameterServer* params) {
+  params->declare("healthguard.ground.arm_agl", c.ground_arm_agl, 0.0, 1000.0,
+                  "ground clearance is judged after a climb above this height [m]");
+  params->declare("healthguard.ground.descent_rate", c.ground_descent_rate, 0.0, 100.0,
+                  "a descent below arm_agl faster than this disarms the ground clearance [m/s]");
+}
+
+void read_ground_parameters(const ParameterServer& params, HealthguardConfig* c) {
+  c->ground_arm_agl = params.get<double>("healthguard.ground.arm_agl");
+  c->ground_descent_rate = params.get<double>("healthguard.ground.descent_rate");
 }
 
 }  // namespace
@@ -246,6 +272,7 @@ void HealthguardConfig::declare_parameters(ParameterServer* params) {
                   "steepest terrain slope expected, tan(angle) [-]");
   params->declare("healthguard.altimeter.min_agl", c.altimeter_min_agl, 0.0, 1000.0,
                   "range finder readings below this height are not used [m]");
+  declare_ground_parameters(c, params);
 }
 
 HealthguardConfig HealthguardConfig::from_params(const ParameterServer& params) {
@@ -278,6 +305,7 @@ HealthguardConfig HealthguardConfig::from_params(const ParameterServer& params) 
   c.altimeter_window_s = params.get<double>("healthguard.altimeter.window_s");
   c.altimeter_max_slope = params.get<double>("healthguard.altimeter.max_slope");
   c.altimeter_min_agl = params.get<double>("healthguard.altimeter.min_agl");
+  read_ground_parameters(params, &c);
   return c;
 }
 
@@ -314,6 +342,7 @@ void Healthguard::reset() {
   seen_estimate_ = false;
   seen_link_ = false;
   have_soc_reference_ = false;
+  ground_armed_ = false;
   alt_count_ = 0;
   alt_head_ = 0;
 }
@@ -539,6 +568,24 @@ void Healthguard::step_actuators(TimeNs now, const VehicleTelemetry& tm, std::ve
   update(MonitorId::kActuatorAsymmetry, now, asym_valid, asymmetry, out);
 }
 
+void Healthguard::step_ground(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
+  const RangeReading& r = tm.range;
+  const bool reading = r.valid && std::isfinite(r.agl);
+  if (tm.landed != LandedState::kInAir) {
+    ground_armed_ = false;  // on the ground (or not known to be in the air): re-arm by a climb
+  } else if (reading && r.agl > config_.ground_arm_agl) {
+    ground_armed_ = true;
+  } else if (reading && tm.estimate.valid && tm.estimate.v_W.z() < -config_.ground_descent_rate) {
+    ground_armed_ = false;  // descending below arm_agl: a landing
+  }
+  const bool judged = ground_armed_ && reading && tm.landed == LandedState::kInAir &&
+                      tm.mode != FlightMode::kAutoLand;
+  // A debounce under way when judging stops (a landing began) is dropped, not resumed later.
+  MonitorStatus& s = status_[static_cast<std::size_t>(MonitorId::kGroundClearance)];
+  if (!judged && s.phase == MonitorPhase::kPending) s.phase = MonitorPhase::kNominal;
+  update(MonitorId::kGroundClearance, now, judged, judged ? r.agl : 0.0, out);
+}
+
 void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
   step_battery(now, tm.battery, out);
   step_estimator(now, tm.estimate, out);
@@ -562,6 +609,8 @@ void Healthguard::step(TimeNs now, const VehicleTelemetry& tm, std::vector<Event
   const double map_residual =
       map_valid ? std::abs(tm.estimate.p_W.z() - tm.range.agl - *map_ground_z_) : 0.0;
   update(MonitorId::kAltimeterMapResidual, now, map_valid, map_residual, out);
+
+  step_ground(now, tm, out);
 }
 
 }  // namespace msh::autonomy

@@ -44,6 +44,21 @@
 //                            set_map_ground; the camera saw that ground a few seconds earlier
 //                            in the same estimated frame)
 //                                                            AltimeterInconsistent
+//   ground.clearance         range-finder AGL below, in flight (see below)
+//                                                            AltimeterInconsistent
+//
+// Ground clearance. The range finder's tilt-corrected height above ground, judged only while
+// the vehicle flies where it means to stay above the ground: in the air (land detector), out of
+// PX4's AUTO.LAND, and armed by a climb above `ground.arm_agl` since the last ground contact
+// (Takeoff's first metres are not judged). A descent that carries the vehicle below arm_agl
+// (vertical speed below -`ground.descent_rate`: Land's and EmergencyLand's descents, the
+// takeoff abort) disarms it until the next climb above arm_agl: there the ground comes close
+// on purpose. Flight into rising ground (level or climbing) keeps it armed, and the event fires
+// once the AGL has stayed below trip for the debounce. The reaction is AltimeterInconsistent:
+// the paper's FSM has no ground-proximity event, and this one already means "the height above
+// ground is not what the flight expects" with the reaction wanted here (Takeoff and Mission go
+// to Land; Land and EmergencyLand, which descend to the ground anyway, ignore it). The detail's
+// monitor=ground.clearance tells it from the altimeter monitors.
 //
 // Rotor asymmetry. A rotor that lost thrust (damaged blade, weak motor) still reaches the speed
 // it is commanded, so speed_error cannot see it; the attitude controller instead commands it
@@ -119,8 +134,9 @@ enum class MonitorId : std::uint8_t {
   kLinkHeartbeatAge,
   kAltimeterResidual,
   kAltimeterMapResidual,
+  kGroundClearance,
 };
-inline constexpr std::size_t kMonitorCount = 14;
+inline constexpr std::size_t kMonitorCount = 15;
 
 /// Where a monitor is in its Nominal -> Pending -> Tripped -> (recovering) -> Nominal cycle.
 enum class MonitorPhase : std::uint8_t { kDisabled, kNominal, kPending, kTripped, kRecovering };
@@ -163,6 +179,14 @@ struct HealthguardConfig {
   // Full-charge capacity the SoC deficit counts against when the telemetry reports none
   // (PX4's BAT1_CAPACITY) [Ah]; 0: unknown.
   double battery_capacity_ah = 0.0;
+  // Ground clearance is judged once the range finder has read above this since the last ground
+  // contact: the guard's 5 m clear level, so a takeoff is judged from where its climb could
+  // first come back down to the trip [m].
+  double ground_arm_agl = 5.0;
+  // A descent below arm_agl faster than this is a landing, not flight into terrain: below the
+  // slowest commanded descent (Descend's 0.7 m/s, PX4's MPC_LAND_SPEED default) and well above
+  // the vertical speed of level flight over rough ground [m/s].
+  double ground_descent_rate = 0.3;
 
   /// The defaults (the same values declare_parameters declares).
   [[nodiscard]] static HealthguardConfig defaults();
@@ -246,6 +270,7 @@ class Healthguard {
   void step_battery(TimeNs now, const BatteryStatus& b, std::vector<Event>* out);
   void step_estimator(TimeNs now, const PoseEstimate& est, std::vector<Event>* out);
   void step_actuators(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out);
+  void step_ground(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out);
 
   HealthguardConfig config_;
   std::array<MonitorStatus, kMonitorCount> status_{};
@@ -267,6 +292,7 @@ class Healthguard {
   double soc_reference_ = 0.0;       // gauge SoC at the first usable sample [0..1]
   double consumed_reference_ = 0.0;  // consumed charge then [Ah]
   bool seen_link_ = false;           // the link has been up at least once
+  bool ground_armed_ = false;        // ground clearance judged (climbed above arm_agl)
 };
 
 }  // namespace msh::autonomy

@@ -13,12 +13,14 @@
 //   name: jezero-demo               # optional
 //   datum: wgs84                    # optional: wgs84 (default) | mars2000, for lat/lon
 //   home: {lat: 18.44, lon: 77.45, alt: -2569}   # required iff a waypoint uses lat/lon
-//   defaults: {speed: 5.0, acceptance_radius: 1.0}   # optional [m/s], [m]
+//   defaults: {speed: 5.0, acceptance_radius: 1.0, altitude_reference: home}   # optional
 //   waypoints:                      # required, >= 1
 //     - id: wp1                     # optional, unique (default "wp<index>")
 //       action: waypoint            # optional: takeoff | waypoint (default) | land | rtl
 //       x: 10, y: 20, z: 15         # local ENU [m] relative to home, or:
 //       lat: .., lon: .., alt: ..   # [deg], [deg], altitude relative to home [m]
+//       altitude_reference: terrain # optional: home (default) | terrain | datum; the plan's
+//                                   # default in defaults.altitude_reference
 //       speed: 4.0                  # optional [m/s] > 0
 //       acceptance_radius: 1.5      # optional [m] > 0
 //       heading_deg: 90             # optional compass heading (0 north, clockwise)
@@ -59,13 +61,16 @@
 // anything else (DO_JUMP 177, NAV_LOITER_UNLIM 17, ...) -> error "unsupported command".
 // ComplexItem (survey, corridor scan, structure scan) -> error "unsupported" with its index.
 // Frames: 3 GLOBAL_RELATIVE_ALT and 6 GLOBAL_RELATIVE_ALT_INT: alt relative to home;
-// 0 GLOBAL and 5 GLOBAL_INT: alt AMSL, minus the home altitude; 2 MISSION: DO_/CONDITION_
-// items only; 1 LOCAL_NED: params 5,6,7 are north, east, down [m]; 10 GLOBAL_TERRAIN_ALT and
-// others: error. plannedHomePosition [lat, lon, alt AMSL] is the home; cruiseSpeed /
-// hoverSpeed give the default speed (hoverSpeed for rotorcraft, vehicleType 2/3/4/13/14/15,
-// else cruiseSpeed). Unknown top-level keys, non-empty geoFence / rallyPoints and
-// autoContinue false are warnings (MissionPlan::warnings); the plan's altitudes are always
-// relative to home, so the QGC import uses WGS-84 for lat/lon.
+// 0 GLOBAL and 5 GLOBAL_INT: alt AMSL, minus the home altitude (reference datum), or with QGC's
+// AltitudeMode 3 (above terrain) the item's "Altitude" above the ground (reference terrain);
+// 10 GLOBAL_TERRAIN_ALT and 11 GLOBAL_TERRAIN_ALT_INT: alt above the ground (terrain);
+// 2 MISSION: DO_/CONDITION_ items only; 1 LOCAL_NED: params 5,6,7 are north, east, down [m];
+// others: error. An AltitudeMode that contradicts the frame is an error;
+// globalPlanAltitudeMode is the plan's default reference. plannedHomePosition [lat, lon, alt AMSL]
+// is the home; cruiseSpeed / hoverSpeed give the default speed (hoverSpeed for rotorcraft,
+// vehicleType 2/3/4/13/14/15, else cruiseSpeed). Unknown top-level keys, non-empty geoFence /
+// rallyPoints and autoContinue false are warnings (MissionPlan::warnings); lat/lon are converted on
+// WGS-84 (QGC plans are Earth plans).
 #include <stdexcept>
 #include <string>
 #include <string_view>

@@ -79,6 +79,29 @@ bool Condition::parse_op(std::string_view text, Op* op) {
   return false;
 }
 
+const char* altitude_reference_name(AltitudeReference ref) {
+  switch (ref) {
+    case AltitudeReference::kHome:
+      return "home";
+    case AltitudeReference::kTerrain:
+      return "terrain";
+    case AltitudeReference::kDatum:
+      return "datum";
+  }
+  return "?";
+}
+
+bool parse_altitude_reference(std::string_view text, AltitudeReference* ref) {
+  for (const AltitudeReference r :
+       {AltitudeReference::kHome, AltitudeReference::kTerrain, AltitudeReference::kDatum}) {
+    if (text == altitude_reference_name(r)) {
+      *ref = r;
+      return true;
+    }
+  }
+  return false;
+}
+
 const char* waypoint_kind_name(WaypointKind kind) {
   switch (kind) {
     case WaypointKind::kTakeoff:

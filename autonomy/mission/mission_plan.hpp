@@ -8,6 +8,11 @@
 // Frames and units: ENU world frame (x east, y north, z up) with the origin at home, metres,
 // seconds, radians; yaw is ENU (0 = east, counter-clockwise). Files use compass headings in
 // degrees (0 = north, clockwise), converted with yaw = pi/2 - heading.
+//
+// Altitudes: each waypoint says what its z is measured from (AltitudeReference): home (the
+// takeoff point, the default), the ground under the vehicle (terrain-relative flight), or the
+// datum (AMSL / the Mars areoid), the latter converted to above home with the plan's home
+// altitude when the plan is read.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -87,16 +92,35 @@ enum class WaypointKind : std::uint8_t {
 /// Name of a kind ("takeoff", "waypoint", "land", "rtl").
 [[nodiscard]] const char* waypoint_kind_name(WaypointKind kind);
 
+/// What a waypoint's altitude is measured from. QGroundControl's AltitudeMode and the MAVLink
+/// frames map onto it: kHome = AltitudeMode 1 "Relative" / MAV_FRAME_GLOBAL_RELATIVE_ALT (3);
+/// kDatum = AltitudeMode 2 "Absolute" / MAV_FRAME_GLOBAL (0); kTerrain = AltitudeMode 3
+/// "AboveTerrain" (QGC's own terrain-corrected AMSL) and 4 "TerrainFrame" /
+/// MAV_FRAME_GLOBAL_TERRAIN_ALT (10).
+enum class AltitudeReference : std::uint8_t {
+  kHome,     // p_W.z above home (the takeoff point)
+  kTerrain,  // p_W.z above the ground under the vehicle: the executor holds that height
+  kDatum,    // written above the datum; p_W.z holds it above home (minus the home's altitude)
+};
+
+/// Name of a reference as plan files spell it ("home", "terrain", "datum").
+[[nodiscard]] const char* altitude_reference_name(AltitudeReference ref);
+/// Parses a reference name; false if unknown.
+bool parse_altitude_reference(std::string_view text, AltitudeReference* ref);
+
 /// One waypoint in local ENU.
 struct Waypoint {
   std::string id;
   WaypointKind kind = WaypointKind::kWaypoint;
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // [m], relative to home
-  double speed_mps = 0.0;                         // horizontal speed towards it [m/s]
-  double acceptance_radius_m = 0.0;               // reached when within this distance [m]
-  std::optional<double> yaw_rad;                  // ENU yaw at the waypoint [rad]
-  std::vector<Task> tasks;                        // run in order on arrival
-  int source_index = -1;                          // item index in the source file
+  // [m]: x, y relative to home; z above home, or above the ground for kTerrain (altitude_ref).
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  AltitudeReference altitude_ref = AltitudeReference::kHome;  // what p_W.z is measured from
+  double speed_mps = 0.0;                                     // horizontal speed towards it [m/s]
+  double acceptance_radius_m = 0.0;  // reached when within this distance [m]
+  std::optional<double> yaw_rad;     // ENU yaw at the waypoint [rad]
+  std::vector<Task> tasks;           // run in order on arrival
+  int source_index = -1;             // item index in the source file
+  std::string source_place;          // "file:line:col: waypoints[i]" for messages (empty if built)
 };
 
 /// Geodetic home position.
@@ -138,13 +162,18 @@ struct MissionPlan {
   std::string datum = "wgs84";  // "wgs84" or "mars2000" (for lat/lon conversion)
   double default_speed_mps = 5.0;
   double default_acceptance_radius_m = 1.0;
+  // The reference of waypoints that name none (our `defaults.altitude_reference`, QGC's
+  // globalPlanAltitudeMode).
+  AltitudeReference default_altitude_ref = AltitudeReference::kHome;
   std::vector<Waypoint> waypoints;
   std::vector<std::string> warnings;  // non-fatal import notes (e.g. ignored camera items)
 
   /// Path length and duration from `start` (default: home on the ground) through every
   /// waypoint and task, with the straight-line legs, vertical takeoff/landing at the given
   /// rates (landing descends to z = 0: the terrain is unknown to the plan), search patterns
-  /// flown from and back to their waypoint, and science hover times.
+  /// flown from and back to their waypoint, and science hover times. A terrain-referenced
+  /// waypoint counts at its height above ground as if above home (the plan does not know the
+  /// terrain).
   [[nodiscard]] MissionStats statistics(
       const StatsOptions& options = {},
       const Eigen::Vector3d& start = Eigen::Vector3d::Zero()) const;

@@ -111,6 +111,19 @@ void parse_tasks(PlanDocument* doc, const json& arr, const std::string& path, Wa
   }
 }
 
+/// obj.altitude_reference (home, terrain, datum) into *ref; false when absent or invalid.
+bool read_altitude_reference(PlanDocument* doc, const json& obj, const std::string& path,
+                             AltitudeReference* ref) {
+  std::string name;
+  if (!get_string(doc, obj, path, "altitude_reference", false, &name)) return false;
+  if (!parse_altitude_reference(name, ref)) {
+    doc->error(child(path, "altitude_reference"),
+               "unknown altitude reference '" + name + "' (home, terrain, datum)");
+    return false;
+  }
+  return true;
+}
+
 /// version, name and datum.
 void read_header(PlanDocument* doc, MissionPlan* plan) {
   const json& r = doc->root;
@@ -142,10 +155,11 @@ std::optional<LocalTangentPlane> read_home_and_defaults(PlanDocument* doc, Missi
     }
   }
   if (const json* d = get_object(doc, r, "", "defaults", false)) {
-    check_keys(doc, *d, "defaults", {"speed", "acceptance_radius"});
+    check_keys(doc, *d, "defaults", {"speed", "acceptance_radius", "altitude_reference"});
     (void)get_number(doc, *d, "defaults", "speed", false, kPositive, &plan->default_speed_mps);
     (void)get_number(doc, *d, "defaults", "acceptance_radius", false, kPositive,
                      &plan->default_acceptance_radius_m);
+    (void)read_altitude_reference(doc, *d, "defaults", &plan->default_altitude_ref);
   }
   return ltp;
 }
@@ -208,6 +222,17 @@ void read_geo_position(PlanDocument* doc, const json& w, const std::string& p,
   }
 }
 
+/// A datum-referenced altitude to above home (home.alt is above the same datum): false, with
+/// an error at `path`, without a home.
+bool datum_to_home(PlanDocument* doc, const std::string& path, const MissionPlan& plan, double* z) {
+  if (!plan.home) {
+    doc->error(path, "altitude_reference datum needs 'home' (its alt is above the datum)");
+    return false;
+  }
+  *z -= plan.home->alt_m;
+  return true;
+}
+
 /// x/y/z or lat/lon/alt of waypoint `w` -> wp->p_W, as its action needs.
 void read_position(PlanDocument* doc, const json& w, const std::string& p,
                    const WaypointContext& ctx, Waypoint* wp) {
@@ -237,8 +262,12 @@ void read_position(PlanDocument* doc, const json& w, const std::string& p,
     wp->p_W = {x, y, z};
   }
   const char* z_key = geo ? "alt" : "z";
-  if (wp->kind == WaypointKind::kTakeoff && !(wp->p_W.z() > 0.0) && w.contains(z_key) &&
-      w.at(z_key).is_number()) {
+  const bool has_z = w.contains(z_key) && w.at(z_key).is_number();
+  if (wp->altitude_ref == AltitudeReference::kDatum && has_z) {
+    double z = wp->p_W.z();
+    if (datum_to_home(doc, child(p, z_key), *ctx.plan, &z)) wp->p_W.z() = z;
+  }
+  if (wp->kind == WaypointKind::kTakeoff && !(wp->p_W.z() > 0.0) && has_z) {
     doc->error(child(p, z_key), "takeoff altitude must be > 0");
   }
 }
@@ -247,11 +276,14 @@ void read_position(PlanDocument* doc, const json& w, const std::string& p,
 Waypoint read_waypoint(PlanDocument* doc, const json& w, std::size_t i, WaypointContext* ctx) {
   const std::string p = index("waypoints", i);
   check_keys(doc, w, p,
-             {"id", "action", "x", "y", "z", "lat", "lon", "alt", "speed", "acceptance_radius",
-              "heading_deg", "tasks"});
+             {"id", "action", "x", "y", "z", "lat", "lon", "alt", "altitude_reference", "speed",
+              "acceptance_radius", "heading_deg", "tasks"});
   Waypoint wp;
   wp.source_index = static_cast<int>(i);
+  wp.source_place = doc->where(p);
   read_id_and_action(doc, w, p, ctx, &wp);
+  wp.altitude_ref = ctx->plan->default_altitude_ref;
+  (void)read_altitude_reference(doc, w, p, &wp.altitude_ref);
   read_position(doc, w, p, *ctx, &wp);
   wp.speed_mps = ctx->plan->default_speed_mps;
   (void)get_number(doc, w, p, "speed", false, kPositive, &wp.speed_mps);

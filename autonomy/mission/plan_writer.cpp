@@ -12,6 +12,17 @@ std::string quote(const std::string& s) {
   return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
+/// The reference a waypoint is written with: its own, except datum without a home (whose
+/// altitude the file's z would need), which is written above home (p_W.z is that already).
+AltitudeReference written_reference(const MissionPlan& plan, AltitudeReference ref) {
+  return ref == AltitudeReference::kDatum && !plan.home ? AltitudeReference::kHome : ref;
+}
+
+/// The z written for `wp` under reference `ref` (datum: above home plus the home's altitude).
+double written_z(const MissionPlan& plan, const Waypoint& wp, AltitudeReference ref) {
+  return ref == AltitudeReference::kDatum ? wp.p_W.z() + plan.home->alt_m : wp.p_W.z();
+}
+
 }  // namespace
 
 std::string write_plan_yaml(const MissionPlan& plan) {
@@ -23,17 +34,25 @@ std::string write_plan_yaml(const MissionPlan& plan) {
     o << "home: {lat: " << fmt(plan.home->lat_deg) << ", lon: " << fmt(plan.home->lon_deg)
       << ", alt: " << fmt(plan.home->alt_m) << "}\n";
   }
+  const AltitudeReference plan_ref = written_reference(plan, plan.default_altitude_ref);
   o << "defaults: {speed: " << fmt(plan.default_speed_mps)
-    << ", acceptance_radius: " << fmt(plan.default_acceptance_radius_m) << "}\n";
+    << ", acceptance_radius: " << fmt(plan.default_acceptance_radius_m);
+  if (plan_ref != AltitudeReference::kHome)
+    o << ", altitude_reference: " << altitude_reference_name(plan_ref);
+  o << "}\n";
   o << "waypoints:\n";
   for (const Waypoint& wp : plan.waypoints) {
     o << "  - id: " << quote(wp.id) << "\n    action: " << waypoint_kind_name(wp.kind) << "\n";
     switch (wp.kind) {
       case WaypointKind::kTakeoff:
-      case WaypointKind::kWaypoint:
+      case WaypointKind::kWaypoint: {
+        const AltitudeReference ref = written_reference(plan, wp.altitude_ref);
         o << "    x: " << fmt(wp.p_W.x()) << "\n    y: " << fmt(wp.p_W.y())
-          << "\n    z: " << fmt(wp.p_W.z()) << "\n";
+          << "\n    z: " << fmt(written_z(plan, wp, ref)) << "\n";
+        if (ref != plan_ref)
+          o << "    altitude_reference: " << altitude_reference_name(ref) << "\n";
         break;
+      }
       case WaypointKind::kLand:
         o << "    x: " << fmt(wp.p_W.x()) << "\n    y: " << fmt(wp.p_W.y()) << "\n";
         break;

@@ -45,6 +45,17 @@ constexpr int kMavFrameGlobalRelativeAltInt = 6;
 constexpr int kMavFrameGlobalTerrainAlt = 10;
 constexpr int kMavFrameGlobalTerrainAltInt = 11;
 
+// QGroundControl's AltitudeMode (QGroundControlQmlGlobal::AltMode), per item and as the
+// mission's globalPlanAltitudeMode: Mixed (global only: each item says), Relative (frame 3),
+// Absolute (frame 0), CalcAboveTerrain (frame 0 with an AMSL altitude QGC computed from its own
+// terrain data; the item's "Altitude" key keeps the height above terrain), TerrainFrame
+// (frame 10), None (a distance unrelated to the ground).
+constexpr int kAltModeMixed = 0;
+constexpr int kAltModeRelative = 1;
+constexpr int kAltModeAbsolute = 2;
+constexpr int kAltModeCalcAboveTerrain = 3;
+constexpr int kAltModeTerrainFrame = 4;  // 5 (None) is refused: no ground reference
+
 // MAV_TYPE (the rotorcraft).
 constexpr int kMavTypeQuadrotor = 2;
 constexpr int kMavTypeCoaxial = 3;
@@ -73,7 +84,9 @@ struct QgcItem {
   std::string pp;  // mission.items[i].params
   int cmd = 0;
   int frame = 0;
-  std::array<double, kParamCount> prm{};  // QGC writes NaN as null
+  std::array<double, kParamCount> prm{};                       // QGC writes NaN as null
+  int altitude_mode = -1;                                      // AltitudeMode, -1: absent
+  double altitude = std::numeric_limits<double>::quiet_NaN();  // "Altitude" (as entered) [m]
 };
 
 /// The import in progress.
@@ -160,6 +173,35 @@ void read_default_speed(QgcImport* q, const json& m) {
   }
 }
 
+/// mission.globalPlanAltitudeMode -> plan.default_altitude_ref (Mixed: each item says; the
+/// default stays above home).
+void read_global_altitude_mode(QgcImport* q, const json& m) {
+  PlanDocument* doc = q->doc;
+  double mode = kAltModeMixed;
+  if (!get_number(doc, m, "mission", "globalPlanAltitudeMode", false, kAny, &mode)) return;
+  switch (static_cast<int>(mode)) {
+    case kAltModeMixed:
+    case kAltModeRelative:
+      q->plan.default_altitude_ref = AltitudeReference::kHome;
+      break;
+    case kAltModeAbsolute:
+      q->plan.default_altitude_ref = AltitudeReference::kDatum;
+      break;
+    case kAltModeCalcAboveTerrain:
+    case kAltModeTerrainFrame:
+      q->plan.default_altitude_ref = AltitudeReference::kTerrain;
+      break;
+    default:
+      doc->error("mission.globalPlanAltitudeMode",
+                 "unsupported altitude mode " + fmt(mode) +
+                     " (0 mixed, 1 relative, 2 absolute, 3 above terrain, 4 terrain frame)");
+      return;
+  }
+  if (mode != std::floor(mode)) {
+    doc->error("mission.globalPlanAltitudeMode", "expected an integer, got " + fmt(mode));
+  }
+}
+
 /// Warnings for a non-empty geoFence / rallyPoints (not enforced).
 void warn_ignored_sections(PlanDocument* doc) {
   const json& r = doc->root;
@@ -201,6 +243,26 @@ bool read_params(PlanDocument* doc, const json& it, QgcItem* out) {
   return params_ok;
 }
 
+/// The item's AltitudeMode (Relative, Absolute, CalcAboveTerrain, TerrainFrame) and Altitude,
+/// when present; false (with an error) for another mode or a non-number.
+bool read_altitude_mode(PlanDocument* doc, const json& it, QgcItem* out) {
+  if (it.contains("AltitudeMode") && !it.at("AltitudeMode").is_null()) {
+    double mode = 0.0;
+    if (!get_number(doc, it, out->p, "AltitudeMode", true, kAny, &mode)) return false;
+    if (mode != std::floor(mode) || mode < kAltModeRelative || mode > kAltModeTerrainFrame) {
+      doc->error(child(out->p, "AltitudeMode"),
+                 "unsupported AltitudeMode " + fmt(mode) +
+                     " (1 relative, 2 absolute, 3 above terrain, 4 terrain frame)");
+      return false;
+    }
+    out->altitude_mode = static_cast<int>(mode);
+  }
+  if (it.contains("Altitude") && !it.at("Altitude").is_null()) {
+    if (!get_number(doc, it, out->p, "Altitude", true, kAny, &out->altitude)) return false;
+  }
+  return true;
+}
+
 /// Reads mission.items[i] as a SimpleItem; false (with an error) for anything else.
 bool read_simple_item(PlanDocument* doc, const json& it, std::size_t i, QgcItem* out) {
   out->i = i;
@@ -233,6 +295,7 @@ bool read_simple_item(PlanDocument* doc, const json& it, std::size_t i, QgcItem*
   out->cmd = static_cast<int>(cmd_d);
   out->frame = static_cast<int>(frame_d);
   if (!read_params(doc, it, out)) return false;
+  if (!read_altitude_mode(doc, it, out)) return false;
   if (it.contains("autoContinue") && it.at("autoContinue").is_boolean() &&
       !it.at("autoContinue").get<bool>()) {
     doc->warn(child(p, "autoContinue"), "false ignored: the autonomy always continues");
@@ -271,29 +334,67 @@ bool local_ned_position(PlanDocument* doc, const QgcItem& it, const Eigen::Vecto
   return true;
 }
 
-/// Altitude above home [m] of `alt` in the item's global frame; false (with an error) for a
-/// frame without one.
-bool global_altitude(QgcImport* q, const QgcItem& it, double alt, double* z) {
+/// Whether an item's AltitudeMode agrees with its frame (an absent mode always does).
+bool mode_matches_frame(int mode, int frame) {
+  switch (mode) {
+    case kAltModeRelative:
+      return frame == kMavFrameGlobalRelativeAlt || frame == kMavFrameGlobalRelativeAltInt;
+    case kAltModeAbsolute:
+    case kAltModeCalcAboveTerrain:
+      return frame == kMavFrameGlobal || frame == kMavFrameGlobalInt;
+    case kAltModeTerrainFrame:
+      return frame == kMavFrameGlobalTerrainAlt || frame == kMavFrameGlobalTerrainAltInt;
+    default:
+      return true;
+  }
+}
+
+/// The altitude of `alt` in the item's global frame as the plan keeps it (above home, or
+/// above the ground for a terrain reference) and its reference; false (with an error) for a
+/// frame without one or an AltitudeMode that contradicts the frame.
+bool global_altitude(QgcImport* q, const QgcItem& it, double alt, double* z,
+                     AltitudeReference* ref) {
   PlanDocument* doc = q->doc;
+  const bool global_frame =
+      it.frame == kMavFrameGlobal || it.frame == kMavFrameGlobalInt ||
+      it.frame == kMavFrameGlobalRelativeAlt || it.frame == kMavFrameGlobalRelativeAltInt ||
+      it.frame == kMavFrameGlobalTerrainAlt || it.frame == kMavFrameGlobalTerrainAltInt;
+  if (global_frame && !mode_matches_frame(it.altitude_mode, it.frame)) {
+    doc->error(child(it.p, "AltitudeMode"), "AltitudeMode " + std::to_string(it.altitude_mode) +
+                                                " contradicts frame " + std::to_string(it.frame));
+    return false;
+  }
   switch (it.frame) {
     case kMavFrameGlobalRelativeAlt:
     case kMavFrameGlobalRelativeAltInt:
       *z = alt;
+      *ref = AltitudeReference::kHome;
       return true;
     case kMavFrameGlobal:  // AMSL
     case kMavFrameGlobalInt:
+      if (it.altitude_mode == kAltModeCalcAboveTerrain) {
+        // QGC's AMSL came from its own terrain tiles (Earth's); the height above terrain the
+        // planner entered is what the vehicle is to hold.
+        if (std::isnan(it.altitude)) {
+          doc->error(it.p, "AltitudeMode 3 (above terrain) needs its \"Altitude\"");
+          return false;
+        }
+        *z = it.altitude;
+        *ref = AltitudeReference::kTerrain;
+        return true;
+      }
       *z = alt - (q->plan.home ? q->plan.home->alt_m : 0.0);
+      *ref = AltitudeReference::kDatum;
+      return true;
+    case kMavFrameGlobalTerrainAlt:
+    case kMavFrameGlobalTerrainAltInt:
+      *z = alt;
+      *ref = AltitudeReference::kTerrain;
       return true;
     case kMavFrameMission:
       doc->error(child(it.p, "frame"), "frame " + std::to_string(kMavFrameMission) +
                                            " (MAV_FRAME_MISSION) has no position for command " +
                                            std::to_string(it.cmd));
-      return false;
-    case kMavFrameGlobalTerrainAlt:
-    case kMavFrameGlobalTerrainAltInt:
-      doc->error(child(it.p, "frame"),
-                 "frame " + std::to_string(it.frame) +
-                     " (terrain-relative altitude) unsupported: altitudes are relative to home");
       return false;
     default:
       doc->error(child(it.p, "frame"), "unsupported frame " + std::to_string(it.frame));
@@ -303,10 +404,13 @@ bool global_altitude(QgcImport* q, const QgcItem& it, double alt, double* z) {
 
 /// Position of a NAV item; `optional_xy`: lat/lon may be absent (0/null) = current position.
 bool position(QgcImport* q, const QgcItem& it, bool optional_xy, bool need_alt,
-              Eigen::Vector3d* out) {
+              Eigen::Vector3d* out, AltitudeReference* ref) {
   PlanDocument* doc = q->doc;
   const Eigen::Vector3d prev =
       q->plan.waypoints.empty() ? Eigen::Vector3d::Zero() : q->plan.waypoints.back().p_W;
+  const AltitudeReference prev_ref = q->plan.waypoints.empty()
+                                         ? q->plan.default_altitude_ref
+                                         : q->plan.waypoints.back().altitude_ref;
   const double lat = it.prm[kParamLat];
   const double lon = it.prm[kParamLon];
   const double alt = it.prm[kParamAlt];
@@ -315,11 +419,15 @@ bool position(QgcImport* q, const QgcItem& it, bool optional_xy, bool need_alt,
     return false;
   }
   if (it.frame == kMavFrameLocalNed) {
+    *ref = need_alt ? AltitudeReference::kHome : prev_ref;
     return local_ned_position(doc, it, prev, optional_xy, need_alt, out);
   }
   double z = 0.0;
-  if (!global_altitude(q, it, alt, &z)) return false;
-  if (!need_alt) z = prev.z();
+  if (!global_altitude(q, it, alt, &z, ref)) return false;
+  if (!need_alt) {
+    z = prev.z();
+    *ref = prev_ref;
+  }
   const bool no_xy = std::isnan(lat) || std::isnan(lon) || (lat == 0.0 && lon == 0.0);
   if (no_xy) {
     if (!optional_xy) {
@@ -354,9 +462,11 @@ Waypoint* nav(QgcImport* q, const QgcItem& it, WaypointKind kind, bool optional_
   wp.id = "wp" + std::to_string(q->plan.waypoints.size());
   wp.speed_mps = q->speed;
   wp.acceptance_radius_m = q->plan.default_acceptance_radius_m;
+  wp.source_place = q->doc->where(it.p);
+  wp.altitude_ref = q->plan.default_altitude_ref;
   if (kind == WaypointKind::kReturnToLaunch) {
     wp.p_W = Eigen::Vector3d::Zero();
-  } else if (!position(q, it, optional_xy, need_alt, &wp.p_W)) {
+  } else if (!position(q, it, optional_xy, need_alt, &wp.p_W, &wp.altitude_ref)) {
     return nullptr;
   }
   q->plan.waypoints.push_back(std::move(wp));
@@ -536,6 +646,7 @@ MissionPlan import_qgc_plan(PlanDocument* doc) {
   q.doc = doc;
   read_home(&q, m);
   read_default_speed(&q, m);
+  read_global_altitude_mode(&q, m);
   warn_ignored_sections(doc);
   const json* items = get_array(doc, m, "mission", "items", true);
   if (items != nullptr && items->empty()) doc->error("mission.items", "no mission items");

@@ -5,9 +5,77 @@
 #include <cmath>
 #include <cstdint>
 
+#include "autonomy/lsd/landing_site_manager.hpp"
+#include "autonomy/nodes/flight_nodes.hpp"
 #include "autonomy/nodes/node_base.hpp"
 
 namespace msh::autonomy::nodes {
+
+void TerrainHold::start(double agl, TimeNs now) {
+  agl_ = agl;
+  ground_z_.reset();
+  lost_climb_ = 0.0;
+  last_ = now;
+  seen_at_ = now;
+  seen_ = false;
+}
+
+std::optional<double> TerrainHold::measured_ground(const VehicleTelemetry& tm,
+                                                   const lsd::LandingSiteManager* map,
+                                                   const Eigen::Vector2d& ahead_xy) {
+  std::optional<double> g;
+  auto take = [&g](double z) { g = g ? std::max(*g, z) : z; };
+  const RangeReading& r = tm.range;
+  if (tm.estimate.valid && r.valid && std::isfinite(r.agl) && r.agl > kMinRangeAglM)
+    take(tm.estimate.p_W.z() - r.agl);
+  if (map != nullptr && tm.estimate.valid) {
+    if (auto here = map->ground_height(tm.estimate.p_W.head<2>())) take(*here);
+    if (auto ahead = map->ground_height(ahead_xy)) take(*ahead);
+  }
+  return g;
+}
+
+double TerrainHold::setpoint_z(const VehicleTelemetry& tm, const lsd::LandingSiteManager* map,
+                               const Eigen::Vector2d& ahead_xy, TimeNs now) {
+  const double dt = std::max(0.0, static_cast<double>(now - last_) / kNsPerS);
+  last_ = now;
+  const std::optional<double> g = measured_ground(tm, map, ahead_xy);
+  seen_ = g.has_value();
+  if (g) {
+    seen_at_ = now;
+    lost_climb_ = 0.0;
+    if (!ground_z_ || *g >= *ground_z_) {
+      ground_z_ = *g;  // rising ground (or the first reading): at once
+    } else {
+      *ground_z_ += (*g - *ground_z_) * (1.0 - std::exp(-dt / kGroundFallTimeConstantS));
+    }
+  } else {
+    if (!ground_z_) ground_z_ = tm.estimate.p_W.z() - agl_;  // hold the altitude until seen
+    if (static_cast<double>(now - seen_at_) / kNsPerS > kGroundLostAfterS)
+      lost_climb_ = std::min(kLostClimbMarginM, lost_climb_ + kLostClimbRateMps * dt);
+  }
+  return *ground_z_ + agl_ + lost_climb_;
+}
+
+double TerrainHold::fly_towards(Connector& vehicle, const lsd::LandingSiteManager* map,
+                                const Eigen::Vector2d& target_xy, double speed, double yaw,
+                                TimeNs now) {
+  const VehicleTelemetry& tm = vehicle.telemetry();
+  const Eigen::Vector2d p = tm.estimate.p_W.head<2>();
+  const Eigen::Vector2d to = target_xy - p;
+  const double dist_xy = to.norm();
+  const Eigen::Vector2d dir = dist_xy > 0.0 ? Eigen::Vector2d(to / dist_xy) : Eigen::Vector2d();
+  const Eigen::Vector2d ahead = p + dir * std::min(dist_xy, speed * kTerrainLookaheadS);
+  const double z = setpoint_z(tm, map, ahead, now);
+  Setpoint sp;
+  sp.type = Setpoint::Type::kPosition;
+  sp.p_W.head<2>() = dist_xy > speed ? Eigen::Vector2d(p + dir * speed) : target_xy;
+  sp.p_W.z() = z;
+  sp.yaw = yaw;
+  vehicle.send_setpoint(sp);
+  return std::hypot(dist_xy, z - tm.estimate.p_W.z());
+}
+
 namespace {
 
 bool parse_mode(const std::string& s, FlightMode* mode) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "autonomy/lsd/landing_site_manager.hpp"
+#include "autonomy/nodes/flight_nodes.hpp"
 #include "autonomy/nodes/node_base.hpp"
 
 namespace msh::autonomy::nodes {
@@ -70,7 +71,8 @@ class WaypointAction : public MissionAction {
 
 /// FlyToWaypoint index="{@mission_index}": flies to the plan's waypoint at its speed; a
 /// takeoff waypoint is already done (Success), land/rtl waypoints are flown at the current
-/// altitude (the Land state lands). Failure when disarmed or out of OFFBOARD.
+/// altitude (the Land state lands), a terrain-referenced waypoint at its height above the
+/// ground (TerrainHold) all the way. Failure when disarmed or out of OFFBOARD.
 class FlyToWaypoint final : public WaypointAction {
  public:
   using WaypointAction::WaypointAction;
@@ -90,12 +92,21 @@ class FlyToWaypoint final : public WaypointAction {
     radius_ = wp->acceptance_radius_m > 0.0 ? wp->acceptance_radius_m
                                             : ctx_->plan->default_acceptance_radius_m;
     if (wp->yaw_rad) yaw_ = *wp->yaw_rad;
+    terrain_ =
+        wp->kind == WaypointKind::kWaypoint && wp->altitude_ref == AltitudeReference::kTerrain;
+    if (terrain_) terrain_hold_.start(wp->p_W.z(), clock());
     return on_running();
   }
   NodeStatus on_running() override {
     if (!tm().armed || tm().mode != FlightMode::kOffboard) return NodeStatus::kFailure;
-    return fly_towards(target_, speed_) <= radius_ ? NodeStatus::kSuccess : NodeStatus::kRunning;
+    const double left = terrain_
+                            ? terrain_hold_.fly_towards(vehicle(), ctx_->landing_sites,
+                                                        target_.head<2>(), speed_, yaw_, clock())
+                            : fly_towards(target_, speed_);
+    return left <= radius_ ? NodeStatus::kSuccess : NodeStatus::kRunning;
   }
+  TerrainHold terrain_hold_;
+  bool terrain_ = false;
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
   double speed_ = 1.0;
   double radius_ = 1.0;

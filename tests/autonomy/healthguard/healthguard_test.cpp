@@ -578,5 +578,95 @@ TEST(Healthguard, RejectsClearOnWrongSide) {
   EXPECT_THROW(Healthguard{c}, std::invalid_argument);
 }
 
+// ---- ground clearance ----------------------------------------------------------------------
+
+/// The events of the ground-clearance monitor among `events`.
+std::vector<Event> ground_events(const std::vector<Event>& events) {
+  std::vector<Event> r;
+  for (const auto& e : events)
+    if (e.detail.find("monitor=ground.clearance") != std::string::npos) r.push_back(e);
+  return r;
+}
+
+/// Level flight east at 5 m/s at z = 20 m over ground rising 1 m/s from 10 m below (a 20 %
+/// grade): the range finder's AGL falls from 10 m to 0 in 10 s.
+void into_rising_ground(double t, VehicleTelemetry* tm) {
+  tm->estimate.p_W = Eigen::Vector3d(5.0 * t, 0.0, 20.0);
+  tm->estimate.v_W = Eigen::Vector3d(5.0, 0.0, 0.0);
+  tm->range.agl = std::max(0.0, 10.0 - t);
+  tm->range.distance = tm->range.agl;
+}
+
+TEST(HealthguardGround, FlightIntoRisingGroundRaisesAltimeterInconsistentBeforeContact) {
+  Healthguard hg;
+  const auto ev = ground_events(run(&hg, 9.0, into_rising_ground));
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].name, events::kAltimeterInconsistent);
+  const MonitorConfig& m =
+      hg.config().monitors[static_cast<std::size_t>(MonitorId::kGroundClearance)];
+  // Below the trip for the debounce: at 10 - 3 + 0.3 = 7.3 s, 2.7 m above the ground.
+  EXPECT_NEAR(static_cast<double>(ev[0].stamp) / 1e9, 10.0 - m.trip + m.debounce_s, 0.011);
+  EXPECT_NEAR(ev[0].measurement, m.trip - m.debounce_s, 0.011);
+  EXPECT_GT(ev[0].measurement, 2.0);
+}
+
+TEST(HealthguardGround, LandingDescentsAreNotJudged) {
+  // Offboard descent at the Land tree's 0.7 m/s from 10 m to the ground, then on the ground.
+  Healthguard hg;
+  auto descent = [](double t, VehicleTelemetry* tm) {
+    const double agl = std::max(0.0, 10.0 - 0.7 * t);
+    tm->estimate.p_W = Eigen::Vector3d(0.0, 0.0, agl);
+    tm->estimate.v_W = Eigen::Vector3d(0.0, 0.0, agl > 0.0 ? -0.7 : 0.0);
+    tm->range.agl = agl;
+    tm->landed = agl > 0.0 ? LandedState::kInAir : LandedState::kOnGround;
+  };
+  EXPECT_TRUE(ground_events(run(&hg, 20.0, descent)).empty());
+  // PX4's AUTO.LAND, descending or hovering low before it does: not judged either.
+  Healthguard hg2;
+  (void)run(&hg2, 1.0, [](double, VehicleTelemetry*) {});  // armed at 10 m
+  auto autoland = [](double, VehicleTelemetry* tm) {
+    tm->mode = FlightMode::kAutoLand;
+    tm->range.agl = 1.0;
+  };
+  EXPECT_TRUE(ground_events(run(&hg2, 3.0, autoland, 2 * kSec)).empty());
+  EXPECT_FALSE(hg2.status(MonitorId::kGroundClearance).input_valid);
+}
+
+TEST(HealthguardGround, TakeoffIsJudgedOnlyOnceAboveTheArmingHeight) {
+  Healthguard hg;
+  // A hover at 2 m right after liftoff (below arm_agl 5 m): not judged.
+  auto low_hover = [](double, VehicleTelemetry* tm) {
+    tm->estimate.p_W.z() = 2.0;
+    tm->range.agl = 2.0;
+  };
+  EXPECT_TRUE(ground_events(run(&hg, 3.0, low_hover)).empty());
+  EXPECT_FALSE(hg.status(MonitorId::kGroundClearance).input_valid);
+  // Once it has climbed above arm_agl, a level flight at 2 m (the ground having come up) is.
+  (void)run(
+      &hg, 1.0, [](double, VehicleTelemetry*) {}, 4 * kSec);
+  const auto ev = ground_events(run(&hg, 2.0, low_hover, 6 * kSec));
+  ASSERT_EQ(ev.size(), 1U);
+  // Back on the ground, the next flight's first metres are not judged again.
+  (void)run(
+      &hg, 1.0, [](double, VehicleTelemetry* tm) { tm->landed = LandedState::kOnGround; },
+      9 * kSec);
+  EXPECT_TRUE(ground_events(run(&hg, 3.0, low_hover, 11 * kSec)).empty());
+}
+
+TEST(HealthguardGround, ParametersMoveTheGuard) {
+  ParameterServer p;
+  HealthguardConfig::declare_parameters(&p);
+  p.load_yaml_string(
+      "healthguard.ground.clearance.trip: 6\nhealthguard.ground.clearance.clear: 8\n"
+      "healthguard.ground.arm_agl: 8\n",
+      "hg.yaml");
+  const HealthguardConfig c = HealthguardConfig::from_params(p);
+  EXPECT_DOUBLE_EQ(c.ground_arm_agl, 8.0);
+  Healthguard hg(c);
+  const auto ev = ground_events(run(&hg, 9.0, into_rising_ground));
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_NEAR(ev[0].measurement, 6.0 - 0.3, 0.011);
+}
+
 }  // namespace
 }  // namespace msh::autonomy

@@ -275,6 +275,176 @@ TEST(QgcPlan, AmslFrameSubtractsHomeAltitude) {
   EXPECT_EQ(p.waypoints[1].p_W, Eigen::Vector3d(20, 10, 5));  // NED (10, 20, -5) -> ENU
 }
 
+// ---- altitude references -----------------------------------------------------------------
+
+TEST(AltitudeReference, OurFormatTakesAPlanDefaultAndPerWaypointOverrides) {
+  const std::string text = R"(version: 1
+home: {lat: 34.2, lon: -118.17, alt: 300}
+defaults: {speed: 4, altitude_reference: terrain}
+waypoints:
+  - {id: up, action: takeoff, z: 10}
+  - {id: agl, x: 100, y: 0, z: 12}
+  - {id: rel, x: 100, y: 50, z: 15, altitude_reference: home}
+  - {id: amsl, x: 0, y: 50, z: 330, altitude_reference: datum}
+  - {id: geo, lat: 34.2, lon: -118.17, alt: 340, altitude_reference: datum}
+  - {action: land, x: 0, y: 0}
+)";
+  const MissionPlan p = MissionParser::parse_yaml(text, "mem.yaml");
+  EXPECT_EQ(p.default_altitude_ref, AltitudeReference::kTerrain);
+  ASSERT_EQ(p.waypoints.size(), 6U);
+  EXPECT_EQ(p.waypoints[0].altitude_ref, AltitudeReference::kTerrain);
+  EXPECT_DOUBLE_EQ(p.waypoints[0].p_W.z(), 10.0);
+  EXPECT_EQ(p.waypoints[1].altitude_ref, AltitudeReference::kTerrain);
+  EXPECT_DOUBLE_EQ(p.waypoints[1].p_W.z(), 12.0);  // above the ground, as written
+  EXPECT_EQ(p.waypoints[2].altitude_ref, AltitudeReference::kHome);
+  EXPECT_DOUBLE_EQ(p.waypoints[2].p_W.z(), 15.0);
+  // Above the datum: kept above home, the home being 300 m above the same datum.
+  EXPECT_EQ(p.waypoints[3].altitude_ref, AltitudeReference::kDatum);
+  EXPECT_DOUBLE_EQ(p.waypoints[3].p_W.z(), 30.0);
+  EXPECT_EQ(p.waypoints[4].altitude_ref, AltitudeReference::kDatum);
+  EXPECT_NEAR(p.waypoints[4].p_W.z(), 40.0, 1e-9);
+  // Each waypoint knows its place in the file, for later messages.
+  EXPECT_EQ(p.waypoints[1].source_place, "mem.yaml:6:5: waypoints[1]");
+}
+
+TEST(AltitudeReference, WithoutOneAPlanIsAboveHome) {
+  const MissionPlan p = MissionParser::load_file(data("good.yaml"));
+  EXPECT_EQ(p.default_altitude_ref, AltitudeReference::kHome);
+  for (const Waypoint& w : p.waypoints)
+    EXPECT_EQ(w.altitude_ref, AltitudeReference::kHome) << w.id;
+  // The writer says nothing about references then: old plans read and write as before.
+  EXPECT_EQ(MissionParser::to_yaml(p).find("altitude_reference"), std::string::npos);
+}
+
+TEST(AltitudeReference, WriterWritesEachReferenceBack) {
+  const std::string text = R"(version: 1
+home: {lat: 34.2, lon: -118.17, alt: 300}
+defaults: {altitude_reference: datum}
+waypoints:
+  - {action: takeoff, z: 310}
+  - {x: 10, y: 0, z: 12, altitude_reference: terrain}
+  - {x: 10, y: 10, z: 15, altitude_reference: home}
+  - {x: 0, y: 10, z: 325}
+)";
+  const MissionPlan a = MissionParser::parse_yaml(text, "mem.yaml");
+  const std::string yaml = MissionParser::to_yaml(a);
+  EXPECT_NE(yaml.find("altitude_reference: datum"), std::string::npos) << yaml;
+  const MissionPlan b = MissionParser::parse_yaml(yaml, "dump.yaml");
+  EXPECT_EQ(b.default_altitude_ref, AltitudeReference::kDatum);
+  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
+    EXPECT_EQ(a.waypoints[i].altitude_ref, b.waypoints[i].altitude_ref) << i;
+    EXPECT_NEAR(a.waypoints[i].p_W.z(), b.waypoints[i].p_W.z(), 1e-9) << i;
+  }
+  EXPECT_DOUBLE_EQ(b.waypoints[0].p_W.z(), 10.0);
+  EXPECT_DOUBLE_EQ(b.waypoints[3].p_W.z(), 25.0);
+}
+
+TEST(AltitudeReference, OurFormatRefusesUnknownOrHomelessReferences) {
+  try {
+    (void)MissionParser::parse_yaml(
+        "version: 1\nwaypoints:\n  - {x: 1, y: 2, z: 3, altitude_reference: ground}\n", "m.yaml");
+    FAIL() << "loaded";
+  } catch (const MissionError& e) {
+    EXPECT_EQ(e.errors().at(0),
+              "m.yaml:3:48: waypoints[0].altitude_reference: unknown altitude reference "
+              "'ground' (home, terrain, datum)");
+  }
+  try {
+    (void)MissionParser::parse_yaml(
+        "version: 1\nwaypoints:\n  - {x: 1, y: 2, z: 3, altitude_reference: datum}\n", "m.yaml");
+    FAIL() << "loaded";
+  } catch (const MissionError& e) {
+    EXPECT_EQ(e.errors().at(0),
+              "m.yaml:3:25: waypoints[0].z: altitude_reference datum needs 'home' (its alt is "
+              "above the datum)");
+  }
+}
+
+/// A QGC plan with home at 300 m AMSL and one NAV_WAYPOINT of the given frame, AltitudeMode
+/// (omitted when < 0), Altitude and param7.
+std::string qgc_item_plan(int frame, int mode, double altitude, double param7,
+                          int global_mode = -1) {
+  std::string item = R"({"type":"SimpleItem","command":16,"frame":)" + std::to_string(frame);
+  if (mode >= 0) item += R"(,"AltitudeMode":)" + std::to_string(mode);
+  item += R"(,"Altitude":)" + std::to_string(altitude);
+  item += R"(,"params":[0,0,0,null,34.2009,-118.17,)" + std::to_string(param7) + "]}";
+  std::string global;
+  if (global_mode >= 0) global = R"("globalPlanAltitudeMode":)" + std::to_string(global_mode) + ",";
+  return R"({"fileType":"Plan","version":1,"groundStation":"QGroundControl","mission":{)" + global +
+         R"("version":2,"plannedHomePosition":[34.2,-118.17,300],"items":[)" + item + "]}}";
+}
+
+TEST(AltitudeReference, QgcFramesAndAltitudeModesMapOntoTheReferences) {
+  struct Case {
+    int frame;
+    int mode;
+    double altitude;
+    double param7;
+    AltitudeReference ref;
+    double z;
+  };
+  // QGC writes (AltitudeMode, frame) pairs: 1 Relative + 3, 2 Absolute + 0, 3 AboveTerrain + 0
+  // (param7 is the AMSL QGC computed from its terrain tiles; Altitude is the height above
+  // terrain), 4 TerrainFrame + 10. Plans from before AltitudeMode carry the frame alone.
+  for (const Case& c : {Case{3, 1, 20, 20, AltitudeReference::kHome, 20.0},
+                        Case{0, 2, 25, 325, AltitudeReference::kDatum, 25.0},
+                        Case{0, 3, 16, 499, AltitudeReference::kTerrain, 16.0},
+                        Case{10, 4, 12, 12, AltitudeReference::kTerrain, 12.0},
+                        Case{10, -1, 0, 14, AltitudeReference::kTerrain, 14.0},
+                        Case{11, -1, 0, 9, AltitudeReference::kTerrain, 9.0},
+                        Case{3, -1, 0, 18, AltitudeReference::kHome, 18.0},
+                        Case{0, -1, 0, 310, AltitudeReference::kDatum, 10.0}}) {
+    const MissionPlan p =
+        MissionParser::parse_qgc_plan(qgc_item_plan(c.frame, c.mode, c.altitude, c.param7), "q");
+    ASSERT_EQ(p.waypoints.size(), 1U);
+    EXPECT_EQ(p.waypoints[0].altitude_ref, c.ref) << "frame " << c.frame << " mode " << c.mode;
+    EXPECT_DOUBLE_EQ(p.waypoints[0].p_W.z(), c.z) << "frame " << c.frame << " mode " << c.mode;
+    EXPECT_NE(p.waypoints[0].source_place.find("q: mission.items[0]"), std::string::npos);
+  }
+  // globalPlanAltitudeMode is the plan's default (here: 4 terrain frame).
+  EXPECT_EQ(
+      MissionParser::parse_qgc_plan(qgc_item_plan(10, 4, 12, 12, 4), "q").default_altitude_ref,
+      AltitudeReference::kTerrain);
+  EXPECT_EQ(MissionParser::parse_qgc_plan(qgc_item_plan(3, 1, 12, 12, 2), "q").default_altitude_ref,
+            AltitudeReference::kDatum);
+}
+
+TEST(AltitudeReference, QgcRefusesAModeThatContradictsTheFrame) {
+  try {
+    (void)MissionParser::parse_qgc_plan(qgc_item_plan(3, 4, 12, 12), "q.plan");
+    FAIL() << "loaded";
+  } catch (const MissionError& e) {
+    EXPECT_EQ(e.errors().at(0),
+              "q.plan:1:211: mission.items[0].AltitudeMode: AltitudeMode 4 "
+              "contradicts frame 3")
+        << e.what();
+  }
+  try {
+    (void)MissionParser::parse_qgc_plan(qgc_item_plan(3, 5, 12, 12), "q.plan");
+    FAIL() << "loaded";
+  } catch (const MissionError& e) {
+    EXPECT_NE(std::string(e.what()).find("unsupported AltitudeMode 5"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(AltitudeReference, QgcTerrainFramePlanImports) {
+  // The QGC export with a frame-10 waypoint (MAV_FRAME_GLOBAL_TERRAIN_ALT) between
+  // relative-altitude items.
+  const MissionPlan p = MissionParser::load_file(data("terrain_frame.plan"));
+  ASSERT_GE(p.waypoints.size(), 3U);
+  EXPECT_EQ(p.waypoints[0].altitude_ref, AltitudeReference::kHome);
+  EXPECT_EQ(p.waypoints[1].altitude_ref, AltitudeReference::kTerrain);
+  EXPECT_DOUBLE_EQ(p.waypoints[1].p_W.z(), 15.0);
+  EXPECT_EQ(p.waypoints[2].altitude_ref, AltitudeReference::kHome);
+  // Written back in our format and read again, the references survive.
+  const MissionPlan b = MissionParser::parse_yaml(MissionParser::to_yaml(p), "dump.yaml");
+  for (std::size_t i = 0; i < p.waypoints.size(); ++i)
+    if (p.waypoints[i].kind == WaypointKind::kWaypoint)
+      EXPECT_EQ(b.waypoints[i].altitude_ref, p.waypoints[i].altitude_ref) << i;
+}
+
 // ---- bad plans ----------------------------------------------------------------------------
 
 struct BadCase {
@@ -327,9 +497,6 @@ INSTANTIATE_TEST_SUITE_P(
                 "simple waypoints)"},
         BadCase{"bad_unknown_command.plan",
                 ":49:28: mission.items[2].command: unsupported command 31000"},
-        BadCase{"bad_terrain_frame.plan",
-                ":51:26: mission.items[2].frame: frame 10 (terrain-relative altitude) "
-                "unsupported: altitudes are relative to home"},
         BadCase{"bad_params_count.plan",
                 ":68:27: mission.items[3].params: expected 7 params, got 6"},
         BadCase{"bad_filetype.plan", ":2:17: fileType: expected \"Plan\", got \"GeoFence\""},

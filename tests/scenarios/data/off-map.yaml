@@ -1,0 +1,30 @@
+# A plan whose second leg leaves the 320 m terrain: refused at load.
+name: off-map
+description: a plan that leaves the terrain
+seed: 11
+terrain:
+  resolution_m: 0.5
+  generate:
+    size_m: 320
+    center: [100, 0]
+    fbm_amplitude: 0.3
+    fbm_wavelength: 40
+    slope_deg: 8
+    slope_azimuth_deg: 270
+    crater_density: 0
+    rock_abundance: 0.005
+vehicle:
+  preset: ../../../vehicle/data/msh_hexacopter.yaml
+  overrides:
+    camera: {range_sigma_per_m: 0.0002}
+mission: plans/off-map.yaml
+autonomy:
+  config: ../../../autonomy/data/autonomy.yaml
+  params:
+    healthguard.battery.voltage.trip: 38.4
+    healthguard.battery.voltage.clear: 39.6
+    healthguard.battery.current.trip: 160
+    healthguard.battery.current.clear: 140
+    healthguard.actuator.time_constant: 0.1
+environment: {wind_mps: 1, gust_mps: 0.5}
+limits: {max_sim_time_s: 400}
