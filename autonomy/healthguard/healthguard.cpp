@@ -47,11 +47,13 @@ struct MonitorDef {
 //  - Altimeter residual 2 m over a 2 s window; against the map's ground 2 m for 1 s (the map's
 //    coarse cells are 0.8 m wide: rocks and slopes inside one move the spot reading by
 //    decimetres, a range-finder offset by metres).
-//  - Ground clearance 3 m for 0.3 s, clear at 5 m: the MSH hexacopter's rotor tips reach
-//    2.5 m from its centre (a tilted vehicle's lowest tip is about that far below it in a
-//    hard manoeuvre), and at 5 m/s into a 20 % grade the ground closes 1 m/s, so the 0.3 s
-//    debounce still leaves 2.7 m; EmergencyLand's lowest search height (3 m) is reached by a
-//    descent, which disarms the monitor (healthguard.hpp).
+//  - Ground clearance 4 m for 0.3 s, clear at 6 m: at 5 m/s into a 14 % grade (8 deg) the
+//    ground closes 0.7 m/s, and Land's reaction (fly to the closest site at the current height,
+//    then AUTO.LAND) needs a few seconds of it: triggered at 3 m it touched the slope still
+//    moving (crash, tests/scenarios/data/slope-home.yaml), at 4 m it landed safely; the
+//    shipped 8 m searches keep 4 m for terrain above home. No event in the 200 nominal trials
+//    at 4 or 5 m. EmergencyLand's 3 m search height is reached by a descent, which disarms the
+//    monitor (healthguard.hpp).
 constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
     {MonitorId::kBatterySocLow,
      "battery.soc_low",
@@ -169,7 +171,7 @@ constexpr std::array<MonitorDef, kMonitorCount> kDefs = {{
      "ground.clearance",
      events::kAltimeterInconsistent,
      false,
-     {true, 3.0, 5.0, 0.3, 2.0},
+     {true, 4.0, 6.0, 0.3, 2.0},
      0.0,
      1000.0,
      "range-finder height above ground in flight [m] (see healthguard.hpp)"},

@@ -180,9 +180,9 @@ struct HealthguardConfig {
   // (PX4's BAT1_CAPACITY) [Ah]; 0: unknown.
   double battery_capacity_ah = 0.0;
   // Ground clearance is judged once the range finder has read above this since the last ground
-  // contact: the guard's 5 m clear level, so a takeoff is judged from where its climb could
+  // contact: the guard's 6 m clear level, so a takeoff is judged from where its climb could
   // first come back down to the trip [m].
-  double ground_arm_agl = 5.0;
+  double ground_arm_agl = 6.0;
   // A descent below arm_agl faster than this is a landing, not flight into terrain: below the
   // slowest commanded descent (Descend's 0.7 m/s, PX4's MPC_LAND_SPEED default) and well above
   // the vertical speed of level flight over rough ground [m/s].

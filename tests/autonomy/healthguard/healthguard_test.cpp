@@ -604,10 +604,10 @@ TEST(HealthguardGround, FlightIntoRisingGroundRaisesAltimeterInconsistentBeforeC
   EXPECT_EQ(ev[0].name, events::kAltimeterInconsistent);
   const MonitorConfig& m =
       hg.config().monitors[static_cast<std::size_t>(MonitorId::kGroundClearance)];
-  // Below the trip for the debounce: at 10 - 3 + 0.3 = 7.3 s, 2.7 m above the ground.
+  // Below the trip for the debounce: at 10 - 4 + 0.3 = 6.3 s, 3.7 m above the ground.
   EXPECT_NEAR(static_cast<double>(ev[0].stamp) / 1e9, 10.0 - m.trip + m.debounce_s, 0.011);
   EXPECT_NEAR(ev[0].measurement, m.trip - m.debounce_s, 0.011);
-  EXPECT_GT(ev[0].measurement, 2.0);
+  EXPECT_GT(ev[0].measurement, 3.0);
 }
 
 TEST(HealthguardGround, LandingDescentsAreNotJudged) {
@@ -634,7 +634,7 @@ TEST(HealthguardGround, LandingDescentsAreNotJudged) {
 
 TEST(HealthguardGround, TakeoffIsJudgedOnlyOnceAboveTheArmingHeight) {
   Healthguard hg;
-  // A hover at 2 m right after liftoff (below arm_agl 5 m): not judged.
+  // A hover at 2 m right after liftoff (below arm_agl): not judged.
   auto low_hover = [](double, VehicleTelemetry* tm) {
     tm->estimate.p_W.z() = 2.0;
     tm->range.agl = 2.0;

@@ -347,7 +347,7 @@ TEST(AltitudeReference, OurFormatRefusesUnknownOrHomelessReferences) {
     FAIL() << "loaded";
   } catch (const MissionError& e) {
     EXPECT_EQ(e.errors().at(0),
-              "m.yaml:3:48: waypoints[0].altitude_reference: unknown altitude reference "
+              "m.yaml:3:44: waypoints[0].altitude_reference: unknown altitude reference "
               "'ground' (home, terrain, datum)");
   }
   try {
@@ -356,7 +356,7 @@ TEST(AltitudeReference, OurFormatRefusesUnknownOrHomelessReferences) {
     FAIL() << "loaded";
   } catch (const MissionError& e) {
     EXPECT_EQ(e.errors().at(0),
-              "m.yaml:3:25: waypoints[0].z: altitude_reference datum needs 'home' (its alt is "
+              "m.yaml:3:21: waypoints[0].z: altitude_reference datum needs 'home' (its alt is "
               "above the datum)");
   }
 }
@@ -400,7 +400,7 @@ TEST(AltitudeReference, QgcFramesAndAltitudeModesMapOntoTheReferences) {
     ASSERT_EQ(p.waypoints.size(), 1U);
     EXPECT_EQ(p.waypoints[0].altitude_ref, c.ref) << "frame " << c.frame << " mode " << c.mode;
     EXPECT_DOUBLE_EQ(p.waypoints[0].p_W.z(), c.z) << "frame " << c.frame << " mode " << c.mode;
-    EXPECT_NE(p.waypoints[0].source_place.find("q: mission.items[0]"), std::string::npos);
+    EXPECT_EQ(p.waypoints[0].source_place, "q:1:138: mission.items[0]");
   }
   // globalPlanAltitudeMode is the plan's default (here: 4 terrain frame).
   EXPECT_EQ(
@@ -416,7 +416,7 @@ TEST(AltitudeReference, QgcRefusesAModeThatContradictsTheFrame) {
     FAIL() << "loaded";
   } catch (const MissionError& e) {
     EXPECT_EQ(e.errors().at(0),
-              "q.plan:1:211: mission.items[0].AltitudeMode: AltitudeMode 4 "
+              "q.plan:1:197: mission.items[0].AltitudeMode: AltitudeMode 4 "
               "contradicts frame 3")
         << e.what();
   }
@@ -440,9 +440,11 @@ TEST(AltitudeReference, QgcTerrainFramePlanImports) {
   EXPECT_EQ(p.waypoints[2].altitude_ref, AltitudeReference::kHome);
   // Written back in our format and read again, the references survive.
   const MissionPlan b = MissionParser::parse_yaml(MissionParser::to_yaml(p), "dump.yaml");
-  for (std::size_t i = 0; i < p.waypoints.size(); ++i)
-    if (p.waypoints[i].kind == WaypointKind::kWaypoint)
+  for (std::size_t i = 0; i < p.waypoints.size(); ++i) {
+    if (p.waypoints[i].kind == WaypointKind::kWaypoint) {
       EXPECT_EQ(b.waypoints[i].altitude_ref, p.waypoints[i].altitude_ref) << i;
+    }
+  }
 }
 
 // ---- bad plans ----------------------------------------------------------------------------

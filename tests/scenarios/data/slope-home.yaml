@@ -1,6 +1,6 @@
 # The slope-terrain scenario flown above home: the leg meets the ground 85 m out.
 name: slope-home
-description: the same leg at 12 m above home: into the slope
+description: "the same leg at 12 m above home, into the slope"
 seed: 11
 terrain:
   resolution_m: 0.5

@@ -1,9 +1,10 @@
 # Terrain-relative flight over rising ground: a generated plane sloping 8 deg up to the east
-# (a 14 % grade, 28 m of rise over the 200 m leg), smooth and nearly rock-free, so the height
+# (a 14 % grade, 28 m of rise over the 200 m leg out, and down again on the way back),
+# smooth and nearly rock-free, so the height
 # above ground the vehicle holds is set by the terrain hold alone. The plan holds 12 m above
 # the ground (altitude_reference: terrain). tests/scenarios/terrain_flight_test.cpp.
 name: slope-terrain
-description: 200 m uphill leg at 12 m above the ground
+description: 200 m uphill and back at 12 m above the ground
 seed: 11
 terrain:
   resolution_m: 0.5
