@@ -19,14 +19,14 @@ namespace {
 
 const std::string kData = std::string(MSH_SOURCE_DIR) + "/tests/scenarios/data/";
 
+/// The outcome and, one a line, the FSM path and the events: what a failure message needs.
 std::string describe(const TrialRecord& r) {
-  std::string s = std::string(outcome_name(r.outcome)) + " in " + r.final_state + " at " +
-                  std::to_string(r.sim_time_s) + " s";
-  if (!r.error.empty()) s += " (" + r.error + ")";
-  for (const auto& t : r.transition_rows)
-    s += "\n  " + t.from + " -> " + t.to + " on " + t.event;
-  for (const auto& e : r.events)
-    s += "\n  event " + e.name + " in " + e.state + ": " + e.detail;
+  std::string s = outcome_name(r.outcome);
+  s += " (" + r.final_state + ", " + std::to_string(r.sim_time_s) + " s) " + r.error;
+  for (const TransitionRow& t : r.transition_rows)
+    s += "\n  " + t.event + ": " + t.from + " -> " + t.to;
+  for (const EventRow& e : r.events)
+    s += "\n  [" + e.state + "] " + e.name + " " + e.detail;
   return s;
 }
 

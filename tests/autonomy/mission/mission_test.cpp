@@ -340,25 +340,25 @@ waypoints:
   EXPECT_DOUBLE_EQ(b.waypoints[3].p_W.z(), 25.0);
 }
 
+/// The first error of parsing `yaml` (our format) as "m.yaml", or "" when it loads.
+std::string first_error(const std::string& yaml) {
+  try {
+    (void)MissionParser::parse_yaml(yaml, "m.yaml");
+  } catch (const MissionError& e) {
+    return e.errors().at(0);
+  }
+  return "";
+}
+
 TEST(AltitudeReference, OurFormatRefusesUnknownOrHomelessReferences) {
-  try {
-    (void)MissionParser::parse_yaml(
-        "version: 1\nwaypoints:\n  - {x: 1, y: 2, z: 3, altitude_reference: ground}\n", "m.yaml");
-    FAIL() << "loaded";
-  } catch (const MissionError& e) {
-    EXPECT_EQ(e.errors().at(0),
-              "m.yaml:3:44: waypoints[0].altitude_reference: unknown altitude reference "
-              "'ground' (home, terrain, datum)");
-  }
-  try {
-    (void)MissionParser::parse_yaml(
-        "version: 1\nwaypoints:\n  - {x: 1, y: 2, z: 3, altitude_reference: datum}\n", "m.yaml");
-    FAIL() << "loaded";
-  } catch (const MissionError& e) {
-    EXPECT_EQ(e.errors().at(0),
-              "m.yaml:3:21: waypoints[0].z: altitude_reference datum needs 'home' (its alt is "
-              "above the datum)");
-  }
+  EXPECT_EQ(
+      first_error("version: 1\nwaypoints:\n  - {x: 1, y: 2, z: 3, altitude_reference: ground}\n"),
+      "m.yaml:3:44: waypoints[0].altitude_reference: unknown altitude reference "
+      "'ground' (home, terrain, datum)");
+  EXPECT_EQ(
+      first_error("version: 1\nwaypoints:\n  - {x: 1, y: 2, z: 3, altitude_reference: datum}\n"),
+      "m.yaml:3:21: waypoints[0].z: altitude_reference datum needs 'home' (its alt is "
+      "above the datum)");
 }
 
 /// A QGC plan with home at 300 m AMSL and one NAV_WAYPOINT of the given frame, AltitudeMode
