@@ -14,6 +14,31 @@ using bt::PortsList;
 
 inline constexpr double kNsPerS = 1e9;
 
+/// The setpoint of a mission leg from `p` towards `target` at `speed`, heading `yaw`. Far from
+/// it, a velocity setpoint: horizontally towards the target at `speed`, tapered to
+/// sqrt(2 brake_accel d) so the vehicle can stop there, vertically leg_vertical_gain x the
+/// height error within leg_vertical_speed. Within hold_radius, a position setpoint on it.
+/// (A position carrot `speed` x 1 s ahead meets the flight controller's braking limit and
+/// flies 3.2 m/s of 5 m/s asked: a plan took 1.5 times its planned time.)
+inline Setpoint cruise_setpoint(const Eigen::Vector3d& p, const Eigen::Vector3d& target,
+                                double speed, const MissionNodeConfig& cfg, double yaw) {
+  const Eigen::Vector3d to = target - p;
+  const double dxy = to.head<2>().norm();
+  Setpoint sp;
+  sp.yaw = yaw;
+  if (to.norm() <= cfg.hold_radius) {
+    sp.type = Setpoint::Type::kPosition;
+    sp.p_W = target;
+    return sp;
+  }
+  sp.type = Setpoint::Type::kVelocity;
+  const double v = std::min(speed, std::sqrt(2.0 * cfg.brake_accel * dxy));
+  if (dxy > 1e-9) sp.v_W.head<2>() = to.head<2>() * (v / dxy);
+  sp.v_W.z() =
+      std::clamp(cfg.leg_vertical_gain * to.z(), -cfg.leg_vertical_speed, cfg.leg_vertical_speed);
+  return sp;
+}
+
 /// Base of stateful mission actions: the context, the start time and common helpers.
 class MissionAction : public bt::StatefulActionNode {
  public:
@@ -51,33 +76,11 @@ class MissionAction : public bt::StatefulActionNode {
     sp.yaw = yaw_;
     vehicle().send_setpoint(sp);
   }
-  /// Streams a cruise setpoint towards `target` at `speed` (a mission leg). Returns the
+  /// Streams cruise_setpoint towards `target` at `speed` (a mission leg). Returns the
   /// remaining distance [m].
-  ///
-  /// Far from it, a velocity setpoint: horizontally towards the target at `speed`, tapered to
-  /// sqrt(2 brake_accel d) so the vehicle can stop there, vertically leg_vertical_gain x the
-  /// height error within leg_vertical_speed. Within hold_radius, a position setpoint on it.
-  /// (fly_towards' carrot `speed` x 1 s ahead flies at the flight controller's braking-limited
-  /// speed towards that carrot, 3.2 m/s of 5 m/s asked: a plan took 1.5 times its planned
-  /// time.)
   double cruise_towards(const Eigen::Vector3d& target, double speed) {
-    const Eigen::Vector3d to = target - tm().estimate.p_W;
-    const double dist = to.norm();
-    const double dxy = to.head<2>().norm();
-    Setpoint sp;
-    sp.yaw = yaw_;
-    if (dist <= cfg().hold_radius) {
-      sp.type = Setpoint::Type::kPosition;
-      sp.p_W = target;
-    } else {
-      sp.type = Setpoint::Type::kVelocity;
-      const double v = std::min(speed, std::sqrt(2.0 * cfg().brake_accel * dxy));
-      if (dxy > 1e-9) sp.v_W.head<2>() = to.head<2>() * (v / dxy);
-      sp.v_W.z() = std::clamp(cfg().leg_vertical_gain * to.z(), -cfg().leg_vertical_speed,
-                              cfg().leg_vertical_speed);
-    }
-    vehicle().send_setpoint(sp);
-    return dist;
+    vehicle().send_setpoint(cruise_setpoint(tm().estimate.p_W, target, speed, cfg(), yaw_));
+    return (target - tm().estimate.p_W).norm();
   }
 
   /// Streams a setpoint towards `target` moving at most `speed`: a position carrot one
