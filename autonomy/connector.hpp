@@ -10,6 +10,8 @@
 
 namespace msh::autonomy {
 
+class PriorMap;
+
 /// Time as the autonomy sees it: nanoseconds on the Connector's clock (simulation time in the
 /// simulator, a monotonic clock on the vehicle). The autonomy never reads any other clock.
 using TimeNs = std::int64_t;
@@ -139,6 +141,9 @@ class Connector {
   virtual bool send_setpoint(const Setpoint& setpoint) = 0;
   /// Takes the newest depth frame that arrived since the last call; false if none.
   virtual bool poll_depth_frame(DepthFrame* frame) = 0;
+  /// Where the orbital map the mission was planned on has no data (autonomy/prior_map.hpp),
+  /// in this Connector's frame; nullptr when there is no such map (nothing is kept out).
+  [[nodiscard]] virtual const PriorMap* prior_map() const { return nullptr; }
 };
 
 }  // namespace msh::autonomy

@@ -73,6 +73,7 @@ class NavigationFrame final : public Connector {
   bool disarm() override { return inner_.disarm(); }
   bool send_setpoint(const Setpoint& setpoint) override;
   bool poll_depth_frame(DepthFrame* frame) override;
+  [[nodiscard]] const PriorMap* prior_map() const override { return inner_.prior_map(); }
 
   /// True once the frame is dead-reckoned (latched).
   [[nodiscard]] bool dead_reckoning() const { return active_; }

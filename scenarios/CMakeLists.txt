@@ -1,7 +1,9 @@
 # msh_scenarios: scenario schema + loader, the Simulation assembly, SimConnector, injection,
 # outcome classification, transition oracle, SITL endpoint.
 file(GLOB MSH_SCENARIOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(MSH_SCENARIOS_DEPS msh_config msh_engine)
+# spdlog: the scenario load logs what an imported DEM holds (extent, elevation, nodata).
+find_package(spdlog REQUIRED)
+set(MSH_SCENARIOS_DEPS msh_config msh_engine spdlog::spdlog)
 foreach(lib msh_autonomy msh_terrain msh_vehicle msh_mavlink)
   if(TARGET ${lib})
     list(APPEND MSH_SCENARIOS_DEPS ${lib})

@@ -1,5 +1,7 @@
 #include "scenarios/scenario_model.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -87,7 +89,14 @@ TerrainAssets ScenarioModel::build_terrain(std::uint64_t seed) const {
   } else {
     terrain::DemImportOptions o;
     o.resolution = spec_.terrain_resolution_m;
-    a.terrain = terrain::DemImporter(o).import(spec_.dem_file);
+    terrain::DemInfo info;
+    a.terrain = terrain::DemImporter(o).import(spec_.dem_file, &info);
+    // Once per scenario load: a DEM has no seed, every trial shares this terrain.
+    spdlog::info("terrain {} ({}, {}):", spec_.dem_file, info.driver, info.crs);
+    for (const std::string& line : terrain::describe_source(info))
+      spdlog::info("  {}", line);
+    for (const std::string& w : info.warnings)
+      spdlog::warn("{}: {}", spec_.dem_file, w);
   }
   a.hazard = std::make_unique<terrain::HazardMap>(a.terrain, limits_);
   a.caster = std::make_unique<terrain::HeightmapRayCaster>(a.terrain.heightmap);

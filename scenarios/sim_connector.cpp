@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "config/limits.hpp"
+#include "terrain/terrain.hpp"
 #include "vehicle/vehicle_sim.hpp"
 
 namespace msh::scenarios {
@@ -157,6 +158,14 @@ void SimConnector::refresh(engine::SimTime now) {
   tm_.range.agl = range_.agl;
   tm_.range.ground_offset_W = range_.ground_offset_W;
   tm_.range.valid = range_.valid;
+}
+
+std::shared_ptr<const autonomy::PriorMap> prior_map_from(const terrain::Terrain& terrain,
+                                                         const Eigen::Vector3d& origin_W) {
+  if (!terrain.has_unknown()) return nullptr;
+  const terrain::Heightmap& hm = terrain.heightmap;
+  return std::make_shared<const autonomy::PriorMap>(
+      hm.cols(), hm.rows(), hm.resolution(), hm.origin() - origin_W.head<2>(), terrain.known);
 }
 
 }  // namespace msh::scenarios

@@ -1,13 +1,18 @@
 #pragma once
 #include <cstdint>
+#include <memory>
 
 #include "autonomy/connector.hpp"
+#include "autonomy/prior_map.hpp"
 #include "engine/sim_time.hpp"
 #include "vehicle/depth_camera.hpp"
 #include "vehicle/range_finder.hpp"
 
 namespace msh::vehicle {
 class VehicleSim;
+}
+namespace msh::terrain {
+struct Terrain;
 }
 
 namespace msh::scenarios {
@@ -32,7 +37,10 @@ class SimConnector final : public autonomy::Connector {
   bool disarm() override;
   bool send_setpoint(const autonomy::Setpoint& setpoint) override;
   bool poll_depth_frame(autonomy::DepthFrame* frame) override;
+  [[nodiscard]] const autonomy::PriorMap* prior_map() const override { return prior_map_.get(); }
 
+  /// The prior map the autonomy may read (nullptr: none), in its frame (prior_map_from).
+  void set_prior_map(std::shared_ptr<const autonomy::PriorMap> map) { prior_map_ = std::move(map); }
   /// Rebuilds telemetry from the vehicle's estimate, FC, battery, ESCs and the latest LRF.
   void refresh(engine::SimTime now);
   /// A new LRF sample (from the sensor task).
@@ -55,6 +63,13 @@ class SimConnector final : public autonomy::Connector {
   vehicle::DepthCloud depth_;
   bool depth_ready_ = false;
   std::uint64_t commands_ = 0;
+  std::shared_ptr<const autonomy::PriorMap> prior_map_;
 };
+
+/// The prior map a mission over `terrain` is planned on: the DEM's known mask (its nodata is
+/// the orbital map's), shifted into the autonomy's frame (origin at origin_W, as SimConnector's
+/// positions). nullptr when every cell is known (generated terrain, a DEM without nodata).
+std::shared_ptr<const autonomy::PriorMap> prior_map_from(const terrain::Terrain& terrain,
+                                                         const Eigen::Vector3d& origin_W);
 
 }  // namespace msh::scenarios

@@ -203,6 +203,7 @@ class Simulation final : public autonomy::CoordinatorObserver {
     vehicle_->set_trace(trace_);
     conn_ = std::make_unique<SimConnector>(vehicle_.get(), terrain_->home_W);
     conn_->set_link_loss(tv.link_loss_at);
+    conn_->set_prior_map(prior_map_from(terrain_->terrain, terrain_->home_W));
   }
 
   void build_autonomy() {

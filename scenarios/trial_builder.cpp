@@ -130,6 +130,7 @@ std::string hazard_flags(std::uint8_t flags) {
   add(terrain::kHazardRoughness, "roughness");
   add(terrain::kHazardRock, "rock");
   add(terrain::kHazardOutside, "outside_map");
+  add(terrain::kHazardUnknown, "no_data");
   return s;
 }
 

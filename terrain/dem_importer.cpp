@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -19,6 +20,17 @@ namespace {
 constexpr double kMaxAbsElevation = 1e5;  // [m]
 constexpr std::int64_t kMaxSourcePixels = 1LL << 30;
 constexpr double kMinResolution = 1e-3;  // [m]
+// Relief (max - min) above which a DEM is implausible as one site's terrain: Mars' deepest
+// local relief is Valles Marineris' ~7 km below its plateau (Smith et al. 2001); tens of km
+// means wrong units (feet, cm) or an unmasked fill value.
+constexpr double kMaxPlausibleRelief = 10e3;  // [m]
+// A resampled cell is known when at least this share of its interpolation weight came from
+// valid pixels (1 up to rounding: any real weight on a nodata pixel makes it unknown).
+constexpr double kKnownWeight = 1.0 - 1e-6;
+// Without a CRS, a geotransform inside the lon/lat box with pixels this small is probably in
+// degrees, not metres (1e-2 deg is ~600 m on Mars, ~1.1 km on Earth; no DEM has cm pixels
+// that far from the origin's km).
+constexpr double kDegreeLikePixel = 1e-2;
 
 void gdal_init() {
   static std::once_flag once;
@@ -209,9 +221,10 @@ void read_geometry(GDALDataset& ds, const std::string& name, DemInfo* info, doub
   info->source_pixel_size = Eigen::Vector2d(std::abs(gt[1]), std::abs(gt[5]));
 }
 
-/// Band 1 as metres (scale and offset applied), nodata filled from valid neighbours.
+/// Band 1 as metres (scale and offset applied), nodata filled from valid neighbours; `known`
+/// gets 1 for each pixel the source measured, 0 for nodata.
 std::vector<double> read_elevations(GDALDataset& ds, const std::string& name, int w, int h,
-                                    DemInfo* info) {
+                                    DemInfo* info, std::vector<std::uint8_t>* known) {
   GDALRasterBand* band = ds.GetRasterBand(1);
   std::vector<double> z(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
   CPLErrorReset();
@@ -230,6 +243,8 @@ std::vector<double> read_elevations(GDALDataset& ds, const std::string& name, in
   if (!has_offset || !std::isfinite(offset)) offset = 0.0;
   std::vector<std::uint8_t> valid(z.size(), 1);
   std::int64_t n_valid = 0;
+  double zmin = std::numeric_limits<double>::infinity();
+  double zmax = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < z.size(); ++i) {
     const double v = z[i];
     bool ok = std::isfinite(v);
@@ -240,9 +255,16 @@ std::vector<double> read_elevations(GDALDataset& ds, const std::string& name, in
     valid[i] = ok ? 1 : 0;
     z[i] = ok ? m : 0.0;
     n_valid += ok ? 1 : 0;
+    if (ok) {
+      zmin = std::min(zmin, m);
+      zmax = std::max(zmax, m);
+    }
   }
   if (n_valid == 0) throw dem_error(name, "every cell is nodata");
+  info->source_elevation = Eigen::Vector2d(zmin, zmax);
+  *known = valid;
   info->nodata_filled = fill_nodata(z, valid, w, h);
+  info->nodata_fraction = static_cast<double>(info->nodata_filled) / static_cast<double>(z.size());
   return z;
 }
 
@@ -266,6 +288,7 @@ void describe_crs(const OGRSpatialReference* srs, DemInfo* info, double* unit) {
     info->crs = "none (coordinates assumed in metres)";
     return;
   }
+  info->has_crs = true;
   const char* n = srs->GetName();
   info->crs = n != nullptr ? n : "unnamed";
   const char* auth = srs->GetAuthorityName(nullptr);
@@ -400,17 +423,29 @@ OutputGrid output_grid(const LocalFrame& f, double res, const DemImportOptions& 
   return g;
 }
 
-/// The output grid's heights: the source box-prefiltered when downsampling by 2x or more (odd
-/// width, so the box stays centred on its pixel), then sampled bilinearly.
-std::vector<float> resample(const std::vector<double>& z, int w, int h, const double gt[6],
-                            const LocalFrame& f, const OutputGrid& g, double res,
-                            const std::string& name) {
+/// The output grid's heights and known mask: the source (and its 0/1 validity) box-prefiltered
+/// when downsampling by 2x or more (odd width, so the box stays centred on its pixel), then
+/// sampled bilinearly. A cell is known when all its weight came from valid pixels.
+struct Resampled {
+  std::vector<float> heights;
+  std::vector<std::uint8_t> known;
+  std::int64_t unknown = 0;
+};
+
+Resampled resample(const std::vector<double>& z, const std::vector<std::uint8_t>& valid, int w,
+                   int h, const double gt[6], const LocalFrame& f, const OutputGrid& g, double res,
+                   const std::string& name) {
   const int cols = g.cols;
   const int rows = g.rows;
   const int fk = static_cast<int>(std::floor(res / f.native_res + 1e-9));
   const int k = fk >= 2 ? 2 * (fk / 2) + 1 : 1;
   const std::vector<double> src = k >= 2 ? box_filter(z, w, h, k) : z;
-  std::vector<float> heights(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+  std::vector<double> weight(valid.begin(), valid.end());
+  if (k >= 2) weight = box_filter(weight, w, h, k);
+  Resampled out;
+  const std::size_t n = static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows);
+  out.heights.resize(n);
+  out.known.resize(n);
   std::vector<double> bx(static_cast<std::size_t>(cols));
   std::vector<double> by(static_cast<std::size_t>(cols));
   for (int r = 0; r < rows; ++r) {
@@ -431,14 +466,116 @@ std::vector<float> resample(const std::vector<double>& z, int w, int h, const do
     for (int c = 0; c < cols; ++c) {
       const double px = (bx[static_cast<std::size_t>(c)] - gt[0]) / gt[1] - 0.5;
       const double py = (by[static_cast<std::size_t>(c)] - gt[3]) / gt[5] - 0.5;
-      heights[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
-              static_cast<std::size_t>(c)] = static_cast<float>(bilinear(src, w, h, px, py));
+      const std::size_t i = static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) +
+                            static_cast<std::size_t>(c);
+      out.heights[i] = static_cast<float>(bilinear(src, w, h, px, py));
+      const bool known = bilinear(weight, w, h, px, py) >= kKnownWeight;
+      out.known[i] = known ? 1 : 0;
+      out.unknown += known ? 0 : 1;
     }
   }
-  return heights;
+  return out;
+}
+
+std::string percent(double fraction) {
+  std::ostringstream s;
+  s.precision(1);
+  s << std::fixed << 100.0 * fraction << " %";
+  return s.str();
+}
+
+/// The source's extent in its CRS and in metres, and what of it the heightmap leaves out.
+void describe_extent(const double gt[6], int w, int h, const LocalFrame& f, const OutputGrid& g,
+                     double res, DemInfo* info) {
+  const double e0 = gt[0];
+  const double e1 = gt[0] + w * gt[1];
+  const double n0 = gt[3];
+  const double n1 = gt[3] + h * gt[5];
+  info->source_min_crs = Eigen::Vector2d(std::min(e0, e1), std::min(n0, n1));
+  info->source_max_crs = Eigen::Vector2d(std::max(e0, e1), std::max(n0, n1));
+  // Pixel-centre box plus one pixel: exact for a projected CRS, at the centre for lon/lat.
+  const Eigen::Vector2d pixel_m =
+      info->geographic ? Eigen::Vector2d(f.native_res, f.native_res)
+                       : Eigen::Vector2d(std::abs(gt[1]) * f.unit, std::abs(gt[5]) * f.unit);
+  if (info->geographic) {
+    info->source_size_m = f.ext_max - f.ext_min + pixel_m;
+  } else {
+    info->source_size_m = Eigen::Vector2d(w * pixel_m.x(), h * pixel_m.y());
+  }
+  if (!info->cropped) {
+    const Eigen::Vector2d grid_m((g.cols - 1) * res, (g.rows - 1) * res);
+    info->border_m = 0.5 * (info->source_size_m - grid_m);
+  }
+}
+
+/// Warnings on lossy or implausible input, into info.
+void warn(const double gt[6], DemInfo* info) {
+  const DemInfo& in = *info;
+  if (in.nodata_filled > 0) {
+    info->warnings.push_back(
+        percent(in.nodata_fraction) + " of the source pixels are nodata (" +
+        std::to_string(in.nodata_filled) + " of " +
+        std::to_string(static_cast<std::int64_t>(in.source_cols) * in.source_rows) + "); " +
+        percent(in.unknown_fraction) +
+        " of the heightmap cells are unknown ground: unsafe for landing, their heights a fill "
+        "from the neighbours for the physics only");
+  }
+  const double relief = in.source_elevation.y() - in.source_elevation.x();
+  if (relief > kMaxPlausibleRelief) {
+    std::ostringstream s;
+    s.precision(1);
+    s << std::fixed << "elevation relief " << relief / 1e3 << " km (" << in.source_elevation.x()
+      << " .. " << in.source_elevation.y() << " m) is implausible for one site (more than "
+      << kMaxPlausibleRelief / 1e3 << " km): wrong units or an unmasked fill value?";
+    info->warnings.push_back(s.str());
+  }
+  if (!in.has_crs) {
+    const bool degree_like = std::abs(gt[1]) < kDegreeLikePixel &&
+                             std::abs(gt[5]) < kDegreeLikePixel &&
+                             in.source_min_crs.x() >= -360.0 && in.source_max_crs.x() <= 360.0 &&
+                             in.source_min_crs.y() >= -90.0 && in.source_max_crs.y() <= 90.0;
+    std::ostringstream s;
+    s << "no CRS in the file: coordinates taken as projected metres";
+    if (degree_like) {
+      s << ", but the pixel size (" << std::abs(gt[1]) << " x " << std::abs(gt[5])
+        << ") and origin look like longitude/latitude degrees: the map would be "
+           "~1e5 times too small; give the file its CRS (gdal_edit.py -a_srs)";
+    }
+    info->warnings.push_back(s.str());
+  }
 }
 
 }  // namespace
+
+std::vector<std::string> describe_source(const DemInfo& info) {
+  std::vector<std::string> lines;
+  std::ostringstream s;
+  s.precision(10);
+  s << info.source_cols << " x " << info.source_rows << " px of " << info.source_pixel_size.x()
+    << " x " << info.source_pixel_size.y() << (info.geographic ? " deg" : " CRS units")
+    << ", extent " << info.source_min_crs.x() << " .. " << info.source_max_crs.x() << " x "
+    << info.source_min_crs.y() << " .. " << info.source_max_crs.y();
+  s.precision(1);
+  s << std::fixed << (info.geographic ? " (~" : " (") << info.source_size_m.x() << " x "
+    << info.source_size_m.y() << " m)";
+  lines.push_back(s.str());
+  s.str("");
+  s.precision(3);
+  s << "elevation " << info.source_elevation.x() << " .. " << info.source_elevation.y()
+    << " m (relief " << info.source_elevation.y() - info.source_elevation.x() << " m), nodata "
+    << info.nodata_filled << " px (" << percent(info.nodata_fraction) << ")";
+  lines.push_back(s.str());
+  if (!info.cropped && (info.border_m.array() > 1e-6).any()) {
+    s.str("");
+    s.precision(2);
+    s << "the heightmap leaves " << info.border_m.x() << " m on the west and east and "
+      << info.border_m.y()
+      << " m on the south and north of the source's extent out: its outermost cells sit on the "
+         "outermost pixel centres (no height is measured beyond them)";
+    lines.push_back(s.str());
+  }
+  return lines;
+}
 
 DemImporter::DemImporter(DemImportOptions options) : options_(std::move(options)) {}
 
@@ -460,17 +597,24 @@ Terrain DemImporter::import(const std::filesystem::path& path, DemInfo* info_out
   read_geometry(*ds, name, &info, gt);
   const int w = info.source_cols;
   const int h = info.source_rows;
+  info.cropped = opt.crop;
   // Read band 1 as double, apply scale/offset, and mark nodata.
-  const std::vector<double> z = read_elevations(*ds, name, w, h, &info);
+  std::vector<std::uint8_t> valid;
+  const std::vector<double> z = read_elevations(*ds, name, w, h, &info, &valid);
   // CRS and the map from the local metric frame to source pixel coordinates.
   const LocalFrame frame = local_frame(*ds, gt, w, h, opt, name, &info);
   const double res = opt.resolution > 0.0 ? opt.resolution : frame.native_res;
   if (!(res > 0.0) || !std::isfinite(res)) throw dem_error(name, "cannot determine a resolution");
   const OutputGrid grid = output_grid(frame, res, opt, name);
-  std::vector<float> heights = resample(z, w, h, gt, frame, grid, res, name);
+  Resampled rs = resample(z, valid, w, h, gt, frame, grid, res, name);
+  info.unknown_cells = rs.unknown;
+  info.unknown_fraction = static_cast<double>(rs.unknown) / static_cast<double>(rs.known.size());
+  describe_extent(gt, w, h, frame, grid, res, &info);
+  warn(gt, &info);
 
   Terrain t;
-  t.heightmap = Heightmap(grid.cols, grid.rows, res, grid.origin, std::move(heights));
+  t.heightmap = Heightmap(grid.cols, grid.rows, res, grid.origin, std::move(rs.heights));
+  if (rs.unknown > 0) t.known = std::move(rs.known);
   t.crs = info.crs;
   t.source = name;
   if (info_out) *info_out = info;

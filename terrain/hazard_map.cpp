@@ -23,11 +23,14 @@ bool in_disc(double dx, double dy, double radius) {
 }  // namespace
 
 HazardMap::HazardMap(const Terrain& terrain, const HazardLimits& limits, Grid grid)
-    : HazardMap(terrain.heightmap, terrain.rocks, limits, grid) {}
+    : HazardMap(terrain.heightmap, terrain.rocks, limits, grid, terrain.known) {}
 
 HazardMap::HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks,
-                     const HazardLimits& limits, Grid grid)
-    : heightmap_(heightmap), rocks_(rocks.begin(), rocks.end()), limits_(limits) {
+                     const HazardLimits& limits, Grid grid, std::span<const std::uint8_t> known)
+    : heightmap_(heightmap),
+      rocks_(rocks.begin(), rocks.end()),
+      known_(known.begin(), known.end()),
+      limits_(limits) {
   if (!positive(limits.max_slope_deg) || !positive(limits.max_roughness) ||
       !(std::isfinite(limits.clearance) && limits.clearance >= 0.0) ||
       !positive(limits.footprint_radius)) {
@@ -36,6 +39,9 @@ HazardMap::HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks,
         "clearance >= 0");
   }
   if (heightmap_.cols() < 2) throw std::invalid_argument("HazardMap: empty heightmap");
+  if (!known_.empty() && known_.size() != heightmap_.data().size()) {
+    throw std::invalid_argument("HazardMap: known mask size differs from the heightmap's");
+  }
   index_rocks();
   if (grid == Grid::kOnDemand) return;
   // Every cell-centred footprint holds the same integer offsets, so the plane fit's normal
@@ -80,11 +86,13 @@ HazardMap::HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks,
       double sz = 0.0;
       double sxz = 0.0;
       double syz = 0.0;
+      bool unknown = false;
       for (const Offset& o : offsets) {
         const double z = heightmap_.cell(c + o.dc, r + o.dr) - zref;
         sz += z;
         sxz += o.dx * z;
         syz += o.dy * z;
+        unknown = unknown || !known(c + o.dc, r + o.dr);
       }
       const double p0 = sz / n;
       const double px = sxz / sxx;
@@ -97,7 +105,7 @@ HazardMap::HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks,
       }
       a.roughness = rough;
       a.max_rock_height = max_rock_height(xy.x(), xy.y());
-      a.flags = flags_for(a);
+      a.flags = static_cast<std::uint8_t>(flags_for(a) | (unknown ? kHazardUnknown : kHazardNone));
     }
   }
 }
@@ -144,6 +152,7 @@ HazardAssessment HazardMap::assess(double x, double y) const {
   Eigen::Vector3d atz = Eigen::Vector3d::Zero();
   double zref = 0.0;
   bool have_ref = false;
+  bool unknown = false;
   int n = 0;
   for (int r = r0; r <= r1; ++r) {
     const double dy = lo.y() + r * res - y;
@@ -155,6 +164,7 @@ HazardAssessment HazardMap::assess(double x, double y) const {
         have_ref = true;
       }
       const double z = hm.cell(c, r) - zref;
+      unknown = unknown || !known(c, r);
       const Eigen::Vector3d row(1.0, dx, dy);
       ata += row * row.transpose();
       atz += row * z;
@@ -177,7 +187,7 @@ HazardAssessment HazardMap::assess(double x, double y) const {
     }
   }
   a.max_rock_height = max_rock_height(x, y);
-  a.flags = flags_for(a);
+  a.flags = static_cast<std::uint8_t>(flags_for(a) | (unknown ? kHazardUnknown : kHazardNone));
   return a;
 }
 

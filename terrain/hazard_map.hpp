@@ -26,6 +26,7 @@ enum HazardFlag : std::uint8_t {
   kHazardRoughness = 1U << 1U,
   kHazardRock = 1U << 2U,
   kHazardOutside = 1U << 3U,  // footprint not fully inside the map
+  kHazardUnknown = 1U << 4U,  // footprint touches a cell the source had no data for (DEM nodata)
 };
 
 /// Ground-truth assessment of one landing site.
@@ -40,7 +41,9 @@ struct HazardAssessment {
 /// Ground-truth hazard map: per heightmap cell, slope of the least-squares plane over the
 /// footprint disc, roughness (max deviation from that plane) and rocks above the clearance
 /// height (from the rock list, which an imported DEM does not have: then roughness carries
-/// them). Independent of what the autonomy's LSD believes. Immutable; safe to share.
+/// them). Independent of what the autonomy's LSD believes. A footprint that holds an unknown
+/// cell (Terrain::known, an imported DEM's nodata) is unsafe whatever its fill looks like: the
+/// fill is invented ground. Immutable; safe to share.
 class HazardMap {
  public:
   /// Computes the map for every cell of the heightmap. Throws std::invalid_argument for
@@ -49,9 +52,10 @@ class HazardMap {
   /// wanted (per-trial truth at a few touchdown points; cell() then computes on demand).
   enum class Grid : std::uint8_t { kPrecompute, kOnDemand };
 
+  /// known: per heightmap cell, 0 = no data (as Terrain::known); empty = every cell known.
   HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks, const HazardLimits& limits,
-            Grid grid = Grid::kPrecompute);
-  /// Convenience: terrain.heightmap with terrain.rocks.
+            Grid grid = Grid::kPrecompute, std::span<const std::uint8_t> known = {});
+  /// Convenience: terrain.heightmap with terrain.rocks and terrain.known.
   HazardMap(const Terrain& terrain, const HazardLimits& limits, Grid grid = Grid::kPrecompute);
 
   /// Exact assessment of the footprint centred at world (x, y) (not snapped to a cell). The
@@ -68,6 +72,12 @@ class HazardMap {
   [[nodiscard]] const HazardLimits& limits() const { return limits_; }
   /// Fraction of cells that are safe (computes every cell if the grid is on demand).
   [[nodiscard]] double safe_fraction() const;
+  /// Whether heightmap cell (c, r) was measured.
+  [[nodiscard]] bool known(int c, int r) const {
+    return known_.empty() ||
+           known_[static_cast<std::size_t>(r) * static_cast<std::size_t>(heightmap_.cols()) +
+                  static_cast<std::size_t>(c)] != 0;
+  }
 
  private:
   void index_rocks();
@@ -76,6 +86,7 @@ class HazardMap {
 
   Heightmap heightmap_;
   std::vector<Rock> rocks_;
+  std::vector<std::uint8_t> known_;  // empty: all known
   HazardLimits limits_;
   // Rocks above the clearance, bucketed on a coarse grid for the footprint query.
   double bucket_size_ = 1.0;

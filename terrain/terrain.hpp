@@ -1,4 +1,7 @@
 #pragma once
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -28,10 +31,25 @@ struct Rock {
 /// (craters and rocks for generated terrain; empty for imported DEMs) and where it came from.
 struct Terrain {
   Heightmap heightmap;
+  /// Per heightmap cell (row-major, as the heights): 1 where the height was measured, 0 where
+  /// the source had no data and the height is a fill the physics needs (an imported DEM's
+  /// nodata, carried through resampling). Empty: every cell is known (generated terrain).
+  std::vector<std::uint8_t> known;
   std::vector<Crater> craters;
   std::vector<Rock> rocks;
   std::string crs;     // description of the source CRS ("local ENU (generated)" for generated)
   std::string source;  // file path or "generated(seed=...)"
+
+  /// Whether cell (c, r) was measured (true for every cell when `known` is empty).
+  [[nodiscard]] bool is_known(int c, int r) const {
+    return known.empty() ||
+           known[static_cast<std::size_t>(r) * static_cast<std::size_t>(heightmap.cols()) +
+                 static_cast<std::size_t>(c)] != 0;
+  }
+  /// Whether any cell is unknown.
+  [[nodiscard]] bool has_unknown() const {
+    return std::find(known.begin(), known.end(), std::uint8_t{0}) != known.end();
+  }
 };
 
 }  // namespace msh::terrain

@@ -87,6 +87,8 @@ Image8 hazard_image(const HazardMap& hazard) {
       std::uint8_t col[3] = {0, 200, 0};
       if (a.flags & kHazardOutside) {
         col[0] = col[1] = col[2] = 128;
+      } else if (a.flags & kHazardUnknown) {
+        col[0] = col[1] = col[2] = 40;  // no data: near black, whatever the fill looks like
       } else if (a.flags & kHazardRock) {
         col[0] = 255;
         col[1] = 0;

@@ -25,7 +25,7 @@ Image8 hillshade(const Heightmap& heightmap, double sun_azimuth_deg = 315.0,
 /// (white, and everything steeper).
 Image8 slope_image(const Heightmap& heightmap, double max_slope_deg = 45.0);
 /// Hazard map in colour over a hillshade: safe green, slope red, roughness yellow, rock
-/// magenta, outside the map grey.
+/// magenta, outside the map grey, no data (unknown ground) near black.
 Image8 hazard_image(const HazardMap& hazard);
 /// Writes an Image8 as PNG (OpenCV). Throws std::runtime_error naming the file on failure.
 void write_png(const Image8& image, const std::filesystem::path& path);

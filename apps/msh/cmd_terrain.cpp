@@ -54,9 +54,15 @@ terrain::Terrain load_terrain(const TerrainOptions& o, std::string* extra) {
     }
     terrain::DemInfo info;
     terrain::Terrain t = terrain::DemImporter(io).import(o.dem, &info);
-    *extra = "driver " + info.driver + ", source " + std::to_string(info.source_cols) + " x " +
-             std::to_string(info.source_rows) + " px, nodata cells filled " +
-             std::to_string(info.nodata_filled);
+    *extra = "driver " + info.driver;
+    for (const std::string& line : terrain::describe_source(info))
+      *extra += "\n            " + line;
+    if (info.unknown_cells > 0) {
+      *extra += "\n            unknown " + std::to_string(info.unknown_cells) +
+                " heightmap cells (nodata: unsafe, heights filled for the physics only)";
+    }
+    for (const std::string& w : info.warnings)
+      spdlog::warn("{}: {}", o.dem, w);
     return t;
   } catch (const terrain::DemError& e) {
     throw BadInput(e.what());

@@ -7,6 +7,7 @@
 
 #include "autonomy/lsd/landing_site_manager.hpp"
 #include "autonomy/nodes/node_base.hpp"
+#include "autonomy/prior_map.hpp"
 
 namespace msh::autonomy::nodes {
 namespace {
@@ -16,10 +17,23 @@ const std::vector<lsd::LandingSite>* published_sites(const MissionContext& ctx) 
   return ctx.blackboard->get_ptr<std::vector<lsd::LandingSite>>(keys::kLandingSites);
 }
 
+/// Whether the prior map (the orbital DEM the mission was planned on) has data under the
+/// site's footprint, widened by the tolerance a landing reaches its site within: a site over
+/// the map's nodata is unknown ground, whatever LSD saw. True without a prior map.
+bool over_known_ground(const MissionContext& ctx, const lsd::LandingSite& site) {
+  const PriorMap* map = ctx.connector->prior_map();
+  if (map == nullptr) return true;
+  const double footprint = ctx.landing_sites != nullptr
+                               ? ctx.landing_sites->params().footprint_radius
+                               : lsd::LsdParams{}.footprint_radius;
+  return map->footprint_known(site.position.head<2>(), footprint + ctx.config.point_tolerance);
+}
+
 /// Whether a published site may still be offered: the blackboard copy is refreshed once per
 /// Coordinator step, so a site the final check rejected this step is still listed there.
 bool usable(const MissionContext& ctx, const lsd::LandingSite& site) {
-  return ctx.landing_sites == nullptr || !ctx.landing_sites->is_rejected(site.id);
+  return (ctx.landing_sites == nullptr || !ctx.landing_sites->is_rejected(site.id)) &&
+         over_known_ground(ctx, site);
 }
 
 /// True if at least one published site is usable and within `max_distance` (horizontal) of

@@ -72,3 +72,10 @@ msh_test(seeded_defect_tests
   SOURCES seeded_defects_test.cpp
   LIBS msh_scenarios
   LABELS integration)
+
+# Every scenario in scenarios/data flies one safe trial; over the DEM with ~50 % nodata no
+# trial lands on nodata.
+msh_test(shipped_scenario_tests
+  SOURCES shipped_scenarios_test.cpp
+  LIBS msh_scenarios
+  LABELS integration)

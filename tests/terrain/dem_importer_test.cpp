@@ -5,6 +5,7 @@
 #include <ogr_spatialref.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -451,6 +452,145 @@ TEST_F(DemImport, MalformedInputsAreClearErrors) {
   } catch (const DemError& e) {
     EXPECT_NE(std::string(e.what()).find("georeferencing"), std::string::npos) << e.what();
   }
+}
+
+// Nodata through resampling: a cell is unknown exactly when its bilinear (and, downsampling,
+// box) support holds a nodata pixel; the heights there are a fill, never unknown-as-terrain.
+TEST_F(DemImport, NodataMaskFollowsTheResampling) {
+  const double gt[6] = {1000.0, 1.0, 0.0, 2000.0, 0.0, -1.0};
+  const double nodata = -32768.0;
+  // A 4 x 3 px hole at columns 10..13, raster rows 5..7 (heightmap rows 29-7 .. 29-5).
+  auto hole = [](int c, int r) { return c >= 10 && c <= 13 && r >= 5 && r <= 7; };
+  auto z = [&](int c, int r) { return hole(c, r) ? nodata : 50.0 + 0.1 * c; };
+  const fs::path p = write("GTiff", "hole.tif", 40, 30, gt, kMarsEqc, z, &nodata);
+  // Native: the mask is the source's validity, cell for cell.
+  DemInfo info;
+  const Terrain t = DemImporter().import(p, &info);
+  ASSERT_EQ(t.known.size(), 40U * 30U);
+  for (int r = 0; r < 30; ++r) {
+    for (int c = 0; c < 40; ++c)
+      ASSERT_EQ(t.is_known(c, 29 - r), !hole(c, r)) << c << "," << r;
+  }
+  EXPECT_EQ(info.nodata_filled, 12);
+  EXPECT_EQ(info.unknown_cells, 12);
+  EXPECT_NEAR(info.nodata_fraction, 12.0 / 1200.0, 1e-12);
+  // Half-metre cells: a cell is unknown iff one of the (up to) 4 pixels it interpolates from
+  // with a non-zero weight is nodata. Source pixel (c, r) has its centre at local
+  // x = c - 19.5, y = 14.5 - r.
+  DemImportOptions fine;
+  fine.resolution = 0.5;
+  DemInfo fi;
+  const Terrain tf = DemImporter(fine).import(p, &fi);
+  std::int64_t unknown = 0;
+  for (int r = 0; r < tf.heightmap.rows(); ++r) {
+    for (int c = 0; c < tf.heightmap.cols(); ++c) {
+      const Eigen::Vector2d xy = tf.heightmap.cell_center(c, r);
+      const double px = xy.x() + 19.5;
+      const double py = 14.5 - xy.y();
+      bool touches = false;
+      for (int sy = static_cast<int>(std::floor(py)); sy <= static_cast<int>(std::ceil(py)); ++sy) {
+        for (int sx = static_cast<int>(std::floor(px)); sx <= static_cast<int>(std::ceil(px)); ++sx)
+          touches = touches || hole(sx, sy);
+      }
+      ASSERT_EQ(tf.is_known(c, r), !touches) << xy.transpose();
+      unknown += touches ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(fi.unknown_cells, unknown);
+  EXPECT_GT(unknown, 12 * 4);  // the hole grew by the interpolation support, never shrank
+  // Downsampling 3x: the 3 x 3 box prefilter spreads the hole by one pixel more; a cell two
+  // boxes away is known.
+  DemImportOptions coarse;
+  coarse.resolution = 3.0;
+  const Terrain tc = DemImporter(coarse).import(p);
+  ASSERT_FALSE(tc.known.empty());
+  for (int r = 0; r < tc.heightmap.rows(); ++r) {
+    for (int c = 0; c < tc.heightmap.cols(); ++c) {
+      const Eigen::Vector2d xy = tc.heightmap.cell_center(c, r);
+      const double px = xy.x() + 19.5;
+      const double py = 14.5 - xy.y();
+      // Distance in pixels from the hole's box [10, 13] x [5, 7].
+      const double dx = std::max({10.0 - px, px - 13.0, 0.0});
+      const double dy = std::max({5.0 - py, py - 7.0, 0.0});
+      if (dx == 0.0 && dy == 0.0) EXPECT_FALSE(tc.is_known(c, r)) << xy.transpose();
+      if (std::max(dx, dy) >= 3.0) EXPECT_TRUE(tc.is_known(c, r)) << xy.transpose();
+    }
+  }
+}
+
+TEST_F(DemImport, ReportsTheSourcesExtentElevationAndBorder) {
+  const double gt[6] = {393000.0, 5.0, 0.0, 3782450.0, 0.0, -5.0};
+  auto z = [](int c, int r) { return 340.0 + 0.5 * c + 0.25 * r; };
+  const fs::path p = write("GTiff", "utm.tif", 24, 18, gt, "EPSG:32611", z);
+  DemInfo info;
+  const Terrain t = DemImporter().import(p, &info);
+  EXPECT_TRUE(info.has_crs);
+  EXPECT_TRUE(t.known.empty());  // no nodata: every cell known, no mask kept
+  EXPECT_NEAR(info.source_min_crs.x(), 393000.0, 1e-6);
+  EXPECT_NEAR(info.source_max_crs.x(), 393120.0, 1e-6);
+  EXPECT_NEAR(info.source_min_crs.y(), 3782360.0, 1e-6);
+  EXPECT_NEAR(info.source_max_crs.y(), 3782450.0, 1e-6);
+  EXPECT_NEAR(info.source_size_m.x(), 120.0, 1e-9);
+  EXPECT_NEAR(info.source_size_m.y(), 90.0, 1e-9);
+  EXPECT_NEAR(info.source_elevation.x(), 340.0, 1e-4);
+  EXPECT_NEAR(info.source_elevation.y(), 340.0 + 0.5 * 23 + 0.25 * 17, 1e-4);
+  // The grid spans the pixel centres: half a 5 m pixel of the source on each side is outside.
+  EXPECT_NEAR(info.border_m.x(), 2.5, 1e-9);
+  EXPECT_NEAR(info.border_m.y(), 2.5, 1e-9);
+  EXPECT_NEAR(t.heightmap.max_xy().x() - t.heightmap.min_xy().x(), 115.0, 1e-9);
+  // A resolution that does not divide the extent: the remainder is split over both sides.
+  DemImportOptions o;
+  o.resolution = 2.0;
+  DemInfo ri;
+  const Terrain tr = DemImporter(o).import(p, &ri);
+  EXPECT_NEAR(2.0 * ri.border_m.x() + (tr.heightmap.cols() - 1) * 2.0, 120.0, 1e-9);
+  EXPECT_GT(ri.border_m.x(), 2.5);
+  const std::vector<std::string> lines = describe_source(info);
+  ASSERT_EQ(lines.size(), 3U);
+  EXPECT_NE(lines[0].find("393000 .. 393120"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("120.0 x 90.0 m"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("340.000 .. "), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find("2.50 m"), std::string::npos) << lines[2];
+  EXPECT_TRUE(info.warnings.empty()) << info.warnings.front();
+}
+
+bool has_warning(const DemInfo& info, const std::string& what) {
+  return std::any_of(info.warnings.begin(), info.warnings.end(),
+                     [&](const std::string& w) { return w.find(what) != std::string::npos; });
+}
+
+TEST_F(DemImport, WarnsOnNodataImplausibleReliefAndNoCrs) {
+  const double gt[6] = {393000.0, 5.0, 0.0, 3782450.0, 0.0, -5.0};
+  const double nodata = -9999.0;
+  // Half the pixels nodata (the west half).
+  auto half = [&](int c, int) { return c < 10 ? nodata : 350.0; };
+  DemInfo a;
+  (void)DemImporter().import(write("GTiff", "half.tif", 20, 10, gt, "EPSG:32611", half, &nodata),
+                             &a);
+  EXPECT_NEAR(a.nodata_fraction, 0.5, 1e-12);
+  EXPECT_TRUE(has_warning(a, "50.0 % of the source pixels are nodata (100 of 200)"));
+  EXPECT_TRUE(has_warning(a, "unknown ground"));
+  EXPECT_EQ(a.warnings.size(), 1U);
+  // 30 km of relief in 100 m: feet read as metres, or a fill value left unmasked.
+  auto cliff = [](int c, int) { return c == 0 ? -20000.0 : 10000.0; };
+  DemInfo b;
+  (void)DemImporter().import(write("GTiff", "cliff.tif", 20, 10, gt, "EPSG:32611", cliff), &b);
+  EXPECT_TRUE(has_warning(b, "relief 30.0 km")) << (b.warnings.empty() ? "" : b.warnings[0]);
+  // Relief under the limit: no warning (Valles Marineris-like 7 km).
+  auto deep = [](int c, int) { return c == 0 ? -7000.0 : 0.0; };
+  DemInfo c;
+  (void)DemImporter().import(write("GTiff", "deep.tif", 20, 10, gt, "EPSG:32611", deep), &c);
+  EXPECT_TRUE(c.warnings.empty());
+  // No CRS: said; with a lon/lat-looking geotransform, said louder.
+  DemInfo d;
+  (void)DemImporter().import(write("GTiff", "nocrs.tif", 20, 10, gt, nullptr, deep), &d);
+  EXPECT_FALSE(d.has_crs);
+  EXPECT_TRUE(has_warning(d, "no CRS"));
+  EXPECT_FALSE(has_warning(d, "degrees"));
+  const double deg[6] = {137.4, 1e-4, 0.0, -4.5, 0.0, -1e-4};
+  DemInfo e;
+  (void)DemImporter().import(write("GTiff", "deg.tif", 20, 10, deg, nullptr, deep), &e);
+  EXPECT_TRUE(has_warning(e, "look like longitude/latitude degrees"));
 }
 
 }  // namespace

@@ -130,5 +130,56 @@ TEST(HazardMap, RejectsBadLimits) {
   EXPECT_THROW(HazardMap(hm, {}, lim), std::invalid_argument);
 }
 
+// Unknown cells (a DEM's nodata): a footprint holding one is unsafe, however flat the fill
+// there looks; a footprint clear of it is judged on its terrain as before.
+TEST(HazardMap, UnknownCellsAreUnsafeWithTheirFootprint) {
+  HazardLimits lim;
+  lim.footprint_radius = 1.0;
+  const int n = 41;
+  const double res = 0.25;
+  const Heightmap hm = make(n, res, [](double, double) { return 12.0; });
+  std::vector<std::uint8_t> known(static_cast<std::size_t>(n) * n, 1);
+  const int uc = 26;
+  const int ur = 20;
+  known[static_cast<std::size_t>(ur) * n + uc] = 0;
+  const HazardMap map(hm, {}, lim, HazardMap::Grid::kPrecompute, known);
+  const HazardMap lazy(hm, {}, lim, HazardMap::Grid::kOnDemand, known);
+  const HazardMap all_known(hm, {}, lim);
+  EXPECT_FALSE(map.known(uc, ur));
+  EXPECT_TRUE(map.known(uc - 1, ur));
+  const Eigen::Vector2d hole = hm.cell_center(uc, ur);
+  int unsafe = 0;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const Eigen::Vector2d xy = hm.cell_center(c, r);
+      const HazardAssessment a = map.cell(c, r);
+      const bool inside = (xy - hole).norm() <= lim.footprint_radius + 1e-9;
+      if (all_known.cell(c, r).flags & kHazardOutside) continue;
+      EXPECT_EQ((a.flags & kHazardUnknown) != 0, inside) << c << "," << r;
+      EXPECT_EQ(a.safe(), !inside) << c << "," << r;
+      EXPECT_EQ(a.flags, lazy.cell(c, r).flags) << c << "," << r;
+      EXPECT_EQ(a.flags, map.assess(xy.x(), xy.y()).flags) << c << "," << r;
+      EXPECT_TRUE(all_known.cell(c, r).safe()) << c << "," << r;
+      unsafe += a.safe() ? 0 : 1;
+    }
+  }
+  // The footprint disc of r = 1 m on 0.25 m cells holds 49 cells: as many centres see the hole.
+  EXPECT_EQ(unsafe, 49);
+  // Off-grid points: a touchdown 0.9 m from the hole is unsafe, 1.2 m away safe.
+  EXPECT_FALSE(map.assess(hole.x() - 0.9, hole.y()).safe());
+  EXPECT_TRUE(map.assess(hole.x() - 1.2, hole.y()).safe());
+  EXPECT_EQ(map.assess(hole.x(), hole.y() + 0.5).flags, kHazardUnknown);
+  // The mask must match the grid.
+  EXPECT_THROW(
+      HazardMap(hm, {}, lim, HazardMap::Grid::kPrecompute, std::vector<std::uint8_t>(10, 1)),
+      std::invalid_argument);
+  // Through Terrain: its known mask is the one used.
+  Terrain t;
+  t.heightmap = hm;
+  t.known = known;
+  EXPECT_FALSE(HazardMap(t, lim).is_safe(hole.x(), hole.y()));
+  EXPECT_LT(HazardMap(t, lim).safe_fraction(), all_known.safe_fraction());
+}
+
 }  // namespace
 }  // namespace msh::terrain
