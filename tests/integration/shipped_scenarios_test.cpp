@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/rng.hpp"
 #include "scenarios/simulation.hpp"
 
 namespace msh::scenarios {
@@ -65,8 +66,10 @@ TEST(ShippedScenarios, EachFliesOneSafeTrial) {
   }
 }
 
-// The DEM's nodata is unknown ground: no trial lands where the source had no data. A few
-// seeds, so the wind and sensor noise put the search and its sites in different places.
+// The DEM's nodata is unknown ground: no trial lands where the source had no data. The trials
+// of a campaign at seed 5 (trial k's seed derive_seed(5, k, 0)): wind and sensor noise put the
+// search and its sites in different places. Without the prior map's keep-out, 8 of 40 such
+// trials touch down in the nodata hole east of home, 4 of these first 12 (trials 1, 4, 7, 11).
 TEST(DemNodata, NeverLandsOnNodata) {
   const auto model = ScenarioModel::load((kData / "dem-nodata.yaml").string());
   const auto terrain = model->terrain();
@@ -76,10 +79,12 @@ TEST(DemNodata, NeverLandsOnNodata) {
       static_cast<double>(std::count(t.known.begin(), t.known.end(), std::uint8_t{0})) /
       static_cast<double>(t.known.size());
   EXPECT_GT(unknown, 0.4);  // the shipped DEM is about half nodata
-  constexpr int kTrials = 4;
-  for (int k = 0; k < kTrials; ++k) {
+  constexpr std::uint64_t kCampaignSeed = 5;
+  constexpr std::uint64_t kTrials = 12;
+  for (std::uint64_t k = 0; k < kTrials; ++k) {
     TrialRequest req;
-    req.seed = model->spec().seed + static_cast<std::uint64_t>(k);
+    req.index = k;
+    req.seed = engine::derive_seed(kCampaignSeed, k, 0);
     const TrialRecord r = run_trial(*model, req);
     SCOPED_TRACE("seed " + std::to_string(req.seed));
     EXPECT_TRUE(safe_outcome(r.outcome)) << describe(r);

@@ -512,8 +512,12 @@ TEST_F(DemImport, NodataMaskFollowsTheResampling) {
       // Distance in pixels from the hole's box [10, 13] x [5, 7].
       const double dx = std::max({10.0 - px, px - 13.0, 0.0});
       const double dy = std::max({5.0 - py, py - 7.0, 0.0});
-      if (dx == 0.0 && dy == 0.0) EXPECT_FALSE(tc.is_known(c, r)) << xy.transpose();
-      if (std::max(dx, dy) >= 3.0) EXPECT_TRUE(tc.is_known(c, r)) << xy.transpose();
+      if (dx == 0.0 && dy == 0.0) {
+        EXPECT_FALSE(tc.is_known(c, r)) << xy.transpose();
+      }
+      if (std::max(dx, dy) >= 3.0) {
+        EXPECT_TRUE(tc.is_known(c, r)) << xy.transpose();
+      }
     }
   }
 }

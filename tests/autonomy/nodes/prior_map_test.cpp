@@ -88,21 +88,23 @@ TEST(PriorMap, SelectLandingSiteRefusesSitesOverNodata) {
   good.position = {-3.0, 0.0, 0.0};
   good.confidence = 0.5;
   blackboard.set("landing_sites", std::vector<lsd::LandingSite>{over_hole, edge, good});
-  const std::string xml =
-      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\">"
-      "<SelectLandingSite strategy=\"STRATEGY\" site_id=\"{id}\"/></BehaviorTree></root>";
+  int trees = 0;
+  auto tree = [&](const std::string& strategy) {
+    const std::string id = "T" + std::to_string(trees++);
+    return factory.create_tree_from_text("<root BTCPP_format=\"4\" main_tree_to_execute=\"" + id +
+                                             "\"><BehaviorTree ID=\"" + id +
+                                             "\"><SelectLandingSite strategy=\"" + strategy +
+                                             "\" site_id=\"{id}\"/></BehaviorTree></root>",
+                                         blackboard.scope());
+  };
   for (const std::string strategy : {"closest", "most_confident"}) {
-    std::string body = xml;
-    body.replace(body.find("STRATEGY"), 8, strategy);
-    bt::Tree t = factory.create_tree_from_text(body, blackboard.scope());
+    bt::Tree t = tree(strategy);
     ASSERT_EQ(t.tick_once(), bt::NodeStatus::kSuccess) << strategy;
     EXPECT_EQ(t.blackboard()->get<int>("id"), 3) << strategy;
   }
   // Only sites over nodata: none is offered.
-  blackboard.set("landing_sites", std::vector<lsd::LandingSite>{over_hole});
-  std::string body = xml;
-  body.replace(body.find("STRATEGY"), 8, "closest");
-  bt::Tree none = factory.create_tree_from_text(body, blackboard.scope());
+  blackboard.set("landing_sites", std::vector<lsd::LandingSite>{over_hole, edge});
+  bt::Tree none = tree("closest");
   EXPECT_EQ(none.tick_once(), bt::NodeStatus::kFailure);
 }
 
