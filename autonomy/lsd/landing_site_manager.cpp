@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
 
 #include "autonomy/lsd/cloud_processor.hpp"
 #include "autonomy/lsd/elevation_map.hpp"
@@ -20,38 +21,6 @@ bool ranks_before(const LandingSite& a, const LandingSite& b) {
 
 double xy_distance2(const Eigen::Vector3d& a, const Eigen::Vector2d& b) {
   return (a.head<2>() - b).squaredNorm();
-}
-
-/// Fraction of the footprint's rock-sized cells that hold at least one raw point. The cells are
-/// as wide as the smallest hazardous rock (max_rock_height / rock_aspect, 0.2 m by default) and
-/// count when their centre lies in the footprint: a rock at the clearance height can only hide
-/// in an empty one (safety margin of the final check, docs/lsd.md).
-double sampled_fraction_of(const LsdParams& p, const std::vector<HeightSample>& points,
-                           const Eigen::Vector2d& xy) {
-  const double side = p.max_rock_height / p.rock_aspect;
-  const int half = static_cast<int>(std::ceil(p.footprint_radius / side));
-  const int width = 2 * half + 1;
-  std::vector<unsigned char> hit(static_cast<std::size_t>(width * width), 0);
-  for (const HeightSample& s : points) {
-    const int c = static_cast<int>(std::lround((static_cast<double>(s.p_W.x()) - xy.x()) / side));
-    const int r = static_cast<int>(std::lround((static_cast<double>(s.p_W.y()) - xy.y()) / side));
-    if (std::abs(c) <= half && std::abs(r) <= half) {
-      hit[static_cast<std::size_t>((r + half) * width + (c + half))] = 1;
-    }
-  }
-  int inside = 0;
-  int sampled = 0;
-  const double r2 = p.footprint_radius * p.footprint_radius;
-  for (int r = -half; r <= half; ++r) {
-    for (int c = -half; c <= half; ++c) {
-      if ((c * c + r * r) * side * side > r2) {
-        continue;
-      }
-      ++inside;
-      sampled += hit[static_cast<std::size_t>((r + half) * width + (c + half))];
-    }
-  }
-  return inside > 0 ? static_cast<double>(sampled) / inside : 0.0;
 }
 
 /// Appends the points horizontally closer to xy than sqrt(keep2), in order.
@@ -155,19 +124,13 @@ void LandingSiteManager::update(const DepthFrame& frame) {
 
 void LandingSiteManager::reassess_sites(TimeNs now) {
   Impl& m = *impl_;
-  const double res = m.grid.resolution;
-  const int rad = static_cast<int>(std::ceil(params_.footprint_radius / res - 1e-9));
-  const double inner_half = (0.5 * m.grid.cells - rad - 1) * res;
-  const Eigen::Vector2d centre = m.map.centre();
   std::vector<LandingSite> kept;
   kept.reserve(sites_.size());
   for (LandingSite s : sites_) {
-    const Eigen::Vector2d d = s.position.head<2>() - centre;
-    const HazardCell* h = m.grid.at(s.position.x(), s.position.y());
-    const bool assessable =
-        h != nullptr && h->observed && std::abs(d.x()) < inner_half && std::abs(d.y()) < inner_half;
+    const bool covered = assessable(s.position.head<2>());
     // Evicted when the map now shows a hazard there, or when not confirmed for too long.
-    if ((assessable && !reassess(*h, now, &s)) || now - s.last_seen > params_.max_site_age_ns) {
+    if ((covered && !reassess(*m.grid.at(s.position.x(), s.position.y()), now, &s)) ||
+        now - s.last_seen > params_.max_site_age_ns) {
       m.site_points.erase(s.id);
       continue;
     }
@@ -198,10 +161,21 @@ bool LandingSiteManager::reassess(const HazardCell& h, TimeNs now, LandingSite* 
   s->roughness = h.roughness;
   s->rock_height = h.rock;
   s->sigma = h.sigma;
-  s->confidence = conf;
+  s->confidence = conf * rejected_weight(s->position.head<2>());
   s->last_seen = now;
   ++s->detections;
   return true;
+}
+
+double LandingSiteManager::rejected_weight(const Eigen::Vector2d& xy) const {
+  if (!(params_.rejected_falloff > 0.0)) {
+    return 1.0;
+  }
+  double w = 1.0;
+  for (const Eigen::Vector2d& r : impl_->rejected_xy) {
+    w *= std::min(1.0, (r - xy).norm() / params_.rejected_falloff);
+  }
+  return w;
 }
 
 void LandingSiteManager::add_candidates(TimeNs now) {
@@ -219,7 +193,8 @@ void LandingSiteManager::add_candidates(TimeNs now) {
     if (near_rejected || duplicate) {
       continue;
     }
-    const LandingSite s = new_site(c, m.next_id++, now);
+    LandingSite s = new_site(c, m.next_id++, now);
+    s.confidence *= rejected_weight(xy);
     // Raw points of the recent frames that saw it, for the final check.
     auto& pts = m.site_points[s.id];
     for (const auto& frame_points : m.recent) {
@@ -293,6 +268,44 @@ bool LandingSiteManager::is_rejected(int id) const {
   return impl_->rejected_ids.count(id) > 0;
 }
 
+bool LandingSiteManager::assessable(const Eigen::Vector2d& xy) const {
+  const Impl& m = *impl_;
+  const double res = m.grid.resolution;
+  const int rad = static_cast<int>(std::ceil(params_.footprint_radius / res - 1e-9));
+  const double inner_half = (0.5 * m.grid.cells - rad - 1) * res;
+  const Eigen::Vector2d d = xy - m.map.centre();
+  const HazardCell* h = m.grid.at(xy.x(), xy.y());
+  return h != nullptr && h->observed && std::abs(d.x()) < inner_half &&
+         std::abs(d.y()) < inner_half;
+}
+
+std::string LandingSiteManager::map_verdict(const HazardCell& h, const HazardSegmenter& segmenter,
+                                            const HazardGrid& grid, const Eigen::Vector2d& xy,
+                                            double min_clearance, double* measurement) const {
+  std::ostringstream why;
+  const double deviation = segmenter.footprint_deviation(xy);
+  const double hazard_clearance =
+      min_clearance > 0.0 ? grid.hazard_distance(xy, params_.full_clearance) : 0.0;
+  if (!h.observed) {
+    why << "the footprint is not observed (coverage " << h.coverage << " < " << params_.min_coverage
+        << ")";
+    *measurement = h.coverage;
+  } else if (!h.safe_terrain) {
+    why << "the map shows a hazard in the footprint (slope " << h.slope * 180.0 / M_PI
+        << " deg, roughness " << h.roughness << " m, step " << h.rock << " m > "
+        << params_.rock_test_limit() << " m, sigma " << h.sigma << " m)";
+    *measurement = h.rock;
+  } else if (deviation > params_.rock_test_limit()) {
+    why << "a cell of the footprint deviates " << deviation << " m from its plane > "
+        << params_.rock_test_limit() << " m";
+    *measurement = deviation;
+  } else if (hazard_clearance < min_clearance) {
+    why << "a hazard " << hazard_clearance << " m from the site < " << min_clearance << " m";
+    *measurement = hazard_clearance;
+  }
+  return why.str();
+}
+
 FinalCheckResult LandingSiteManager::final_check(int id, TimeNs now, Event* event) {
   Impl& m = *impl_;
   FinalCheckResult result;
@@ -304,50 +317,66 @@ FinalCheckResult LandingSiteManager::final_check(int id, TimeNs now, Event* even
     return result;
   }
   const Eigen::Vector2d xy = it->position.head<2>();
+  // The raw points the finest map layer admits (sigma <= level_sigma_ratio x its cell), over
+  // the footprint grown by one map cell: the same points and the same disc as the map's own
+  // rock test (HazardSegmenter::footprint_deviation). Noisier points reach only the coarse
+  // layers; alone in a rock-sized cell, one of them reads as a rock at 2 sigma whatever the
+  // ground (docs/lsd.md "Final check").
   std::vector<HeightSample> footprint;
-  // The footprint grown by one voxel: a rock touching the footprint's edge counts.
-  const double reach = params_.footprint_radius + params_.voxel_leaf;
+  const double reach = params_.footprint_radius + params_.map_resolution;
   const double r2 = reach * reach;
+  const double fine_sigma = params_.level_sigma_ratio * params_.map_resolution;
   for (const HeightSample& p : m.site_points[id]) {
-    if (xy_distance2(p.p_W.cast<double>(), xy) <= r2) {
+    if (static_cast<double>(p.sigma) <= fine_sigma &&
+        xy_distance2(p.p_W.cast<double>(), xy) <= r2) {
       footprint.push_back(p);
     }
   }
   result.points = static_cast<int>(footprint.size());
-  const double sampled = sampled_fraction_of(params_, footprint, xy);
   std::ostringstream why;
   double measurement = 0.0;
-  if (result.points < params_.final_check_min_points) {
-    why << "too few raw points in the footprint (" << result.points << " < "
-        << params_.final_check_min_points << ")";
-    measurement = result.points;
-  } else if (sampled < params_.min_coverage) {
-    why << "raw points sample " << sampled << " of the footprint's rock-sized cells < "
-        << params_.min_coverage;
-    measurement = sampled;
+  // 1. The map's verdict, with the segmentation's own tests: the live map where it still
+  //    covers the site, else a map of the same kind built from the raw points kept around it
+  //    (their disc does not reach a clearance's worth of neighbours: that test is the live
+  //    map's only).
+  if (assessable(xy)) {
+    why << map_verdict(*m.grid.at(xy.x(), xy.y()), m.segmenter, m.grid, xy, params_.min_clearance,
+                       &measurement);
   } else {
-    const PlaneFit fit = m.clouds.fit_plane(footprint);
-    result.slope = fit.slope;
-    result.inlier_fraction = fit.inlier_fraction;
-    result.rock_points = fit.rock_points;
-    if (!fit.ok) {
-      why << "RANSAC found no plane";
-    } else if (fit.slope > params_.max_slope) {
-      why << "slope " << fit.slope * 180.0 / M_PI << " deg > " << params_.max_slope * 180.0 / M_PI
-          << " deg";
-      measurement = fit.slope;
-    } else if (fit.inlier_fraction < params_.final_check_min_inliers) {
-      why << "plane inliers " << fit.inlier_fraction << " < " << params_.final_check_min_inliers;
-      measurement = fit.inlier_fraction;
-    } else if (fit.rock_cells > 0) {
-      why << fit.rock_cells << " rock-sized cells whose mean height above the plane + "
-          << params_.hazard_sigma_margin << " sigma exceeds " << params_.rock_test_limit()
-          << " m (max " << fit.max_cell_height << " m)";
-      measurement = fit.max_cell_height;
-    } else if (fit.rock_points > params_.final_check_max_rock_points) {
-      why << fit.rock_points << " points above the plane by more than "
-          << 0.5 * params_.max_rock_height << " m + 2 sigma";
-      measurement = fit.rock_points;
+    ElevationMap local(params_);
+    local.follow(xy);
+    local.insert(m.site_points[id]);
+    HazardSegmenter segmenter(params_);
+    HazardGrid grid;
+    segmenter.segment(local, &grid);
+    const HazardCell* h = grid.at(xy.x(), xy.y());
+    if (h == nullptr) {
+      why << "the site lies outside the map of its raw points";
+    } else {
+      why << map_verdict(*h, segmenter, grid, xy, 0.0, &measurement);
+    }
+  }
+  // 2. A second opinion on the plane: seeded RANSAC over those raw points.
+  if (why.str().empty()) {
+    if (result.points < params_.final_check_min_points) {
+      why << "too few raw points in the footprint (" << result.points << " < "
+          << params_.final_check_min_points << ")";
+      measurement = result.points;
+    } else {
+      const PlaneFit fit = m.clouds.fit_plane(footprint);
+      result.slope = fit.slope;
+      result.inlier_fraction = fit.inlier_fraction;
+      result.rock_points = fit.rock_points;
+      if (!fit.ok) {
+        why << "RANSAC found no plane";
+      } else if (fit.slope > params_.max_slope) {
+        why << "slope " << fit.slope * 180.0 / M_PI << " deg > " << params_.max_slope * 180.0 / M_PI
+            << " deg";
+        measurement = fit.slope;
+      } else if (fit.inlier_fraction < params_.final_check_min_inliers) {
+        why << "plane inliers " << fit.inlier_fraction << " < " << params_.final_check_min_inliers;
+        measurement = fit.inlier_fraction;
+      }
     }
   }
   result.reason = why.str();
@@ -360,6 +389,12 @@ FinalCheckResult LandingSiteManager::final_check(int id, TimeNs now, Event* even
   m.rejected_xy.push_back(xy);
   m.site_points.erase(id);
   sites_.erase(it);
+  // Its neighbourhood down-weighted (the live map re-weights the sites it covers each frame).
+  for (LandingSite& s : sites_) {
+    s.confidence *= std::min(
+        1.0, (s.position.head<2>() - xy).norm() / std::max(params_.rejected_falloff, 1e-9));
+  }
+  std::sort(sites_.begin(), sites_.end(), ranks_before);
   Event e;
   e.name = events::kLandingSiteCheckFailed;
   e.source = EventSource::kLandingSiteManager;

@@ -1,6 +1,7 @@
 #pragma once
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,10 +51,14 @@ class LandingSiteManager {
   /// True when the site failed its final check (it is never offered again).
   [[nodiscard]] bool is_rejected(int id) const;
 
-  /// Final check before landing: RANSAC plane over the raw points within the footprint; slope,
-  /// inlier fraction and rock points against the limits. A failed site is rejected for good
-  /// (it and any later detection within merge_radius of it) and LandingSiteCheckFailed is
-  /// queued (and written to *event when given). An unknown id fails without an event.
+  /// Final check before landing, with the segmentation's own footprint, rock criterion and map
+  /// (docs/lsd.md "Final check"): the live map's verdict where it still covers the site (hazard
+  /// tests, footprint deviation, clearance), else the verdict of a map of the same kind built
+  /// from the raw points kept around the site; then a seeded RANSAC plane over the raw points
+  /// the finest layer admits (count, slope, inlier fraction) as a second opinion. A failed site is
+  /// rejected for good (it and any later detection within merge_radius of it) and
+  /// LandingSiteCheckFailed is queued (and written to *event when given). An unknown id fails
+  /// without an event.
   FinalCheckResult final_check(int id, TimeNs now, Event* event = nullptr);
 
   /// Starts a landing site search (LandingSiteSearchTask).
@@ -85,9 +90,21 @@ class LandingSiteManager {
   /// Re-assesses the known sites the map covers (evicting those that now show a hazard) and
   /// evicts those not confirmed for max_site_age_ns.
   void reassess_sites(TimeNs now);
+  /// True when the live map covers the footprint at xy: its cell is observed and the
+  /// footprint window lies inside the map.
+  [[nodiscard]] bool assessable(const Eigen::Vector2d& xy) const;
+  /// Why the hazard cell h at xy of (segmenter, grid) is not a landing site, empty when it is:
+  /// the segmentation's tests, footprint_deviation, and (min_clearance > 0) the distance to the
+  /// nearest hazard. *measurement gets the failing value.
+  [[nodiscard]] std::string map_verdict(const HazardCell& h, const HazardSegmenter& segmenter,
+                                        const HazardGrid& grid, const Eigen::Vector2d& xy,
+                                        double min_clearance, double* measurement) const;
   /// Refreshes *s from the hazard cell h under it; false when it now shows a hazard there or
   /// its confidence fell below min_confidence.
   bool reassess(const HazardCell& h, TimeNs now, LandingSite* s) const;
+  /// Weight in [0, 1] of a site's confidence at xy: the product, over the sites that failed
+  /// their final check, of min(1, d / rejected_falloff) (LsdParams::rejected_falloff).
+  [[nodiscard]] double rejected_weight(const Eigen::Vector2d& xy) const;
   /// Adds the segmenter's candidates that are neither known nor rejected sites.
   void add_candidates(TimeNs now);
   /// Keeps the latest frame's raw points around every site (newest kept when over the bound),

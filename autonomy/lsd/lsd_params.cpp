@@ -122,6 +122,7 @@ void LsdParams::validate() const {
   fraction("min_confidence", min_confidence);
   at_least("max_sites", max_sites, 1);
   non_negative("merge_radius", merge_radius);
+  non_negative("rejected_falloff", rejected_falloff);
   at_least("max_site_age_ns", max_site_age_ns, 1);
   at_least("max_site_points", max_site_points, 3);
   at_least("recent_frames", recent_frames, 0);
@@ -133,7 +134,6 @@ void LsdParams::validate() const {
   at_least("ransac_max_iterations", ransac_max_iterations, 1);
   at_least("final_check_min_points", final_check_min_points, 3);
   fraction("final_check_min_inliers", final_check_min_inliers);
-  at_least("final_check_max_rock_points", final_check_max_rock_points, 0);
 }
 
 }  // namespace msh::autonomy::lsd

@@ -53,20 +53,28 @@ struct LsdParams {
   double min_confidence = 0.3;  // sites below are not offered [-]
 
   // --- Landing Site Manager ---
-  int max_sites = 32;                             // bounded list of fallback sites [-]
-  double merge_radius = 2.0;                      // detections closer than this are one site [m]
+  int max_sites = 32;         // bounded list of fallback sites [-]
+  double merge_radius = 2.0;  // detections closer than this are one site [m]
+  // A site that failed its final check is excluded (nothing within merge_radius of it is
+  // offered again) and its neighbourhood down-weighted: the confidence of a site at distance
+  // d < rejected_falloff from it is scaled by d / rejected_falloff (a failed check says the map
+  // misjudged that patch, and ground a few footprints away shares its terrain unit: 3 merge
+  // radii, a design value) [m]
+  double rejected_falloff = 6.0;
   long long max_site_age_ns = 600'000'000'000LL;  // evicted when not seen for this long [ns]
   int max_site_points = 4000;       // raw points kept per site for the final check [-]
   double site_points_radius = 1.5;  // raw points kept within this of a site [m]
   int recent_frames = 8;            // frames of raw points kept for newly found sites [-]
 
   // --- final check (PCL RANSAC plane fit on the raw points) ---
-  double ransac_threshold = 0.04;        // inlier distance to the plane [m]
-  int ransac_max_iterations = 200;       // [-]
-  unsigned ransac_seed = 12345U;         // fixed seed of the RANSAC sampler [-]
-  int final_check_min_points = 150;      // raw points within the footprint: ~40 per m^2 [-]
+  double ransac_threshold = 0.04;   // inlier distance to the plane [m]
+  int ransac_max_iterations = 200;  // [-]
+  unsigned ransac_seed = 12345U;    // fixed seed of the RANSAC sampler [-]
+  // Raw points the finest layer admits within the footprint grown by one cell (r = 1.2 m): the
+  // map's own coverage test asks min_coverage (0.8) of that disc's ~113 cells of 0.2 m to hold
+  // a point, i.e. ~90 points [-]
+  int final_check_min_points = 90;
   double final_check_min_inliers = 0.9;  // inlier fraction [-]
-  int final_check_max_rock_points = 0;  // points above the plane by > 0.5 rock height + 2 sigma [-]
 
   /// The limit LSD's own rock / step tests use [m]: max_rock_height times the fraction of a
   /// limit-height rock's height a map cell reads (safety margin, docs/lsd.md "Safety margins").

@@ -1,7 +1,9 @@
-// LSD scored against ground truth (issue 6): >= 20 generated Mars terrains, depth frames ray-cast
-// from a 45-degree-down camera along a flight line, every detected and every selected site
-// scored with the terrain's HazardMap. Prints precision and recall; asserts zero unsafe sites
-// among those selected for landing.
+// LSD scored against ground truth: 20 generated Mars terrains, depth frames ray-cast from the
+// vehicle's 45-degree-down camera along a flight line at each of several heights above ground;
+// per frame every cell of the hazard layer, and per site every detected and every selected
+// site, scored with the terrain's HazardMap. Prints precision and recall by height; asserts
+// zero unsafe sites among those selected for landing (docs/lsd.md "Evaluation").
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -21,19 +23,60 @@ namespace msh::autonomy::lsd {
 namespace {
 
 constexpr int kTerrains = 20;
-constexpr TimeNs kFramePeriod = 500'000'000;  // [ns]
+// The vehicle's depth camera (vehicle/data/msh_hexacopter.yaml: 64 x 48 px, fx = fy = 55.4 px,
+// pitched 45 deg down, 1 Hz) with the scenarios' SfM noise (scenarios/data/default.yaml:
+// k = 2e-4 1/m), flown at the search speed (autonomy/data/params.yaml: 2 m/s, so 2 m between
+// frames).
+constexpr int kWidth = 64;
+constexpr int kHeight = 48;
+constexpr double kFocal = 55.4;  // [px]
+constexpr float kSigmaPerM = 2e-4F;
+constexpr double kFrameSpacing = 2.0;           // [m]
+constexpr TimeNs kFramePeriod = 1'000'000'000;  // [ns]
+// Heights above ground flown: the search height (8 m), below and above it up to the cruise
+// height of the shipped plans (20 m).
+constexpr std::array<double, 6> kAltitudes = {6.0, 8.0, 10.0, 12.0, 15.0, 20.0};
 
 struct Score {
+  // Per frame, LSD's hazard layer cell by cell against the truth at the cell centre.
+  long frames = 0;
+  long frame_safe_true = 0;   // marked safe, safe in truth
+  long frame_safe_false = 0;  // marked safe, unsafe in truth
+  long frame_missed = 0;      // observed, not marked safe, safe in truth
+  // Per site.
   int detected = 0;
   int detected_unsafe = 0;
   int selected = 0;
   int selected_unsafe = 0;
-  int final_check_rejections = 0;
+  int rejected_truly_safe = 0;    // failed the final check, safe in truth
+  int rejected_truly_unsafe = 0;  // failed the final check, unsafe in truth
+  // The area observed over the whole flight line.
   long truly_safe_cells = 0;     // observed by LSD and safe in truth
   long recalled_cells = 0;       // ... and marked safe by LSD
   long lsd_safe_cells = 0;       // marked safe by LSD
   long lsd_safe_but_unsafe = 0;  // ... but unsafe in truth
+
+  void add(const Score& s) {
+    frames += s.frames;
+    frame_safe_true += s.frame_safe_true;
+    frame_safe_false += s.frame_safe_false;
+    frame_missed += s.frame_missed;
+    detected += s.detected;
+    detected_unsafe += s.detected_unsafe;
+    selected += s.selected;
+    selected_unsafe += s.selected_unsafe;
+    rejected_truly_safe += s.rejected_truly_safe;
+    rejected_truly_unsafe += s.rejected_truly_unsafe;
+    truly_safe_cells += s.truly_safe_cells;
+    recalled_cells += s.recalled_cells;
+    lsd_safe_cells += s.lsd_safe_cells;
+    lsd_safe_but_unsafe += s.lsd_safe_but_unsafe;
+  }
 };
+
+double ratio(long num, long den) {
+  return den > 0 ? static_cast<double>(num) / static_cast<double>(den) : 0.0;
+}
 
 terrain::GeneratorParams terrain_params(int i) {
   terrain::GeneratorParams g;
@@ -52,7 +95,7 @@ terrain::GeneratorParams terrain_params(int i) {
   return g;
 }
 
-/// 55 x 55 rays of a camera pitched 45 deg down, as a DepthFrame (points in the camera frame).
+/// One frame of the vehicle's depth camera, as a DepthFrame (points in the camera frame).
 DepthFrame cast_frame(const terrain::RayCaster& caster, const Eigen::Vector3d& p_WC,
                       const Eigen::Quaterniond& q_WC, float k, test::TestRng* rng, TimeNs stamp) {
   DepthFrame f;
@@ -61,17 +104,16 @@ DepthFrame cast_frame(const terrain::RayCaster& caster, const Eigen::Vector3d& p
   f.q_WC = q_WC;
   f.range_sigma_per_m = k;
   const Eigen::Matrix3d r_wc = q_WC.toRotationMatrix();
-  constexpr int kRays = 55;
-  const double t = std::tan(0.5);
   std::vector<Eigen::Vector3d> dirs;
-  for (int j = 0; j < kRays; ++j) {
-    for (int i = 0; i < kRays; ++i) {
-      dirs.push_back(r_wc * Eigen::Vector3d(t * (2.0 * i / (kRays - 1) - 1.0),
-                                            t * (2.0 * j / (kRays - 1) - 1.0), 1.0));
+  for (int v = 0; v < kHeight; ++v) {
+    for (int u = 0; u < kWidth; ++u) {
+      dirs.push_back(r_wc * Eigen::Vector3d((u - 0.5 * (kWidth - 1)) / kFocal,
+                                            (v - 0.5 * (kHeight - 1)) / kFocal, 1.0)
+                                .normalized());
     }
   }
   std::vector<terrain::RayHit> hits(dirs.size());
-  caster.cast_batch(p_WC, dirs, 40.0, hits);
+  caster.cast_batch(p_WC, dirs, 60.0, hits);
   for (const terrain::RayHit& h : hits) {
     if (!h.hit) {
       continue;
@@ -85,7 +127,53 @@ DepthFrame cast_frame(const terrain::RayCaster& caster, const Eigen::Vector3d& p
   return f;
 }
 
-Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& limits) {
+/// Truth at the centres of LSD's cells, computed once per cell: a dense grid over the terrain
+/// grown by the map's extent, in world cells of LSD's resolution.
+class TruthCells {
+ public:
+  TruthCells(const terrain::HazardMap& truth, const terrain::Heightmap& hm, double res,
+             double reach)
+      : truth_(truth), res_(res) {
+    kx0_ = std::lround(std::floor((hm.min_xy().x() - reach) / res));
+    ky0_ = std::lround(std::floor((hm.min_xy().y() - reach) / res));
+    nx_ = std::lround(std::ceil((hm.max_xy().x() + reach) / res)) - kx0_;
+    ny_ = std::lround(std::ceil((hm.max_xy().y() + reach) / res)) - ky0_;
+    state_.assign(static_cast<std::size_t>(nx_ * ny_), kUnknown);
+  }
+  static constexpr std::int8_t kUnknown = -1;
+  static constexpr std::int8_t kUnsafe = 0;
+  static constexpr std::int8_t kSafe = 1;
+  static constexpr std::int8_t kOutside = 2;
+  /// Index of the world cell holding xy, or -1 beyond the grid.
+  [[nodiscard]] long index(const Eigen::Vector2d& xy) const {
+    const long kx = std::lround(std::floor(xy.x() / res_)) - kx0_;
+    const long ky = std::lround(std::floor(xy.y() / res_)) - ky0_;
+    return kx < 0 || ky < 0 || kx >= nx_ || ky >= ny_ ? -1 : ky * nx_ + kx;
+  }
+  [[nodiscard]] long size() const { return nx_ * ny_; }
+  std::int8_t at(long i) {
+    std::int8_t& s = state_[static_cast<std::size_t>(i)];
+    if (s == kUnknown) {
+      const double cx = (static_cast<double>(kx0_ + i % nx_) + 0.5) * res_;
+      const double cy = (static_cast<double>(ky0_ + i / nx_) + 0.5) * res_;
+      const terrain::HazardAssessment a = truth_.assess(cx, cy);
+      s = (a.flags & terrain::kHazardOutside) != 0 ? kOutside : a.safe() ? kSafe : kUnsafe;
+    }
+    return s;
+  }
+
+ private:
+  const terrain::HazardMap& truth_;
+  double res_;
+  long kx0_ = 0;
+  long ky0_ = 0;
+  long nx_ = 0;
+  long ny_ = 0;
+  std::vector<std::int8_t> state_;
+};
+
+Score evaluate(int index, double altitude, const LsdParams& params,
+               const terrain::HazardLimits& limits) {
   const terrain::Terrain world = terrain::TerrainGenerator(terrain_params(index))
                                      .generate(1000 + static_cast<std::uint64_t>(index));
   // assess() / is_safe() are exact and never read the precomputed grid: on demand skips it.
@@ -95,25 +183,20 @@ Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& 
   test::TestRng rng(77 + static_cast<std::uint64_t>(index));
   Score score;
   std::map<int, LandingSite> detected;  // every site ever offered, as last seen
-  // Every LSD cell ever observed / ever marked safe, keyed by its world cell index, on a dense
-  // grid over the terrain grown by the map's extent (a std::set here cost a tenth of the test).
-  const double res = params.map_resolution;
-  const double reach = params.map_resolution * params.map_cells;
-  const long kx0 = std::lround(std::floor((world.heightmap.min_xy().x() - reach) / res));
-  const long ky0 = std::lround(std::floor((world.heightmap.min_xy().y() - reach) / res));
-  const long nx = std::lround(std::ceil((world.heightmap.max_xy().x() + reach) / res)) - kx0;
-  const long ny = std::lround(std::ceil((world.heightmap.max_xy().y() + reach) / res)) - ky0;
+  TruthCells cells(truth, world.heightmap, params.map_resolution,
+                   params.map_resolution * params.map_cells);
+  // Every LSD cell ever observed / ever marked safe, by world cell.
   constexpr std::uint8_t kObserved = 1U;
   constexpr std::uint8_t kMarkedSafe = 2U;
-  std::vector<std::uint8_t> seen(static_cast<std::size_t>(nx * ny), 0U);
-  const double altitude = 10.0;
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(cells.size()), 0U);
   const Eigen::Quaterniond q = test::tilted(M_PI / 4.0, 0.0);  // 45 deg down, looking east
   TimeNs stamp = 0;
-  for (double x = -32.0; x <= 8.0; x += 1.0) {
+  for (double x = -32.0; x <= 8.0; x += kFrameSpacing) {
     const double y = 0.0;
     const Eigen::Vector3d p(x, y, world.heightmap.height_at(x, y) + altitude);
-    lsm.update(cast_frame(caster, p, q, 0.0001F, &rng, stamp));
+    lsm.update(cast_frame(caster, p, q, kSigmaPerM, &rng, stamp));
     stamp += kFramePeriod;
+    ++score.frames;
     for (const LandingSite& s : lsm.sites()) {
       detected[s.id] = s;
     }
@@ -124,15 +207,21 @@ Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& 
         if (!h.observed) {
           continue;
         }
-        const Eigen::Vector2d xy = g.centre(c, r);
-        const long kx = std::lround(std::floor(xy.x() / g.resolution)) - kx0;
-        const long ky = std::lround(std::floor(xy.y() / g.resolution)) - ky0;
-        if (kx < 0 || ky < 0 || kx >= nx || ky >= ny) {
-          ADD_FAILURE() << "LSD cell (" << xy.x() << ", " << xy.y() << ") beyond the tally grid";
+        const long i = cells.index(g.centre(c, r));
+        if (i < 0) {
+          ADD_FAILURE() << "LSD cell beyond the tally grid";
           continue;
         }
-        seen[static_cast<std::size_t>(ky * nx + kx)] |=
-            h.safe ? kObserved | kMarkedSafe : kObserved;
+        seen[static_cast<std::size_t>(i)] |= h.safe ? kObserved | kMarkedSafe : kObserved;
+        const std::int8_t t = cells.at(i);
+        if (t == TruthCells::kOutside) {
+          continue;
+        }
+        if (h.safe) {
+          ++(t == TruthCells::kSafe ? score.frame_safe_true : score.frame_safe_false);
+        } else if (t == TruthCells::kSafe) {
+          ++score.frame_missed;
+        }
       }
     }
   }
@@ -143,25 +232,23 @@ Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& 
     }
   }
   // Recall of truly safe area among the observed cells (the footprint fully on the map).
-  for (long i = 0; i < nx * ny; ++i) {
+  for (long i = 0; i < cells.size(); ++i) {
     const std::uint8_t f = seen[static_cast<std::size_t>(i)];
     if ((f & kObserved) == 0U) {
       continue;
     }
-    const double cx = (static_cast<double>(kx0 + i % nx) + 0.5) * res;
-    const double cy = (static_cast<double>(ky0 + i / nx) + 0.5) * res;
-    const bool lsd_safe = (f & kMarkedSafe) != 0U;
-    const terrain::HazardAssessment a = truth.assess(cx, cy);
-    if ((a.flags & terrain::kHazardOutside) != 0) {
+    const std::int8_t t = cells.at(i);
+    if (t == TruthCells::kOutside) {
       continue;
     }
-    if (a.safe()) {
+    const bool lsd_safe = (f & kMarkedSafe) != 0U;
+    if (t == TruthCells::kSafe) {
       ++score.truly_safe_cells;
       score.recalled_cells += lsd_safe ? 1 : 0;
     }
     if (lsd_safe) {
       ++score.lsd_safe_cells;
-      score.lsd_safe_but_unsafe += a.safe() ? 0 : 1;
+      score.lsd_safe_but_unsafe += t == TruthCells::kSafe ? 0 : 1;
     }
   }
   // Selection as the Land tree does it: the most confident site, final check, next on failure;
@@ -173,33 +260,21 @@ Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& 
       if (!pick) {
         break;
       }
+      const bool truly_safe = truth.is_safe(pick->position.x(), pick->position.y());
       const FinalCheckResult check = lsm.final_check(pick->id, stamp);
       if (!check.ok) {
-        ++score.final_check_rejections;
+        ++(truly_safe ? score.rejected_truly_safe : score.rejected_truly_unsafe);
         continue;
       }
       ++score.selected;
-      if (!truth.is_safe(pick->position.x(), pick->position.y())) {
+      if (!truly_safe) {
         ++score.selected_unsafe;
         const terrain::HazardAssessment a = truth.assess(pick->position.x(), pick->position.y());
         std::printf(
-            "  terrain %d: UNSAFE selected site %d at (%.2f, %.2f): slope %.1f deg, "
+            "  terrain %d at %.0f m: UNSAFE selected site %d at (%.2f, %.2f): slope %.1f deg, "
             "roughness %.3f m, rock %.2f m, flags %u\n",
-            index, pick->id, pick->position.x(), pick->position.y(), a.slope_deg, a.roughness,
-            a.max_rock_height, static_cast<unsigned>(a.flags));
-        std::printf(
-            "    LSD: slope %.1f deg, roughness %.3f m, rock %.3f m, sigma %.3f m, conf %.2f, "
-            "%d detections; final check %d points, %d rock points, inliers %.2f\n",
-            pick->slope * 180.0 / M_PI, pick->roughness, pick->rock_height, pick->sigma,
-            pick->confidence, pick->detections, check.points, check.rock_points,
-            check.inlier_fraction);
-        for (const terrain::Rock& rk : world.rocks) {
-          const double d = (rk.center - pick->position.head<2>()).norm();
-          if (d < limits.footprint_radius + 0.5 * rk.diameter && rk.height > 0.05) {
-            std::printf("    rock at %.2f m from the centre: height %.3f m, diameter %.2f m\n", d,
-                        rk.height, rk.diameter);
-          }
-        }
+            index, altitude, pick->id, pick->position.x(), pick->position.y(), a.slope_deg,
+            a.roughness, a.max_rock_height, static_cast<unsigned>(a.flags));
       }
       break;
     }
@@ -207,53 +282,40 @@ Score evaluate(int index, const LsdParams& params, const terrain::HazardLimits& 
   return score;
 }
 
-TEST(LsdEvaluation, GeneratedTerrainsScoredAgainstTheHazardMap) {
+TEST(LsdEvaluation, GeneratedTerrainsScoredAgainstTheHazardMapByAltitude) {
   LsdParams params;
   terrain::HazardLimits limits;  // slope 10 deg, roughness 0.10 m, rocks > 0.10 m, r = 1 m
   limits.footprint_radius = params.footprint_radius;
   limits.max_slope_deg = params.max_slope * 180.0 / M_PI;
   limits.clearance = params.max_rock_height;
-  Score total;
-  int terrains_with_selection = 0;
-  std::printf("terrain  detected unsafe  selected unsafe  rejected  recall  safe-area precision\n");
-  for (int i = 0; i < kTerrains; ++i) {
-    const Score s = evaluate(i, params, limits);
-    std::printf("%7d  %8d %6d  %8d %6d  %8d  %6.3f  %6.3f\n", i, s.detected, s.detected_unsafe,
-                s.selected, s.selected_unsafe, s.final_check_rejections,
-                s.truly_safe_cells > 0 ? static_cast<double>(s.recalled_cells) /
-                                             static_cast<double>(s.truly_safe_cells)
-                                       : 0.0,
-                s.lsd_safe_cells > 0 ? 1.0 - static_cast<double>(s.lsd_safe_but_unsafe) /
-                                                 static_cast<double>(s.lsd_safe_cells)
-                                     : 1.0);
-    total.detected += s.detected;
-    total.detected_unsafe += s.detected_unsafe;
-    total.selected += s.selected;
-    total.selected_unsafe += s.selected_unsafe;
-    total.final_check_rejections += s.final_check_rejections;
-    total.truly_safe_cells += s.truly_safe_cells;
-    total.recalled_cells += s.recalled_cells;
-    total.lsd_safe_cells += s.lsd_safe_cells;
-    total.lsd_safe_but_unsafe += s.lsd_safe_but_unsafe;
-    terrains_with_selection += s.selected > 0 ? 1 : 0;
-  }
-  const double detected_precision =
-      1.0 - static_cast<double>(total.detected_unsafe) / std::max(1, total.detected);
-  const double selected_precision =
-      1.0 - static_cast<double>(total.selected_unsafe) / std::max(1, total.selected);
-  const double recall = static_cast<double>(total.recalled_cells) /
-                        static_cast<double>(std::max(1L, total.truly_safe_cells));
-  const double area_precision = 1.0 - static_cast<double>(total.lsd_safe_but_unsafe) /
-                                          static_cast<double>(std::max(1L, total.lsd_safe_cells));
+  Score all;
   std::printf(
-      "LSD over %d terrains: detected sites %d, precision %.3f; selected %d, precision "
-      "%.3f (%d unsafe); final-check rejections %d; recall of truly safe observed area "
-      "%.3f; precision of LSD-safe area %.3f\n",
-      kTerrains, total.detected, detected_precision, total.selected, selected_precision,
-      total.selected_unsafe, total.final_check_rejections, recall, area_precision);
-  EXPECT_EQ(total.selected_unsafe, 0);  // goal: precision of selected sites 100 %
-  EXPECT_GE(terrains_with_selection, kTerrains / 2);
-  EXPECT_GT(recall, 0.0);
+      "AGL [m]  frame precision  frame recall  area recall  sites  unsafe  selected  unsafe  "
+      "terrains  rejected (truly safe / unsafe)\n");
+  for (const double altitude : kAltitudes) {
+    Score total;
+    int terrains_with_selection = 0;
+    for (int i = 0; i < kTerrains; ++i) {
+      const Score s = evaluate(i, altitude, params, limits);
+      total.add(s);
+      terrains_with_selection += s.selected > 0 ? 1 : 0;
+    }
+    std::printf("%7.0f  %15.3f  %12.3f  %11.3f  %5d  %6d  %8d  %6d  %8d  %d / %d\n", altitude,
+                1.0 - ratio(total.frame_safe_false, total.frame_safe_true + total.frame_safe_false),
+                ratio(total.frame_safe_true, total.frame_safe_true + total.frame_missed),
+                ratio(total.recalled_cells, total.truly_safe_cells), total.detected,
+                total.detected_unsafe, total.selected, total.selected_unsafe,
+                terrains_with_selection, total.rejected_truly_safe, total.rejected_truly_unsafe);
+    if (altitude == 8.0) {
+      // The search height: sites are found over most terrains.
+      EXPECT_GE(terrains_with_selection, kTerrains / 2) << "at " << altitude << " m";
+      EXPECT_GT(ratio(total.recalled_cells, total.truly_safe_cells), 0.0);
+    }
+    all.add(total);
+  }
+  std::printf("all heights: %d sites selected, %d unsafe; %d detected, %d unsafe\n", all.selected,
+              all.selected_unsafe, all.detected, all.detected_unsafe);
+  EXPECT_EQ(all.selected_unsafe, 0);  // goal: precision of selected sites 100 %
 }
 
 }  // namespace
