@@ -23,7 +23,10 @@ autonomy:
     # Rapid descent, kept 20 % under the MSH gear's 1.5 m/s impact limit (vehicle preset) so a
     # late flare (a range finder reading high) still touches down intact [m/s].
     emergency_descent_speed: 1.2
-    search_altitude: 8.0          # landing-site search, lower than cruise [m]
+    # Land's landing-site search flies this height above ground, held on the range finder:
+    # LSD's recall with the scenarios' camera is 0.56 at 6 m, 0.26 at 8 m and 0 from 10 m on
+    # (docs/lsd.md "Evaluation") [m]
+    search_altitude: 6.0
     search_radius: 15.0           # [m]
     search_spacing: 5.0           # [m]
     search_speed: 2.0             # [m/s]

@@ -1,6 +1,7 @@
 // Landing nodes: choose a site (closest / most confident), final check, search pattern.
 #include "autonomy/nodes/port_warning.hpp"  // first
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -104,8 +105,8 @@ class FinalSiteCheck final : public bt::SyncActionNode {
   MissionContext* ctx_;
 };
 
-/// LandingSiteSearch altitude radius spacing [max_distance]: descends to the (lower) search
-/// altitude while flying `radius` ahead along the heading, then flies a lawnmower pattern
+/// LandingSiteSearch altitude radius spacing [max_distance]: descends to the search height
+/// above ground while flying `radius` ahead along the heading, then flies a lawnmower pattern
 /// around the start position; Success as soon as a usable site within max_distance (default
 /// twice the radius) of the vehicle is published, Failure when the pattern is done without
 /// one. The forward leg comes first because the depth camera looks ahead, tilted down: going
@@ -113,12 +114,17 @@ class FinalSiteCheck final : public bt::SyncActionNode {
 /// while the lawnmower's first legs (towards the pattern's far corner, and back along rows
 /// already seen) show little new. A far site (the takeoff point, seen at low height) does not
 /// end the search: it is not within this landing's reach.
+/// `altitude` is a height above ground, held on the range finder (the estimate's z less the
+/// range finder's height above ground gives the ground under the vehicle): LSD resolves rocks
+/// only within a narrow band of heights (docs/lsd.md "Evaluation": none at 10 m with the
+/// scenarios' camera), so a search flown at a fixed height above home over ground 2 m lower
+/// is blind. The vehicle turns to face each leg: the camera then looks where new ground comes.
 class LandingSiteSearch final : public MissionAction {
  public:
   using MissionAction::MissionAction;
   static PortsList provided_ports() {
     return {
-        bt::optional_input_port<double>("altitude", "search altitude [m]"),
+        bt::optional_input_port<double>("altitude", "search height above ground [m]"),
         bt::optional_input_port<double>("radius", "pattern radius [m]"),
         bt::optional_input_port<double>("spacing", "row spacing [m]"),
         bt::optional_input_port<double>("max_distance", "a site this close ends the search [m]")};
@@ -133,6 +139,7 @@ class LandingSiteSearch final : public MissionAction {
     get_input("altitude", &task.altitude_m);
     get_input("radius", &task.radius_m);
     get_input("spacing", &task.spacing_m);
+    height_ = task.altitude_m;
     max_distance_ = 2.0 * task.radius_m;
     get_input("max_distance", &max_distance_);
     const Eigen::Vector3d centre = tm().estimate.p_W;
@@ -145,14 +152,52 @@ class LandingSiteSearch final : public MissionAction {
     for (const auto& p : search_pattern(task, centre))
       points_.push_back(p);
     next_ = 0;
+    found_ = false;
+    setpoint_z_ = centre.z();
+    last_tick_ = clock();
     if (ctx_->landing_sites != nullptr) ctx_->landing_sites->begin_search(clock());
     return on_running();
   }
   NodeStatus on_running() override {
     if (!tm().armed || tm().mode != FlightMode::kOffboard) return finish(false);
-    if (any_usable(*ctx_, tm().estimate.p_W, max_distance_)) return finish(true);
+    if (!found_ && any_usable(*ctx_, tm().estimate.p_W, max_distance_)) {
+      found_ = true;
+      hold_ = Eigen::Vector3d(tm().estimate.p_W.x(), tm().estimate.p_W.y(), setpoint_z_);
+    }
+    // A site ends the search once the vehicle holds still where it saw it: the next node
+    // (FlyToPosition keep_altitude) holds the height it starts at, and a vehicle still sinking,
+    // or turning round at speed (the site behind it), loses metres of height then: tilting to
+    // reverse 2 m/s costs the MSH hexacopter more thrust than it has to spare at Mars density
+    // (crashes at 6 m in trials of nominal.yaml).
+    if (found_) {
+      if (tm().estimate.v_W.norm() <= kSettledSpeed) return finish(true);
+      hold(hold_);
+      return NodeStatus::kRunning;
+    }
     if (next_ >= points_.size()) return finish(false);
-    if (fly_towards(points_[next_], cfg().search_speed) <= cfg().point_tolerance) ++next_;
+    Eigen::Vector3d target = points_[next_];
+    if (tm().range.valid) target.z() = tm().estimate.p_W.z() - tm().range.agl + height_;
+    const Eigen::Vector2d leg = (target - tm().estimate.p_W).head<2>();
+    if (leg.norm() > kMinLegForYaw) yaw_ = std::atan2(leg.y(), leg.x());
+    // A carrot `search_speed` ahead horizontally; the height setpoint moves towards the
+    // target at kVerticalSpeed from where it was, not from the vehicle (a setpoint re-taken
+    // from the vehicle's own height each tick never brakes a descent), slowing over the last
+    // kVerticalTimeConstant (the vehicle lags its setpoint).
+    const TimeNs now = clock();
+    const double dt = static_cast<double>(now - last_tick_) / kNsPerS;
+    last_tick_ = now;
+    const double error = target.z() - setpoint_z_;
+    const double rate = std::min(kVerticalSpeed, std::abs(error) / kVerticalTimeConstant);
+    const double dz = rate * std::max(0.0, dt);
+    setpoint_z_ += std::clamp(error, -dz, dz);
+    const double step = std::min(1.0, cfg().search_speed / std::max(leg.norm(), 1e-9));
+    Setpoint sp;
+    sp.type = Setpoint::Type::kPosition;
+    sp.p_W << tm().estimate.p_W.head<2>() + step * leg, setpoint_z_;
+    sp.yaw = yaw_;
+    vehicle().send_setpoint(sp);
+    // Reached horizontally: the height follows the ground, it is no waypoint of its own.
+    if (leg.norm() <= cfg().point_tolerance) ++next_;
     return NodeStatus::kRunning;
   }
   void on_halted() override {
@@ -164,6 +209,24 @@ class LandingSiteSearch final : public MissionAction {
     if (ctx_->landing_sites != nullptr) ctx_->landing_sites->end_search(clock());
     return found ? NodeStatus::kSuccess : NodeStatus::kFailure;
   }
+  // Below this horizontal distance to the next point the heading is kept (a nearly reached
+  // point's bearing swings with every centimetre of position error) [m].
+  static constexpr double kMinLegForYaw = 1.0;
+  // Vertical rate of the height setpoint: as the 3D carrot at the search speed glided down
+  // from cruise (~1.2 m/s), below PX4's MPC_Z_VEL_MAX_DN default of 1.5 m/s [m/s].
+  static constexpr double kVerticalSpeed = 1.0;
+  // The height setpoint slows over its last kVerticalSpeed x this (1 m): a lag of the order of
+  // the position loop's (the descents of trials of nominal.yaml overshot ~3 m at 1 m/s
+  // without it) [s].
+  static constexpr double kVerticalTimeConstant = 1.0;
+  // Speed below which the vehicle counts as holding still [m/s]: PX4's land detector calls a
+  // vehicle still below 0.5 m/s vertically (LNDMC_Z_VEL_MAX), half of it here.
+  static constexpr double kSettledSpeed = 0.25;
+  bool found_ = false;  // a usable site is within reach: hold still at hold_, then succeed
+  Eigen::Vector3d hold_ = Eigen::Vector3d::Zero();  // where it was seen, world [m]
+  double height_ = 0.0;                             // search height above ground [m]
+  double setpoint_z_ = 0.0;                         // height setpoint, world [m]
+  TimeNs last_tick_ = 0;
   std::vector<Eigen::Vector3d> points_;
   size_t next_ = 0;
   double max_distance_ = 0.0;  // [m]

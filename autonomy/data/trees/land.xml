@@ -2,13 +2,17 @@
 <!-- Land (paper, Fig. FSM-BT): land at the closest identified site within 50 m (10 s at the
      5 m/s transit speed: a Land after BatteryLow has about 35 s of hover before the pack's
      loaded voltage reaches BatteryCritical); if there is none (or it fails its final check),
-     fly a search at lower altitude (first straight ahead, where the forward-looking camera
-     sees new ground, then a lawnmower) until a site within 30 m (twice the search radius) is
-     found (two attempts, then LandingSiteSearchFailed), then land at the most confident site
-     within those 30 m. A site farther away (typically the takeoff point, the only ground the
-     camera saw from low height) is not flown to: at 3-5 m/s a few hundred metres take longer
-     than the battery reserve lasts, and a BatteryCritical in transit ends in an emergency
-     descent on unseen ground. If both branches fail the tree fails (-> EmergencyLand). -->
+     fly a search at lower height above ground (first straight ahead, where the forward-looking
+     camera sees new ground, then a lawnmower of the search radius, params.yaml) until a site
+     within 30 m (twice the search radius) is found, then land at the most confident site
+     within those 30 m after its final check. When that search finds none, or its site fails the
+     check (the failed site is excluded and its neighbourhood down-weighted, docs/lsd.md), the
+     search widens once: twice the radius (30 m, rows 8 m apart: the camera's swath at the
+     search height is ~10 m wide), sites within 60 m; then LandingSiteSearchFailed. A site
+     farther away (typically the takeoff point, the only ground the camera saw from low
+     height) is not flown to: at 3-5 m/s a few hundred metres take longer than the battery
+     reserve lasts, and a BatteryCritical in transit ends in an emergency descent on unseen
+     ground. If both branches fail the tree fails (-> EmergencyLand). -->
 <root BTCPP_format="4" main_tree_to_execute="Land">
   <BehaviorTree ID="Land">
     <Sequence>
@@ -21,19 +25,36 @@
         </Sequence>
         <Sequence name="SearchAndLand">
           <Fallback>
-            <RetryUntilSuccessful num_attempts="2">
+            <Sequence name="Search">
               <LandingSiteSearch/>
-            </RetryUntilSuccessful>
+              <SelectLandingSite strategy="most_confident" max_distance="30" site_id="{site_id}" site_position="{site_position}"/>
+              <FinalSiteCheck site_id="{site_id}"/>
+            </Sequence>
+            <Sequence name="WiderSearch">
+              <LandingSiteSearch radius="30" spacing="8"/>
+              <SelectLandingSite strategy="most_confident" max_distance="60" site_id="{site_id}" site_position="{site_position}"/>
+              <FinalSiteCheck site_id="{site_id}"/>
+            </Sequence>
             <ForceFailure>
               <PostEvent event="LandingSiteSearchFailed"/>
             </ForceFailure>
           </Fallback>
-          <SelectLandingSite strategy="most_confident" max_distance="30" site_id="{site_id}" site_position="{site_position}"/>
-          <FinalSiteCheck site_id="{site_id}"/>
-          <SubTree ID="TouchDown" site_position="{site_position}"/>
+          <SubTree ID="TouchDownFromSearch" site_position="{site_position}"/>
         </Sequence>
       </Fallback>
       <Disarm/>
+    </Sequence>
+  </BehaviorTree>
+
+  <!-- After a search the vehicle is at the search height (6 m above ground): it crosses to
+       the site at the search speed. At 5 m/s the acceleration's tilt costs the MSH hexacopter
+       more thrust than it has to spare at Mars density and the vehicle sinks several metres
+       (crashes in trials of nominal.yaml), which 20 m of cruise height absorbs and 6 m do not. -->
+  <BehaviorTree ID="TouchDownFromSearch">
+    <Sequence>
+      <FlyToPosition position="{site_position}" keep_altitude="true" speed="2"/>
+      <Land/>
+      <WaitLanded/>
     </Sequence>
   </BehaviorTree>
 
