@@ -61,7 +61,10 @@ struct LsdParams {
   // misjudged that patch, and ground a few footprints away shares its terrain unit: 3 merge
   // radii, a design value) [m]
   double rejected_falloff = 6.0;
-  long long max_site_age_ns = 600'000'000'000LL;  // evicted when not seen for this long [ns]
+  // Evicted when not confirmed for this long: 30 min, longer than the MSH's endurance, so a
+  // site seen low (takeoff, a search task) stays a fallback for the whole flight while the
+  // camera, blind at cruise height, confirms nothing (docs/decisions.md) [ns]
+  long long max_site_age_ns = 1'800'000'000'000LL;
   int max_site_points = 4000;       // raw points kept per site for the final check [-]
   double site_points_radius = 1.5;  // raw points kept within this of a site [m]
   int recent_frames = 8;            // frames of raw points kept for newly found sites [-]

@@ -118,7 +118,9 @@ class FinalSiteCheck final : public bt::SyncActionNode {
 /// range finder's height above ground gives the ground under the vehicle): LSD resolves rocks
 /// only within a narrow band of heights (docs/lsd.md "Evaluation": none at 10 m with the
 /// scenarios' camera), so a search flown at a fixed height above home over ground 2 m lower
-/// is blind. The vehicle turns to face each leg: the camera then looks where new ground comes.
+/// is blind. The heading stays the one the search started with: yawing round at each row's
+/// end saturates the rotors (ActuatorFailure, and a sinking vehicle at the search height, in
+/// trials of nominal.yaml).
 class LandingSiteSearch final : public MissionAction {
  public:
   using MissionAction::MissionAction;
@@ -178,7 +180,6 @@ class LandingSiteSearch final : public MissionAction {
     Eigen::Vector3d target = points_[next_];
     if (tm().range.valid) target.z() = tm().estimate.p_W.z() - tm().range.agl + height_;
     const Eigen::Vector2d leg = (target - tm().estimate.p_W).head<2>();
-    if (leg.norm() > kMinLegForYaw) yaw_ = std::atan2(leg.y(), leg.x());
     // A carrot `search_speed` ahead horizontally; the height setpoint moves towards the
     // target at kVerticalSpeed from where it was, not from the vehicle (a setpoint re-taken
     // from the vehicle's own height each tick never brakes a descent), slowing over the last
@@ -209,9 +210,6 @@ class LandingSiteSearch final : public MissionAction {
     if (ctx_->landing_sites != nullptr) ctx_->landing_sites->end_search(clock());
     return found ? NodeStatus::kSuccess : NodeStatus::kFailure;
   }
-  // Below this horizontal distance to the next point the heading is kept (a nearly reached
-  // point's bearing swings with every centimetre of position error) [m].
-  static constexpr double kMinLegForYaw = 1.0;
   // Vertical rate of the height setpoint: as the 3D carrot at the search speed glided down
   // from cruise (~1.2 m/s), below PX4's MPC_Z_VEL_MAX_DN default of 1.5 m/s [m/s].
   static constexpr double kVerticalSpeed = 1.0;

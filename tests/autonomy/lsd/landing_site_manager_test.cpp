@@ -228,6 +228,128 @@ TEST(LandingSiteManager, SitesAlongTheFlightSurviveTheRollingMapThenAge) {
   EXPECT_LE(static_cast<int>(lsm.sites().size()), p.max_sites);
 }
 
+/// Frames of the 45-degree-down camera flying east at `agl` over `height`, 2 m apart (the
+/// search speed at 1 Hz), from x0 to x1.
+/// Ground samples `spacing` apart: 0.15 m is about the vehicle camera's pixel footprint at 8 m
+/// (slant range / 55.4 px), 0.5 m at 20 m.
+TimeNs fly_tilted(LandingSiteManager* lsm, const test::HeightFn& height, double x0, double x1,
+                  double agl, float k, TimeNs stamp, double spacing = 0.15) {
+  for (double x = x0; x <= x1; x += 2.0) {
+    test::FrameSpec spec;
+    spec.p_WC = Eigen::Vector3d(x, 0.0, height(x, 0.0) + agl);
+    spec.q_WC = test::tilted(M_PI / 4.0, 0.0);
+    spec.min_xy = Eigen::Vector2d(x - 2.0, -12.0);
+    spec.max_xy = Eigen::Vector2d(x + 30.0, 12.0);
+    spec.spacing = spacing;
+    spec.half_fov = 0.5;
+    spec.k = k;
+    spec.noise_seed = static_cast<std::uint64_t>(stamp / kSecond) + 1;
+    spec.stamp = stamp;
+    lsm->update(test::make_frame(height, spec));
+    stamp += kSecond;
+  }
+  return stamp;
+}
+
+TEST(LandingSiteManager, FinalCheckAgreesWithTheSegmentationOnAndOffTheMap) {
+  // Flat ground seen from 8 m by the tilted camera with the scenarios' SfM noise: far points
+  // are too noisy for the finest layer, and a check that counted them (alone in a rock-sized
+  // cell, one reads as a rock at 2 sigma) refused sites the map had rightly offered.
+  const auto flat = [](double, double) { return 1.0; };
+  LandingSiteManager on_map(roomy());
+  fly_tilted(&on_map, flat, 0.0, 10.0, 8.0, 0.0002F, 0);
+  ASSERT_FALSE(on_map.sites().empty());
+  const std::vector<LandingSite> found = on_map.sites();
+  for (const LandingSite& s : found) {
+    const FinalCheckResult r = on_map.final_check(s.id, 20 * kSecond);
+    EXPECT_TRUE(r.ok) << "site " << s.id << " on the map: " << r.reason;
+  }
+  // The same sites once the vehicle has flown on and the rolling map no longer holds them:
+  // the check builds a map of the same kind from the kept raw points.
+  LandingSiteManager off_map(roomy());
+  const TimeNs t = fly_tilted(&off_map, flat, 0.0, 10.0, 8.0, 0.0002F, 0);
+  fly_tilted(&off_map, flat, 12.0, 80.0, 30.0, 0.0002F, t, 0.7);  // blind: nothing new
+  EXPECT_GT(off_map.map_centre().x(), 60.0);
+  ASSERT_FALSE(off_map.sites().empty());
+  int checked = 0;
+  for (const LandingSite& s : off_map.sites()) {
+    if (s.position.x() > 30.0) continue;
+    const FinalCheckResult r = off_map.final_check(s.id, 200 * kSecond);
+    EXPECT_TRUE(r.ok) << "site " << s.id << " off the map: " << r.reason;
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+  // A rock the size of the limit in a site's footprint fails the check off the map too.
+  const LandingSite victim = off_map.sites().front();
+  const auto rocky = test::rock_field(
+      {test::Rock{victim.position.x() + 0.3, victim.position.y(), 0.15, 0.25}}, 1.0);
+  LandingSiteManager rock_lsm(roomy());
+  fly_tilted(&rock_lsm, rocky, 0.0, 10.0, 8.0, 0.0002F, 0);
+  for (const LandingSite& s : rock_lsm.sites()) {
+    EXPECT_GT((s.position - victim.position).head<2>().norm(), rock_lsm.params().footprint_radius)
+        << "a site offered with the rock in its footprint";
+  }
+}
+
+TEST(LandingSiteManager, FailedSiteDownWeightsItsNeighbourhood) {
+  LsdParams p = roomy();
+  p.final_check_min_inliers = 1.0;  // nothing real passes: every check fails
+  p.ransac_threshold = 1e-4;
+  LandingSiteManager lsm(p);
+  observe(
+      &lsm, [](double, double) { return 1.0; }, 0.0, 0.0, 0.0003F, 0);
+  const auto best = lsm.most_confident();
+  ASSERT_TRUE(best.has_value());
+  const std::vector<LandingSite> before = lsm.sites();
+  ASSERT_FALSE(lsm.final_check(best->id, 3 * kSecond).ok);
+  int near = 0;
+  for (const LandingSite& s : lsm.sites()) {
+    const double d = (s.position - best->position).head<2>().norm();
+    for (const LandingSite& b : before) {
+      if (b.id != s.id) continue;
+      if (d < p.rejected_falloff) {
+        EXPECT_NEAR(s.confidence, b.confidence * d / p.rejected_falloff, 1e-9) << s.id;
+        ++near;
+      } else {
+        EXPECT_DOUBLE_EQ(s.confidence, b.confidence) << s.id;
+      }
+    }
+  }
+  EXPECT_GT(near, 0);
+  // Seen again, the neighbours keep the weight (the map re-assesses them every frame).
+  observe(
+      &lsm, [](double, double) { return 1.0; }, 0.0, 0.0, 0.0003F, 4 * kSecond, 2);
+  for (const LandingSite& s : lsm.sites()) {
+    const double d = (s.position - best->position).head<2>().norm();
+    if (d < p.rejected_falloff) {
+      EXPECT_LE(s.confidence, d / p.rejected_falloff + 1e-9) << s.id;
+    }
+  }
+}
+
+TEST(LandingSiteManager, FallbackSitesFoundLowAreKeptThroughACruise) {
+  // Sites seen around the takeoff point (the climb's low frames) stay offered through a
+  // 15-minute cruise at 20 m, where the camera resolves no rock and confirms nothing
+  // (docs/decisions.md "LSD and the cruise height").
+  LandingSiteManager lsm;  // the shipped parameters
+  const auto flat = [](double, double) { return 0.0; };
+  TimeNs t = fly_tilted(&lsm, flat, -10.0, 0.0, 6.0, 0.0002F, 0);
+  std::vector<int> found;
+  for (const LandingSite& s : lsm.sites())
+    found.push_back(s.id);
+  ASSERT_FALSE(found.empty());
+  for (int leg = 0; leg < 15; ++leg) {  // 15 x 60 frames of cruise, one per second
+    const double x0 = 20.0 + 300.0 * leg;
+    t = fly_tilted(&lsm, flat, x0, x0 + 118.0, 20.0, 0.0002F, t, 0.5);
+  }
+  EXPECT_GE(t, 900 * kSecond);
+  for (const int id : found)
+    EXPECT_TRUE(lsm.site(id).has_value()) << "site " << id;
+  const auto home = lsm.closest_safe(Eigen::Vector3d::Zero());
+  ASSERT_TRUE(home.has_value());
+  EXPECT_LT(home->position.head<2>().norm(), 30.0);
+}
+
 TEST(LandingSiteManager, BoundedList) {
   LsdParams p;
   p.max_sites = 5;
