@@ -167,10 +167,9 @@ class LandingSiteSearch final : public MissionAction {
       hold_ = Eigen::Vector3d(tm().estimate.p_W.x(), tm().estimate.p_W.y(), setpoint_z_);
     }
     // A site ends the search once the vehicle holds still where it saw it: the next node
-    // (FlyToPosition keep_altitude) holds the height it starts at, and a vehicle still sinking,
-    // or turning round at speed (the site behind it), loses metres of height then: tilting to
-    // reverse 2 m/s costs the MSH hexacopter more thrust than it has to spare at Mars density
-    // (crashes at 6 m in trials of nominal.yaml).
+    // (FlyToPosition keep_altitude) holds the height it starts at, and a vehicle still sinking
+    // or moving then lost metres of height at 6 m above ground (crashes in trials of
+    // nominal.yaml).
     if (found_) {
       if (tm().estimate.v_W.norm() <= kSettledSpeed) return finish(true);
       hold(hold_);

@@ -46,10 +46,9 @@
     </Sequence>
   </BehaviorTree>
 
-  <!-- After a search the vehicle is at the search height (6 m above ground): it crosses to
-       the site at the search speed. At 5 m/s the acceleration's tilt costs the MSH hexacopter
-       more thrust than it has to spare at Mars density and the vehicle sinks several metres
-       (crashes in trials of nominal.yaml), which 20 m of cruise height absorbs and 6 m do not. -->
+  <!-- After a search the vehicle is at the search height (6 m above ground), not at the
+       20 m of a cruise: it crosses to the site at the search speed (2 m/s), which leaves the
+       position loop's overshoot small against the height. -->
   <BehaviorTree ID="TouchDownFromSearch">
     <Sequence>
       <FlyToPosition position="{site_position}" keep_altitude="true" speed="2"/>
