@@ -277,12 +277,16 @@ TEST(MissionNodes, LandingSiteSearchFliesAheadFirstAndIgnoresSitesOutOfReach) {
   EXPECT_GT(tm.estimate.p_W.x(), 3.0);
   EXPECT_NEAR(tm.estimate.p_W.y(), 0.0, 0.5);
   EXPECT_LT(tm.estimate.p_W.z(), 19.0);
-  // A site within twice the radius ends the search.
+  // A site within twice the radius ends the search, once the vehicle holds still where it
+  // saw it.
   lsd::LandingSite near = home;
   near.id = 2;
   near.position = tm.estimate.p_W + Eigen::Vector3d(20.0, 0.0, 0.0);
+  const Eigen::Vector3d seen = tm.estimate.p_W;
   rig.blackboard.set("landing_sites", std::vector<lsd::LandingSite>{home, near});
-  EXPECT_EQ(t.tick_once(), bt::NodeStatus::kSuccess);
+  EXPECT_EQ(rig.run(t, 400), bt::NodeStatus::kSuccess);
+  EXPECT_LE(tm.estimate.v_W.norm(), 0.25);
+  EXPECT_LT((tm.estimate.p_W - seen).head<2>().norm(), 2.5);
 }
 
 TEST(MissionNodes, PositionTrustedFollowsValidityAndConfidence) {
