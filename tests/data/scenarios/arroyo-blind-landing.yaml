@@ -1,4 +1,4 @@
-# scenarios/data/arroyo.yaml over rockier ground (rock abundance 0.05) with Landing Site
+# scenarios/data/arroyo.yaml over rockier ground (rock abundance 0.10) with Landing Site
 # Detection off: the Land state finds no site, EmergencyLand descends where it is, and the
 # vehicle touches down gently beside rocks the truth hazard map flags (an unsafe landing, no
 # physical limit crossed). With two rotors cut in flight the same trial is a physical crash.
@@ -14,7 +14,7 @@ terrain:
     fbm_wavelength: 30
     slope_deg: 1.5
     crater_density: 0
-    rock_abundance: 0.05
+    rock_abundance: 0.1
 vehicle:
   preset: ../../../vehicle/data/msh_hexacopter.yaml
   overrides:
