@@ -565,8 +565,12 @@ class FlyToPosition final : public MissionAction {
   }
   NodeStatus on_running() override {
     if (!tm().armed || tm().mode != FlightMode::kOffboard) return NodeStatus::kFailure;
-    return fly_towards(target_, speed_) <= cfg().point_tolerance ? NodeStatus::kSuccess
-                                                                 : NodeStatus::kRunning;
+    // There once the vehicle is within point_tolerance and has stopped: a landing that
+    // follows must start from a hover, not from the cruise speed it arrived with (a Land
+    // entered at 5 m/s over a site under the vehicle touched down sliding and tipped over).
+    const bool there = fly_towards(target_, speed_) <= cfg().point_tolerance;
+    const bool stopped = tm().estimate.v_W.head<2>().norm() <= cfg().hover_speed;
+    return there && stopped ? NodeStatus::kSuccess : NodeStatus::kRunning;
   }
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
   double speed_ = 3.0;

@@ -51,6 +51,8 @@ constexpr Field kFields[] = {
     {"search_speed", &MissionNodeConfig::search_speed, 0.1, 20.0, "search speed [m/s]"},
     {"point_tolerance", &MissionNodeConfig::point_tolerance, 0.05, 10.0,
      "pattern point reached within [m]"},
+    {"hover_speed", &MissionNodeConfig::hover_speed, 0.01, 10.0,
+     "FlyToPosition has arrived only below this horizontal speed [m/s]"},
     {"hold_radius", &MissionNodeConfig::hold_radius, 0.01, 10.0,
      "mission leg: a position setpoint on it within this distance [m]"},
     {"brake_accel", &MissionNodeConfig::brake_accel, 0.05, 10.0,

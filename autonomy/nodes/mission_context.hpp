@@ -41,6 +41,9 @@ struct MissionNodeConfig {
   double search_spacing = 5.0;      // [m]
   double search_speed = 2.0;        // [m/s]
   double point_tolerance = 0.5;     // a pattern point / position is reached within [m]
+  // FlyToPosition has arrived only below this horizontal speed (a hover: the estimate's
+  // velocity noise is a few cm/s, a braking vehicle passes 0.3 m/s within 0.2 s) [m/s].
+  double hover_speed = 0.3;
   // A mission leg (cruise_towards): a position setpoint on it within hold_radius, else a
   // velocity setpoint tapered to stop there at brake_accel (half the preset's tilt-limited
   // 2.0 m/s^2; PX4's MPC_ACC_HOR default is 3 m/s^2), with the height error closed at
