@@ -345,6 +345,26 @@ TEST(Trial, AnInjectionThatNeverComesIsInvalidNotAPass) {
   EXPECT_EQ(r.injected_state, "");
 }
 
+// The first trials of the fault-free `nominal` campaign (issue goal: >= 99 % completed, the
+// rest refused before takeoff with a reason): each one completes or is refused, raises no
+// false alarm and takes no incorrect transition.
+TEST(Trial, NominalCampaignTrialsCompleteOrAreRefused) {
+  const auto spec = montecarlo::load_campaign_spec(kData + "campaigns/nominal.yaml");
+  const auto model = ScenarioModel::load(spec.scenario);
+  for (std::uint64_t index = 0; index < 8; ++index) {
+    const auto plan = montecarlo::plan_trial(spec, index);
+    TrialRequest req;
+    req.index = plan.index;
+    req.seed = plan.seed;
+    req.overrides = plan.overrides;
+    const TrialRecord r = run_trial(*model, req);
+    EXPECT_TRUE(r.outcome == Outcome::kCompleted || r.outcome == Outcome::kRefused)
+        << index << ": " << describe(r);
+    EXPECT_EQ(r.false_alarms, 0) << index << ": " << describe(r);
+    EXPECT_EQ(r.incorrect_transitions, 0) << index << ": " << describe(r);
+  }
+}
+
 TEST(Trial, APlanTheBatteryCannotFlyIsRefusedBeforeTakeoff) {
   // The default ~1 km mission needs ~400 Wh with its landing and reserve; 30 % of the pack
   // (~310 Wh, ~260 above the floor) cannot fly it: PreChecks refuses, nothing takes off.
