@@ -7,33 +7,48 @@
 
 namespace msh::autonomy {
 
+namespace {
+
+/// One `healthguard.energy.*` parameter: its member, range and description.
+struct Field {
+  const char* name;
+  double EnergyConfig::*member;
+  double lo;
+  double hi;
+  const char* doc;
+};
+constexpr Field kFields[] = {
+    {"hover_power_w", &EnergyConfig::hover_power_w, 0.0, 1.0e6,
+     "electrical power in the air, 0 = unknown: no energy checks [W]"},
+    {"pack_voltage_v", &EnergyConfig::pack_voltage_v, 0.0, 1.0e4,
+     "mean pack voltage under the hover load, 0 = unknown [V]"},
+    {"floor_soc", &EnergyConfig::floor_soc, 0.0, 1.0,
+     "charge below this state of charge is not usable [-]"},
+    {"reserve", &EnergyConfig::reserve, 0.0, 10.0, "fraction added to every energy estimate [-]"},
+    {"waypoint_overhead_s", &EnergyConfig::waypoint_overhead_s, 0.0, 600.0,
+     "time a waypoint adds for braking into and accelerating out of it [s]"},
+    {"landing_time_s", &EnergyConfig::landing_time_s, 0.0, 3600.0,
+     "time the Land state needs: search, approach, touchdown [s]"},
+    {"power_time_constant_s", &EnergyConfig::power_time_constant_s, 0.0, 3600.0,
+     "low-pass of the measured power [s]"},
+};
+
+std::string key(const Field& f) {
+  return std::string("healthguard.energy.") + f.name;
+}
+
+}  // namespace
+
 void EnergyConfig::declare_parameters(ParameterServer* params) {
   const EnergyConfig c;
-  params->declare("healthguard.energy.hover_power_w", c.hover_power_w, 0.0, 1.0e6,
-                  "electrical power in the air, 0 = unknown: no energy checks [W]");
-  params->declare("healthguard.energy.pack_voltage_v", c.pack_voltage_v, 0.0, 1.0e4,
-                  "mean pack voltage under the hover load, 0 = unknown [V]");
-  params->declare("healthguard.energy.floor_soc", c.floor_soc, 0.0, 1.0,
-                  "charge below this state of charge is not usable [-]");
-  params->declare("healthguard.energy.reserve", c.reserve, 0.0, 10.0,
-                  "fraction added to every energy estimate [-]");
-  params->declare("healthguard.energy.waypoint_overhead_s", c.waypoint_overhead_s, 0.0, 600.0,
-                  "time a waypoint adds for braking into and accelerating out of it [s]");
-  params->declare("healthguard.energy.landing_time_s", c.landing_time_s, 0.0, 3600.0,
-                  "time the Land state needs: search, approach, touchdown [s]");
-  params->declare("healthguard.energy.power_time_constant_s", c.power_time_constant_s, 0.0, 3600.0,
-                  "low-pass of the measured power [s]");
+  for (const Field& f : kFields)
+    params->declare(key(f), c.*f.member, f.lo, f.hi, f.doc);
 }
 
 EnergyConfig EnergyConfig::from_params(const ParameterServer& params) {
   EnergyConfig c;
-  c.hover_power_w = params.get<double>("healthguard.energy.hover_power_w");
-  c.pack_voltage_v = params.get<double>("healthguard.energy.pack_voltage_v");
-  c.floor_soc = params.get<double>("healthguard.energy.floor_soc");
-  c.reserve = params.get<double>("healthguard.energy.reserve");
-  c.waypoint_overhead_s = params.get<double>("healthguard.energy.waypoint_overhead_s");
-  c.landing_time_s = params.get<double>("healthguard.energy.landing_time_s");
-  c.power_time_constant_s = params.get<double>("healthguard.energy.power_time_constant_s");
+  for (const Field& f : kFields)
+    c.*f.member = params.get<double>(key(f));
   return c;
 }
 

@@ -173,8 +173,9 @@ TEST(Trial, SameSeedSameDigestDifferentSeedDifferentDigest) {
 // on the velocity lets it look for and fly to a site. The same trial with dead reckoning off
 // (a copy of default.yaml with autonomy.dead_reckoning.enabled false) still crashes, so the
 // test sees the mechanism, not a lucky change elsewhere.
-TrialRecord run_campaign_trial(const std::string& scenario, std::uint64_t index) {
-  const auto spec = montecarlo::load_campaign_spec(kData + "campaigns/paper-health.yaml");
+TrialRecord run_campaign_trial(const std::string& scenario, std::uint64_t index,
+                               const std::string& campaign = "paper-health.yaml") {
+  const auto spec = montecarlo::load_campaign_spec(kData + "campaigns/" + campaign);
   const auto plan = montecarlo::plan_trial(spec, index);
   const auto model = ScenarioModel::load(scenario);
   TrialRequest req;
@@ -349,15 +350,8 @@ TEST(Trial, AnInjectionThatNeverComesIsInvalidNotAPass) {
 // rest refused before takeoff with a reason): each one completes or is refused, raises no
 // false alarm and takes no incorrect transition.
 TEST(Trial, NominalCampaignTrialsCompleteOrAreRefused) {
-  const auto spec = montecarlo::load_campaign_spec(kData + "campaigns/nominal.yaml");
-  const auto model = ScenarioModel::load(spec.scenario);
   for (std::uint64_t index = 0; index < 8; ++index) {
-    const auto plan = montecarlo::plan_trial(spec, index);
-    TrialRequest req;
-    req.index = plan.index;
-    req.seed = plan.seed;
-    req.overrides = plan.overrides;
-    const TrialRecord r = run_trial(*model, req);
+    const TrialRecord r = run_campaign_trial(kData + "default.yaml", index, "nominal.yaml");
     EXPECT_TRUE(r.outcome == Outcome::kCompleted || r.outcome == Outcome::kRefused)
         << index << ": " << describe(r);
     EXPECT_EQ(r.false_alarms, 0) << index << ": " << describe(r);
