@@ -26,7 +26,8 @@ HazardMap::HazardMap(const Terrain& terrain, const HazardLimits& limits, Grid gr
     : HazardMap(terrain.heightmap, terrain.rocks, limits, grid, terrain.known) {}
 
 HazardMap::HazardMap(const Heightmap& heightmap, std::span<const Rock> rocks,
-                     const HazardLimits& limits, Grid grid, std::span<const std::uint8_t> known_mask)
+                     const HazardLimits& limits, Grid grid,
+                     std::span<const std::uint8_t> known_mask)
     : heightmap_(heightmap),
       rocks_(rocks.begin(), rocks.end()),
       known_(known_mask.begin(), known_mask.end()),
