@@ -622,13 +622,13 @@ void Healthguard::step_actuators(TimeNs now, const VehicleTelemetry& tm, std::ve
 void Healthguard::step_ground(TimeNs now, const VehicleTelemetry& tm, std::vector<Event>* out) {
   const RangeReading& r = tm.range;
   const bool reading = r.valid && std::isfinite(r.agl);
-  if (tm.landed != LandedState::kInAir) {
-    ground_armed_ = false;  // on the ground (or not known to be in the air): re-arm by a climb
-  } else if (reading && r.agl > config_.ground_arm_agl) {
-    ground_armed_ = true;
-  } else if (reading && tm.estimate.valid && tm.estimate.v_W.z() < -config_.ground_descent_rate) {
-    ground_armed_ = false;  // descending below arm_agl: a landing
-  }
+  // Disarmed on the ground (or not known to be in the air: re-armed by a climb) and by a
+  // descent below arm_agl (a landing); armed by a climb above it.
+  const bool in_air = tm.landed == LandedState::kInAir;
+  const bool above_arm = reading && r.agl > config_.ground_arm_agl;
+  const bool descending =
+      reading && tm.estimate.valid && tm.estimate.v_W.z() < -config_.ground_descent_rate;
+  if (!in_air || above_arm || descending) ground_armed_ = in_air && above_arm;
   const bool judged = ground_armed_ && reading && tm.landed == LandedState::kInAir &&
                       tm.mode != FlightMode::kAutoLand;
   // A debounce under way when judging stops (a landing began) is dropped, not resumed later.
