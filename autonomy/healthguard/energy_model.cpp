@@ -37,6 +37,13 @@ std::string key(const Field& f) {
   return std::string("healthguard.energy.") + f.name;
 }
 
+/// The gauge's full-charge capacity, else the configured one (0: unknown) [Ah].
+double capacity_ah(const BatteryStatus& battery, double fallback_ah) {
+  return std::isfinite(battery.full_charge_ah) && battery.full_charge_ah > 0.0
+             ? battery.full_charge_ah
+             : fallback_ah;
+}
+
 }  // namespace
 
 void EnergyConfig::declare_parameters(ParameterServer* params) {
@@ -65,9 +72,7 @@ std::string EnergyEstimate::describe() const {
 double EnergyModel::usable_wh(const BatteryStatus& battery, double fallback_capacity_ah) const {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   if (!configured() || !battery.valid || !std::isfinite(battery.state_of_charge)) return kNaN;
-  const double cap = std::isfinite(battery.full_charge_ah) && battery.full_charge_ah > 0.0
-                         ? battery.full_charge_ah
-                         : fallback_capacity_ah;
+  const double cap = capacity_ah(battery, fallback_capacity_ah);
   if (!(cap > 0.0)) return kNaN;
   return (battery.state_of_charge - config_.floor_soc) * cap * config_.pack_voltage_v;
 }
@@ -92,9 +97,7 @@ EnergyEstimate EnergyModel::estimate(double flight_s, bool with_landing, double 
   e.needed_wh = e.flight_s * e.power_w / 3600.0 * (1.0 + config_.reserve);
   e.available_wh = usable_wh(battery, fallback_capacity_ah);
   e.soc = battery.state_of_charge;
-  e.capacity_ah = std::isfinite(battery.full_charge_ah) && battery.full_charge_ah > 0.0
-                      ? battery.full_charge_ah
-                      : fallback_capacity_ah;
+  e.capacity_ah = capacity_ah(battery, fallback_capacity_ah);
   e.known = std::isfinite(e.available_wh);
   return e;
 }
